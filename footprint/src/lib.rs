@@ -1,0 +1,2 @@
+//! Rectangular robot footprints for adfa.
+#![deny(missing_docs)]

@@ -1,0 +1,2 @@
+//! Generic best-first search core of adfa.
+#![deny(missing_docs)]
