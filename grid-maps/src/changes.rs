@@ -68,7 +68,9 @@ impl ChangeSet {
         }
         let mut applied = Vec::new();
         for c in &self.changes {
-            let cell = grid.cell(i64::from(c.x), i64::from(c.y)).expect("checked above");
+            let cell = grid
+                .cell(i64::from(c.x), i64::from(c.y))
+                .expect("checked above");
             if grid.is_free(cell) != c.free {
                 grid.set(cell, c.free);
                 applied.push(*c);

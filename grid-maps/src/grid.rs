@@ -77,7 +77,12 @@ impl GridMap {
                 cells[row..row + width as usize].fill(true);
             }
         }
-        Ok(GridMap { width, height, stride, free: cells })
+        Ok(GridMap {
+            width,
+            height,
+            stride,
+            free: cells,
+        })
     }
 
     /// Checks that a grid of this size can be represented and returns its padded cell count.
@@ -90,7 +95,11 @@ impl GridMap {
         }
         let padded = (u64::from(width) + 2) * (u64::from(height) + 2);
         if padded > MAX_PADDED_CELLS {
-            return Err(GridError::TooLarge { width, height, max_cells: MAX_PADDED_CELLS });
+            return Err(GridError::TooLarge {
+                width,
+                height,
+                max_cells: MAX_PADDED_CELLS,
+            });
         }
         Ok(padded as usize)
     }
@@ -125,7 +134,9 @@ impl GridMap {
         if x < 0 || y < 0 || x >= i64::from(self.width) || y >= i64::from(self.height) {
             return None;
         }
-        Some(Cell(((y as usize + 1) * self.stride + x as usize + 1) as u32))
+        Some(Cell(
+            ((y as usize + 1) * self.stride + x as usize + 1) as u32,
+        ))
     }
 
     /// Column and row of a cell.
@@ -226,9 +237,18 @@ mod tests {
 
     #[test]
     fn size_errors() {
-        assert!(matches!(GridMap::new(0, 5), Err(GridError::EmptyGrid { .. })));
-        assert!(matches!(GridMap::new(u32::MAX, 2), Err(GridError::TooLarge { .. })));
-        assert!(matches!(GridMap::new(70_000, 70_000), Err(GridError::TooLarge { .. })));
+        assert!(matches!(
+            GridMap::new(0, 5),
+            Err(GridError::EmptyGrid { .. })
+        ));
+        assert!(matches!(
+            GridMap::new(u32::MAX, 2),
+            Err(GridError::TooLarge { .. })
+        ));
+        assert!(matches!(
+            GridMap::new(70_000, 70_000),
+            Err(GridError::TooLarge { .. })
+        ));
     }
 
     #[test]
@@ -236,7 +256,10 @@ mod tests {
         let mut g = GridMap::new(3, 3).unwrap();
         g.set_free(1, 1, false).unwrap();
         assert!(matches!(g.free_cell(1, 1), Err(GridError::Blocked { .. })));
-        assert!(matches!(g.free_cell(5, 1), Err(GridError::OutOfBounds { .. })));
+        assert!(matches!(
+            g.free_cell(5, 1),
+            Err(GridError::OutOfBounds { .. })
+        ));
         assert!(g.free_cell(0, 1).is_ok());
     }
 }

@@ -10,3 +10,7 @@ pub mod movingai;
 pub use changes::{CellChange, ChangeSet};
 pub use error::GridError;
 pub use grid::{Cell, GridMap};
+pub mod heuristic;
+pub mod space;
+pub use heuristic::{Euclidean, Manhattan, Octile};
+pub use space::{Connectivity, CornerPolicy, GridSpace, MoveCosts};

@@ -1,0 +1,236 @@
+//! [`GridSpace`]: a grid as a search space, 4- or 8-connected.
+
+use crate::{Cell, GridMap};
+use adfa_search_core::{Cost, DenseSpace, Predecessors, SearchSpace};
+
+/// Which neighbours a cell has.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, Default)]
+pub enum Connectivity {
+    /// North, south, east, west.
+    Four,
+    /// The four straight neighbours and the four diagonals.
+    #[default]
+    Eight,
+}
+
+/// When a diagonal move may pass the corner of a blocked cell.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, Default)]
+pub enum CornerPolicy {
+    /// Never: a diagonal move needs both orthogonal neighbours free (the Moving AI rule, and
+    /// the only safe one for a body with width).
+    #[default]
+    Never,
+    /// When at least one of the two orthogonal neighbours is free.
+    IfOneFree,
+    /// Always (only the target cell must be free).
+    Always,
+}
+
+/// The cost of a straight and of a diagonal move.
+#[derive(Copy, Clone, PartialEq, Debug)]
+pub struct MoveCosts<C> {
+    /// Cost of a move to a side neighbour.
+    pub straight: C,
+    /// Cost of a diagonal move.
+    pub diagonal: C,
+}
+
+impl MoveCosts<f64> {
+    /// 1 and √2: lengths in cells (the Moving AI convention).
+    pub fn unit() -> Self {
+        MoveCosts {
+            straight: 1.0,
+            diagonal: core::f64::consts::SQRT_2,
+        }
+    }
+}
+
+impl MoveCosts<u32> {
+    /// The paper's integer costs: 10 and 14.
+    pub fn paper() -> Self {
+        MoveCosts {
+            straight: 10,
+            diagonal: 14,
+        }
+    }
+}
+
+/// A [`GridMap`] as a [`SearchSpace`] over [`Cell`]s, with dense indices (no hashing).
+///
+/// ```
+/// use adfa_grid_maps::{GridMap, GridSpace, Octile};
+/// use adfa_search_core::astar;
+/// let mut grid = GridMap::new(5, 5).unwrap();
+/// for y in 0..4 { grid.set_free(2, y, false).unwrap(); } // a wall with a gap at the bottom
+/// let space = GridSpace::eight(&grid);
+/// let (s, g) = (grid.cell(0, 0).unwrap(), grid.cell(4, 0).unwrap());
+/// let r = astar(&space, s, g, Octile::new(&space, g)).unwrap();
+/// let path = r.solution().unwrap();
+/// assert!(path.nodes.iter().all(|&c| grid.is_free(c)));
+/// assert!((path.cost - (8.0 + 2.0 * 2f64.sqrt())).abs() < 1e-9); // around the wall, no corner cutting
+/// ```
+#[derive(Copy, Clone, Debug)]
+pub struct GridSpace<'g, C = f64> {
+    grid: &'g GridMap,
+    connectivity: Connectivity,
+    corners: CornerPolicy,
+    costs: MoveCosts<C>,
+}
+
+impl<'g> GridSpace<'g, f64> {
+    /// 8-connected, no corner cutting, costs 1 and √2.
+    pub fn eight(grid: &'g GridMap) -> Self {
+        GridSpace::new(grid, Connectivity::Eight, MoveCosts::unit())
+    }
+
+    /// 4-connected, cost 1.
+    pub fn four(grid: &'g GridMap) -> Self {
+        GridSpace::new(grid, Connectivity::Four, MoveCosts::unit())
+    }
+}
+
+impl<'g, C: Cost> GridSpace<'g, C> {
+    /// A grid space with the given connectivity and move costs, never cutting corners.
+    pub fn new(grid: &'g GridMap, connectivity: Connectivity, costs: MoveCosts<C>) -> Self {
+        GridSpace {
+            grid,
+            connectivity,
+            corners: CornerPolicy::Never,
+            costs,
+        }
+    }
+
+    /// Replaces the corner-cutting policy.
+    pub fn with_corners(mut self, corners: CornerPolicy) -> Self {
+        self.corners = corners;
+        self
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &'g GridMap {
+        self.grid
+    }
+
+    /// The connectivity.
+    pub fn connectivity(&self) -> Connectivity {
+        self.connectivity
+    }
+
+    /// The move costs.
+    pub fn costs(&self) -> MoveCosts<C> {
+        self.costs
+    }
+
+    /// The corner policy.
+    pub fn corners(&self) -> CornerPolicy {
+        self.corners
+    }
+
+    #[inline(always)]
+    fn diagonal_ok(&self, a: bool, b: bool) -> bool {
+        match self.corners {
+            CornerPolicy::Never => a & b,
+            CornerPolicy::IfOneFree => a | b,
+            CornerPolicy::Always => true,
+        }
+    }
+}
+
+impl<C: Cost> SearchSpace for GridSpace<'_, C> {
+    type Node = Cell;
+    type Cost = C;
+
+    #[inline]
+    fn successors(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
+        let free = self.grid.raw();
+        let i = node.index();
+        let w = self.grid.stride();
+        // The one-cell blocked border keeps every neighbour index of a map cell in range.
+        let (n, s, e, west) = (free[i - w], free[i + w], free[i + 1], free[i - 1]);
+        let st = self.costs.straight;
+        if n {
+            out.push((Cell((i - w) as u32), st));
+        }
+        if s {
+            out.push((Cell((i + w) as u32), st));
+        }
+        if e {
+            out.push((Cell((i + 1) as u32), st));
+        }
+        if west {
+            out.push((Cell((i - 1) as u32), st));
+        }
+        if self.connectivity == Connectivity::Eight {
+            let d = self.costs.diagonal;
+            if free[i - w + 1] && self.diagonal_ok(n, e) {
+                out.push((Cell((i - w + 1) as u32), d));
+            }
+            if free[i - w - 1] && self.diagonal_ok(n, west) {
+                out.push((Cell((i - w - 1) as u32), d));
+            }
+            if free[i + w + 1] && self.diagonal_ok(s, e) {
+                out.push((Cell((i + w + 1) as u32), d));
+            }
+            if free[i + w - 1] && self.diagonal_ok(s, west) {
+                out.push((Cell((i + w - 1) as u32), d));
+            }
+        }
+    }
+
+    fn edge_cost(&self, from: Cell, to: Cell) -> Option<C> {
+        if !self.is_valid_node(from) || !self.is_valid_node(to) {
+            return None;
+        }
+        let (fx, fy) = self.grid.xy(from);
+        let (tx, ty) = self.grid.xy(to);
+        let dx = i64::from(tx) - i64::from(fx);
+        let dy = i64::from(ty) - i64::from(fy);
+        match (dx.abs(), dy.abs()) {
+            (1, 0) | (0, 1) => Some(self.costs.straight),
+            (1, 1) if self.connectivity == Connectivity::Eight => {
+                let a = self.grid.is_free_xy(i64::from(fx) + dx, i64::from(fy));
+                let b = self.grid.is_free_xy(i64::from(fx), i64::from(fy) + dy);
+                self.diagonal_ok(a, b).then_some(self.costs.diagonal)
+            }
+            _ => None,
+        }
+    }
+
+    #[inline]
+    fn is_valid_node(&self, node: Cell) -> bool {
+        node.index() < self.grid.padded_len()
+            && {
+                let (x, y) = (
+                    node.index() % self.grid.stride(),
+                    node.index() / self.grid.stride(),
+                );
+                x >= 1
+                    && y >= 1
+                    && x <= self.grid.width() as usize
+                    && y <= self.grid.height() as usize
+            }
+            && self.grid.is_free(node)
+    }
+}
+
+impl<C: Cost> DenseSpace for GridSpace<'_, C> {
+    #[inline(always)]
+    fn node_bound(&self) -> usize {
+        self.grid.padded_len()
+    }
+    #[inline(always)]
+    fn index(&self, node: Cell) -> usize {
+        node.index()
+    }
+    #[inline(always)]
+    fn node(&self, index: usize) -> Cell {
+        Cell(index as u32)
+    }
+}
+
+impl<C: Cost> Predecessors for GridSpace<'_, C> {
+    /// Grid moves are symmetric: the predecessors are the successors.
+    fn predecessors(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
+        self.successors(node, out)
+    }
+}

@@ -1,0 +1,178 @@
+//! Path costs: the [`Cost`] trait over integers and floats.
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, Sub};
+use num_traits::{Bounded, Zero};
+
+/// A path or edge cost.
+///
+/// Implemented for `u16`, `u32`, `u64`, `usize`, `i32`, `i64`, `f32` and `f64`. The engine only
+/// ever adds non-negative edge costs, so integer sums saturate instead of wrapping and floats
+/// are ordered through a total-order [`Cost::Key`].
+///
+/// Edge costs that are NaN or negative are rejected by the engine with
+/// [`SearchError::InvalidEdgeCost`](crate::SearchError::InvalidEdgeCost), never a panic.
+///
+/// ```
+/// use adfa_search_core::Cost;
+/// assert!(2.5f64.key() < 3.0f64.key());
+/// assert!(!f64::NAN.is_valid_edge());
+/// assert_eq!(u32::MAX.add_saturating(1), u32::MAX);
+/// assert_eq!(14u32.weighted(1.5), 21);
+/// ```
+pub trait Cost:
+    Copy
+    + PartialOrd
+    + Debug
+    + Display
+    + Zero
+    + Bounded
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Send
+    + Sync
+    + 'static
+{
+    /// A totally ordered image of the cost, used as the priority-queue key.
+    type Key: Ord + Copy + Debug;
+
+    /// The key of this cost; `a.key() < b.key()` iff `a < b` for valid costs.
+    fn key(self) -> Self::Key;
+
+    /// Whether this value is acceptable as an edge cost: not NaN and not negative.
+    fn is_valid_edge(self) -> bool;
+
+    /// `self + other`, saturating at [`Bounded::max_value`] for integers.
+    fn add_saturating(self, other: Self) -> Self;
+
+    /// `self × w` for a heuristic weight `w ≥ 1`, rounded down for integers.
+    fn weighted(self, w: f64) -> Self;
+
+    /// `self × k` for a whole count (used by grid heuristics), saturating for integers.
+    fn times(self, k: u32) -> Self;
+
+    /// This cost as an `f64` (for reports, ratios and bounds).
+    fn to_f64(self) -> f64;
+
+    /// The cost nearest to `v`, or `None` when `v` is NaN, negative or out of range.
+    fn from_f64(v: f64) -> Option<Self>;
+}
+
+macro_rules! impl_cost_uint {
+    ($($t:ty),*) => {$(
+        impl Cost for $t {
+            type Key = $t;
+            #[inline(always)]
+            fn key(self) -> $t { self }
+            #[inline(always)]
+            fn is_valid_edge(self) -> bool { true }
+            #[inline(always)]
+            fn add_saturating(self, other: Self) -> Self { self.saturating_add(other) }
+            #[inline(always)]
+            fn weighted(self, w: f64) -> Self {
+                if w == 1.0 { self } else { (self as f64 * w) as $t }
+            }
+            #[inline(always)]
+            fn times(self, k: u32) -> Self { self.saturating_mul(k as $t) }
+            #[inline(always)]
+            fn to_f64(self) -> f64 { self as f64 }
+            fn from_f64(v: f64) -> Option<Self> {
+                (v >= 0.0 && v <= <$t>::MAX as f64).then(|| v.round() as $t)
+            }
+        }
+    )*};
+}
+impl_cost_uint!(u16, u32, u64, usize);
+
+macro_rules! impl_cost_int {
+    ($($t:ty),*) => {$(
+        impl Cost for $t {
+            type Key = $t;
+            #[inline(always)]
+            fn key(self) -> $t { self }
+            #[inline(always)]
+            fn is_valid_edge(self) -> bool { self >= 0 }
+            #[inline(always)]
+            fn add_saturating(self, other: Self) -> Self { self.saturating_add(other) }
+            #[inline(always)]
+            fn weighted(self, w: f64) -> Self {
+                if w == 1.0 { self } else { (self as f64 * w) as $t }
+            }
+            #[inline(always)]
+            fn times(self, k: u32) -> Self { self.saturating_mul(k as $t) }
+            #[inline(always)]
+            fn to_f64(self) -> f64 { self as f64 }
+            fn from_f64(v: f64) -> Option<Self> {
+                (v >= 0.0 && v <= <$t>::MAX as f64).then(|| v.round() as $t)
+            }
+        }
+    )*};
+}
+impl_cost_int!(i32, i64);
+
+macro_rules! impl_cost_float {
+    ($($t:ty => $bits:ty, $sbits:ty),*) => {$(
+        impl Cost for $t {
+            type Key = $bits;
+            #[inline(always)]
+            fn key(self) -> $bits {
+                // IEEE total order (as `total_cmp`), mapped to an unsigned integer.
+                let b = self.to_bits() as $sbits;
+                let flipped = b ^ ((((b >> (<$sbits>::BITS - 1)) as $bits) >> 1) as $sbits);
+                (flipped as $bits) ^ (1 << (<$bits>::BITS - 1))
+            }
+            #[inline(always)]
+            fn is_valid_edge(self) -> bool { self >= 0.0 }
+            #[inline(always)]
+            fn add_saturating(self, other: Self) -> Self { self + other }
+            #[inline(always)]
+            fn weighted(self, w: f64) -> Self { (self as f64 * w) as $t }
+            #[inline(always)]
+            fn times(self, k: u32) -> Self { self * k as $t }
+            #[inline(always)]
+            fn to_f64(self) -> f64 { self as f64 }
+            fn from_f64(v: f64) -> Option<Self> {
+                (v >= 0.0 && (v as $t).is_finite()).then_some(v as $t)
+            }
+        }
+    )*};
+}
+impl_cost_float!(f64 => u64, i64, f32 => u32, i32);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn float_keys_follow_total_order() {
+        let vals = [
+            -3.0f64,
+            -0.0,
+            0.0,
+            1e-300,
+            0.5,
+            1.0,
+            2.0,
+            1e300,
+            f64::INFINITY,
+        ];
+        for w in vals.windows(2) {
+            assert!(w[0].key() < w[1].key(), "{} vs {}", w[0], w[1]);
+        }
+        let vals32 = [-1.0f32, 0.0, 0.25, 7.0, f32::INFINITY];
+        for w in vals32.windows(2) {
+            assert!(w[0].key() < w[1].key());
+        }
+    }
+
+    #[test]
+    fn validity() {
+        assert!(!f64::NAN.is_valid_edge());
+        assert!(!(-1.0f64).is_valid_edge());
+        assert!(0.0f64.is_valid_edge());
+        assert!(!(-1i32).is_valid_edge());
+        assert!(f64::from_f64(f64::NAN).is_none());
+        assert!(u32::from_f64(-1.0).is_none());
+        assert_eq!(u32::from_f64(14.4), Some(14));
+    }
+}

@@ -1,0 +1,557 @@
+//! The reusable best-first engine behind A*, weighted A*, Dijkstra and the anytime drivers.
+//!
+//! State per node is one 16-byte [`Slot`] (for `f64` costs): `g`, the parent's slot and a
+//! generation stamp. Stamps make "forget the last query" an increment instead of a clear, so
+//! a warm engine answers a query without touching memory it does not visit and without
+//! allocating.
+
+mod heap;
+
+use crate::{
+    Budget, BudgetLimit, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError, SearchOutcome,
+    SearchResult, SearchStats, SearchStatus,
+};
+use heap::Entry;
+use std::collections::BinaryHeap;
+use std::time::Instant;
+
+pub use crate::outcome::Path;
+
+/// What the engine does when it finds a cheaper path to an already expanded node.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Default)]
+pub enum ClosedPolicy {
+    /// Keep the node closed (weighted A* keeps its ε bound without reopening; with a
+    /// consistent heuristic and ε = 1 this never happens).
+    #[default]
+    Ignore,
+    /// Put it back on the open list (needed for inconsistent heuristics to stay optimal).
+    Reopen,
+    /// Record the cheaper cost and remember the node as inconsistent (ARA*), to be reinserted
+    /// when the next iteration starts.
+    Inconsistent,
+}
+
+/// Options of one search.
+#[derive(Clone, Debug)]
+pub struct SearchParams {
+    /// Heuristic weight ε ≥ 1: `f = g + ε·h`. 1 is A*.
+    pub weight: f64,
+    /// Limits.
+    pub budget: Budget,
+    /// Handling of cheaper paths to closed nodes.
+    pub closed: ClosedPolicy,
+}
+
+impl Default for SearchParams {
+    fn default() -> Self {
+        SearchParams {
+            weight: 1.0,
+            budget: Budget::unlimited(),
+            closed: ClosedPolicy::Ignore,
+        }
+    }
+}
+
+impl SearchParams {
+    /// A* (ε = 1) without limits.
+    pub fn astar() -> Self {
+        SearchParams::default()
+    }
+
+    /// Weighted A* with heuristic weight `weight`.
+    pub fn weighted(weight: f64) -> Self {
+        SearchParams {
+            weight,
+            ..SearchParams::default()
+        }
+    }
+
+    /// Replaces the budget.
+    pub fn with_budget(mut self, budget: Budget) -> Self {
+        self.budget = budget;
+        self
+    }
+
+    /// Replaces the closed-node policy.
+    pub fn with_closed(mut self, closed: ClosedPolicy) -> Self {
+        self.closed = closed;
+        self
+    }
+}
+
+/// Search state of one node.
+#[derive(Copy, Clone, Debug)]
+pub(crate) struct Slot<C> {
+    pub g: C,
+    pub parent: u32,
+    pub stamp: u32,
+}
+
+/// Why the inner loop stopped.
+#[derive(Copy, Clone, PartialEq, Eq, Debug)]
+pub(crate) enum LoopEnd {
+    Goal(u32),
+    Exhausted,
+    Budget(BudgetLimit),
+}
+
+/// A reusable best-first search engine.
+///
+/// Create one, keep it, and run many queries: its buffers grow to the largest query seen and
+/// are then reused (zero allocations per query once warm). Works on any [`DenseSpace`]; wrap
+/// other spaces in [`HashIndexed`](crate::HashIndexed).
+///
+/// ```
+/// use adfa_search_core::{Engine, SearchParams, SearchSpace, DenseSpace, Target, ZeroHeuristic};
+/// /// A ring of 10 nodes, edges i → i+1 (cost 1) and i → i+3 (cost 2).
+/// struct Ring;
+/// impl SearchSpace for Ring {
+///     type Node = usize;
+///     type Cost = u32;
+///     fn successors(&self, n: usize, out: &mut Vec<(usize, u32)>) {
+///         out.push(((n + 1) % 10, 1));
+///         out.push(((n + 3) % 10, 2));
+///     }
+/// }
+/// impl DenseSpace for Ring {
+///     fn node_bound(&self) -> usize { 10 }
+///     fn index(&self, n: usize) -> usize { n }
+///     fn node(&self, i: usize) -> usize { i }
+/// }
+/// let mut engine = Engine::new();
+/// let r = engine.search(&Ring, 0, &Target(7), &ZeroHeuristic, &SearchParams::astar()).unwrap();
+/// let path = r.solution().unwrap();
+/// assert_eq!(path.cost, 5); // 0 → 3 → 6 → 7 or 0 → 3 → 4 → 7
+/// assert_eq!(path.nodes.len(), 4);
+/// ```
+#[derive(Debug)]
+pub struct Engine<N, C: Cost> {
+    pub(crate) slots: Vec<Slot<C>>,
+    /// Stamp of nodes open (seen) in the current iteration; `current + 1` marks closed ones.
+    pub(crate) current: u32,
+    /// Stamps in `query_base..current` belong to earlier iterations of this query: their `g`
+    /// is valid, they are neither open nor closed now.
+    pub(crate) query_base: u32,
+    pub(crate) heap: BinaryHeap<Entry<C::Key>>,
+    pub(crate) successors: Vec<(N, C)>,
+    pub(crate) inconsistent: Vec<u32>,
+    pub(crate) start_slot: u32,
+}
+
+impl<N: Copy + core::fmt::Debug, C: Cost> Default for Engine<N, C> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Stamps at or above this value trigger a full reset of the slot stamps.
+const STAMP_LIMIT: u32 = u32::MAX - 1024;
+const NO_PARENT: u32 = u32::MAX;
+
+impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
+    /// An empty engine; it sizes itself on first use.
+    pub fn new() -> Self {
+        Engine {
+            slots: Vec::new(),
+            current: 2,
+            query_base: 2,
+            heap: BinaryHeap::new(),
+            successors: Vec::new(),
+            inconsistent: Vec::new(),
+            start_slot: 0,
+        }
+    }
+
+    /// An engine with slot storage for `nodes` nodes already allocated.
+    pub fn with_capacity(nodes: usize) -> Self {
+        let mut e = Self::new();
+        e.reserve_slots(nodes);
+        e
+    }
+
+    /// Bytes of per-node search state (one slot): 16 for `f64` and `u64` costs.
+    pub const fn bytes_per_node() -> usize {
+        core::mem::size_of::<Slot<C>>()
+    }
+
+    fn reserve_slots(&mut self, nodes: usize) {
+        if self.slots.len() < nodes {
+            self.slots.resize(
+                nodes,
+                Slot {
+                    g: C::zero(),
+                    parent: NO_PARENT,
+                    stamp: 0,
+                },
+            );
+        }
+    }
+
+    /// Starts a new query: every slot becomes "unseen" without being touched.
+    pub(crate) fn begin_query(&mut self, bound: usize) {
+        if self.current >= STAMP_LIMIT {
+            for s in &mut self.slots {
+                s.stamp = 0;
+            }
+            self.current = 0;
+        }
+        self.current += 2;
+        self.query_base = self.current;
+        self.heap.clear();
+        self.inconsistent.clear();
+        self.reserve_slots(bound.min(u32::MAX as usize - 1));
+    }
+
+    /// Starts a new iteration of the same query (anytime drivers): g values stay valid,
+    /// nothing is open or closed any more. Collect the open entries before calling it.
+    #[allow(dead_code)] // used by the anytime drivers
+    pub(crate) fn begin_iteration(&mut self) {
+        if self.current >= STAMP_LIMIT {
+            // Keep g valid: collapse every stamp of this query onto the new base.
+            let (base, cur) = (self.query_base, self.current);
+            for s in &mut self.slots {
+                s.stamp = if s.stamp >= base && s.stamp <= cur + 1 {
+                    2
+                } else {
+                    0
+                };
+            }
+            self.query_base = 2;
+            self.current = 2;
+        }
+        self.current += 2;
+        self.heap.clear();
+    }
+
+    /// Whether the slot's g belongs to this query.
+    #[allow(dead_code)] // used by the anytime drivers
+    #[inline(always)]
+    pub(crate) fn has_g(&self, slot: u32) -> bool {
+        let s = self.slots[slot as usize].stamp;
+        s >= self.query_base && s <= self.current + 1
+    }
+
+    #[allow(dead_code)] // used by the anytime drivers
+    #[inline(always)]
+    pub(crate) fn is_closed(&self, slot: u32) -> bool {
+        self.slots[slot as usize].stamp == self.current + 1
+    }
+
+    #[inline(always)]
+    fn slot_of<S: DenseSpace<Node = N, Cost = C>>(
+        &mut self,
+        space: &S,
+        node: N,
+    ) -> Result<u32, SearchError> {
+        let i = space.index(node);
+        if i >= self.slots.len() {
+            let bound = space.node_bound();
+            if i >= bound || i >= u32::MAX as usize - 1 {
+                return Err(SearchError::IndexOutOfBounds { index: i, bound });
+            }
+            let grow = (i + 1).max(self.slots.len() * 2).min(bound);
+            self.reserve_slots(grow);
+        }
+        Ok(i as u32)
+    }
+
+    /// Puts a node on the open list with cost `g` (first call of a query: the start).
+    pub(crate) fn seed<S, H>(
+        &mut self,
+        space: &S,
+        node: N,
+        g: C,
+        heuristic: &H,
+        weight: f64,
+    ) -> Result<u32, SearchError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        H: Heuristic<N, C>,
+    {
+        let slot = self.slot_of(space, node)?;
+        let cur = self.current;
+        let s = &mut self.slots[slot as usize];
+        s.g = g;
+        s.parent = NO_PARENT;
+        s.stamp = cur;
+        let f = g.add_saturating(heuristic.estimate(node).weighted(weight));
+        self.heap.push(Entry {
+            f: f.key(),
+            g: g.key(),
+            slot,
+        });
+        Ok(slot)
+    }
+
+    #[allow(dead_code)] // used by the anytime drivers
+    /// Re-inserts a node whose g is already valid (anytime drivers, between iterations).
+    pub(crate) fn reinsert(&mut self, space_node: N, slot: u32, h: C, weight: f64) {
+        let cur = self.current;
+        let s = &mut self.slots[slot as usize];
+        s.stamp = cur;
+        let f = s.g.add_saturating(h.weighted(weight));
+        self.heap.push(Entry {
+            f: f.key(),
+            g: s.g.key(),
+            slot,
+        });
+        let _ = space_node;
+    }
+
+    /// The best-first loop: expands until a goal is expanded, the open list empties or the
+    /// budget ends. `expanded_before` counts expansions of earlier iterations of the same
+    /// query against the budget.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(crate) fn run_loop<S, G, H, O>(
+        &mut self,
+        space: &S,
+        goal: &G,
+        heuristic: &H,
+        params: &SearchParams,
+        observer: &mut O,
+        stats: &mut SearchStats,
+        best: &mut Option<(C, u32)>,
+    ) -> Result<LoopEnd, SearchError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, C>,
+        O: Observer<N, C>,
+    {
+        let weight = params.weight;
+        let max_expansions = params.budget.max_expansions.unwrap_or(u64::MAX);
+        let clocked = params.budget.deadline.is_some() || params.budget.cancel.is_some();
+        let track_best = clocked || params.budget.max_expansions.is_some();
+        let cur = self.current;
+        let closed = cur + 1;
+        let base = self.query_base;
+        let mut succ = core::mem::take(&mut self.successors);
+        let end = loop {
+            let Some(entry) = self.heap.pop() else {
+                break LoopEnd::Exhausted;
+            };
+            let Entry { g: gkey, slot, .. } = entry;
+            let s = self.slots[slot as usize];
+            if s.stamp != cur || s.g.key() != gkey {
+                continue; // stale entry: closed already or superseded by a cheaper one
+            }
+            if stats.expanded >= max_expansions {
+                self.heap.push(entry); // keep it for a later run
+                break LoopEnd::Budget(BudgetLimit::Expansions);
+            }
+            if clocked && stats.expanded % crate::budget::CHECK_INTERVAL == 0 {
+                if let Some(limit) = params.budget.interrupted() {
+                    self.heap.push(entry);
+                    break LoopEnd::Budget(limit);
+                }
+            }
+            self.slots[slot as usize].stamp = closed;
+            stats.expanded += 1;
+            let node = space.node(slot as usize);
+            observer.on_expand(node, s.g);
+            if goal.is_goal(node) {
+                break LoopEnd::Goal(slot);
+            }
+            if track_best {
+                let h = heuristic.estimate(node);
+                match best {
+                    Some((bh, _)) if *bh <= h => {}
+                    _ => *best = Some((h, slot)),
+                }
+            }
+            succ.clear();
+            space.successors(node, &mut succ);
+            for &(m, c) in succ.iter() {
+                if !c.is_valid_edge() {
+                    self.successors = succ;
+                    return Err(SearchError::InvalidEdgeCost {
+                        from: format!("{node:?}"),
+                        to: format!("{m:?}"),
+                        cost: format!("{c}"),
+                    });
+                }
+                let j = match self.slot_of(space, m) {
+                    Ok(j) => j,
+                    Err(e) => {
+                        self.successors = succ;
+                        return Err(e);
+                    }
+                };
+                let ng = s.g.add_saturating(c);
+                let t = &mut self.slots[j as usize];
+                let stamp = t.stamp;
+                if stamp == closed {
+                    if ng < t.g {
+                        match params.closed {
+                            ClosedPolicy::Ignore => continue,
+                            ClosedPolicy::Reopen => {
+                                stats.reopened += 1;
+                                t.stamp = cur;
+                            }
+                            ClosedPolicy::Inconsistent => {
+                                stats.reopened += 1;
+                                t.g = ng;
+                                t.parent = slot;
+                                self.inconsistent.push(j);
+                                continue;
+                            }
+                        }
+                    } else {
+                        continue;
+                    }
+                } else if stamp >= base && stamp <= closed {
+                    if ng >= t.g {
+                        continue;
+                    }
+                    t.stamp = cur;
+                } else {
+                    t.stamp = cur;
+                }
+                t.g = ng;
+                t.parent = slot;
+                let f = ng.add_saturating(heuristic.estimate(m).weighted(weight));
+                self.heap.push(Entry {
+                    f: f.key(),
+                    g: ng.key(),
+                    slot: j,
+                });
+                stats.generated += 1;
+                observer.on_generate(m, node, ng);
+            }
+        };
+        self.successors = succ;
+        Ok(end)
+    }
+
+    /// Writes the path from the query's start to `slot` into `out` (cleared first).
+    pub(crate) fn write_path<S: DenseSpace<Node = N, Cost = C>>(
+        &self,
+        space: &S,
+        slot: u32,
+        out: &mut Vec<N>,
+    ) {
+        out.clear();
+        let mut s = slot;
+        loop {
+            out.push(space.node(s as usize));
+            let p = self.slots[s as usize].parent;
+            if p == NO_PARENT || out.len() > self.slots.len() {
+                break;
+            }
+            s = p;
+        }
+        out.reverse();
+    }
+
+    /// The cost recorded for `slot` in this query.
+    #[inline]
+    pub(crate) fn g(&self, slot: u32) -> C {
+        self.slots[slot as usize].g
+    }
+
+    /// Runs one best-first search and writes the path into `path` (cleared first).
+    ///
+    /// Allocates nothing once the engine and `path` have grown to the query's size.
+    ///
+    /// # Errors
+    /// [`SearchError::InvalidWeight`] for ε that is NaN or below 1, and the errors of the
+    /// space: invalid start, invalid edge cost, index out of bounds.
+    #[allow(clippy::too_many_arguments)]
+    pub fn search_into<S, G, H, O>(
+        &mut self,
+        space: &S,
+        start: N,
+        goal: &G,
+        heuristic: &H,
+        params: &SearchParams,
+        path: &mut Vec<N>,
+        observer: &mut O,
+    ) -> Result<SearchOutcome<N, C>, SearchError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, C>,
+        O: Observer<N, C>,
+    {
+        let t0 = Instant::now();
+        check_weight(params.weight)?;
+        path.clear();
+        if !space.is_valid_node(start) {
+            return Err(SearchError::InvalidStart(format!("{start:?}")));
+        }
+        let bound = space.node_bound();
+        if bound > u32::MAX as usize - 1 {
+            return Err(SearchError::TooManyNodes(bound));
+        }
+        self.begin_query(bound);
+        self.start_slot = self.seed(space, start, C::zero(), heuristic, params.weight)?;
+        let mut stats = SearchStats::default();
+        let mut best = None;
+        let end = self.run_loop(
+            space, goal, heuristic, params, observer, &mut stats, &mut best,
+        )?;
+        let (status, reached) = match end {
+            LoopEnd::Goal(slot) => (SearchStatus::Found, Some(slot)),
+            LoopEnd::Exhausted => (SearchStatus::NoPath, None),
+            LoopEnd::Budget(limit) => (SearchStatus::BudgetExhausted(limit), best.map(|(_, s)| s)),
+        };
+        let mut cost = None;
+        let mut reached_node = None;
+        if let Some(slot) = reached {
+            self.write_path(space, slot, path);
+            cost = Some(self.g(slot));
+            reached_node = path.last().copied();
+        }
+        stats.elapsed = t0.elapsed();
+        let bound = match status {
+            SearchStatus::Found => params.weight,
+            _ => f64::INFINITY,
+        };
+        Ok(SearchOutcome {
+            status,
+            cost,
+            reached: reached_node,
+            bound,
+            stats,
+        })
+    }
+
+    /// Runs one best-first search and returns an owned path (allocates the path only).
+    ///
+    /// # Errors
+    /// As [`Engine::search_into`].
+    pub fn search<S, G, H>(
+        &mut self,
+        space: &S,
+        start: N,
+        goal: &G,
+        heuristic: &H,
+        params: &SearchParams,
+    ) -> Result<SearchResult<N, C>, SearchError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, C>,
+    {
+        let mut nodes = Vec::new();
+        let o = self.search_into(space, start, goal, heuristic, params, &mut nodes, &mut ())?;
+        Ok(SearchResult {
+            status: o.status,
+            path: o.cost.map(|cost| Path { nodes, cost }),
+            bound: o.bound,
+            stats: o.stats,
+        })
+    }
+}
+
+/// Checks a heuristic weight: a number ≥ 1.
+///
+/// # Errors
+/// [`SearchError::InvalidWeight`] otherwise.
+pub fn check_weight(weight: f64) -> Result<(), SearchError> {
+    if weight.is_nan() || weight < 1.0 || weight.is_infinite() {
+        return Err(SearchError::InvalidWeight(weight));
+    }
+    Ok(())
+}
