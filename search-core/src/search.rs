@@ -1,0 +1,96 @@
+//! [`PathSearch`]: one start-to-goal search as a composable unit.
+//!
+//! Replanners (splicing, DA*/DFA*) are generic over the search they run from the relay point,
+//! so A*, weighted A* and the anytime drivers plug in alike (ADFA* = splicing ∘ anytime).
+
+use crate::{
+    Budget, ClosedPolicy, DenseSpace, Engine, Goal, Heuristic, SearchError, SearchOutcome,
+    SearchParams,
+};
+
+/// A reusable single-query search: from `start` to any node satisfying `goal`, writing the
+/// path into `path`, within `budget`.
+pub trait PathSearch<S: DenseSpace> {
+    /// Runs one search.
+    ///
+    /// # Errors
+    /// Whatever the underlying search reports (invalid start, invalid edge cost, ...).
+    fn search_path<G, H>(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: &G,
+        heuristic: &H,
+        budget: &Budget,
+        path: &mut Vec<S::Node>,
+    ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
+    where
+        G: Goal<S::Node> + ?Sized,
+        H: Heuristic<S::Node, S::Cost>;
+}
+
+/// A* or weighted A* on a kept [`Engine`], as a [`PathSearch`].
+///
+/// ```
+/// use adfa_search_core::{BestFirst, Budget, PathSearch, HashIndexed, SearchSpace, Target};
+/// struct Line;
+/// impl SearchSpace for Line {
+///     type Node = i64;
+///     type Cost = u32;
+///     fn successors(&self, n: i64, out: &mut Vec<(i64, u32)>) { out.push((n + 1, 1)); }
+/// }
+/// let space = HashIndexed::new(Line);
+/// let mut search = BestFirst::astar();
+/// let mut path = Vec::new();
+/// let o = search.search_path(&space, 0, &Target(3), &|n: i64| (3 - n) as u32, &Budget::unlimited(), &mut path).unwrap();
+/// assert_eq!((o.cost, path.len()), (Some(3), 4));
+/// ```
+#[derive(Debug)]
+pub struct BestFirst<N, C: crate::Cost> {
+    /// The kept engine.
+    pub engine: Engine<N, C>,
+    /// Heuristic weight ε (1 = A*).
+    pub weight: f64,
+    /// Closed-node policy.
+    pub closed: ClosedPolicy,
+}
+
+impl<N: Copy + core::fmt::Debug, C: crate::Cost> BestFirst<N, C> {
+    /// A* (ε = 1).
+    pub fn astar() -> Self {
+        Self::weighted(1.0)
+    }
+
+    /// Weighted A* with weight `weight` (checked when searching).
+    pub fn weighted(weight: f64) -> Self {
+        BestFirst {
+            engine: Engine::new(),
+            weight,
+            closed: ClosedPolicy::Ignore,
+        }
+    }
+}
+
+impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
+    fn search_path<G, H>(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: &G,
+        heuristic: &H,
+        budget: &Budget,
+        path: &mut Vec<S::Node>,
+    ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
+    where
+        G: Goal<S::Node> + ?Sized,
+        H: Heuristic<S::Node, S::Cost>,
+    {
+        let params = SearchParams {
+            weight: self.weight,
+            budget: budget.clone(),
+            closed: self.closed,
+        };
+        self.engine
+            .search_into(space, start, goal, heuristic, &params, path, &mut ())
+    }
+}
