@@ -1,1 +1,5 @@
-fn main() {}
+//! The `adfa` command-line tool: see `adfa --help`.
+
+fn main() {
+    std::process::exit(adfa::cli::main_with_args(std::env::args_os()));
+}

@@ -1,0 +1,107 @@
+//! The `adfa` command line: `demo`, `plan`, `scen` (and, as the issues land, `replay`).
+//!
+//! Every command returns an exit code: 0 success, 1 a check failed (benchmark mismatches),
+//! 2 bad input. Errors are printed as one line on stderr, never as a panic.
+
+mod args;
+mod demo;
+mod plan;
+mod scen;
+
+use clap::{Parser, Subcommand};
+use std::ffi::OsString;
+use std::fmt;
+
+/// A command-line failure: one line for stderr, exit code 2.
+#[derive(Debug)]
+pub struct CliError(pub String);
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for CliError {}
+
+impl CliError {
+    /// An error with this message.
+    pub fn new(msg: impl Into<String>) -> Self {
+        CliError(msg.into())
+    }
+}
+
+macro_rules! from_error {
+    ($($t:ty),*) => {$(
+        impl From<$t> for CliError {
+            fn from(e: $t) -> Self {
+                CliError(e.to_string())
+            }
+        }
+    )*};
+}
+from_error!(
+    adfa_search_core::SearchError,
+    adfa_grid_maps::GridError,
+    adfa_grid_maps::movingai::ParseError,
+    serde_json::Error
+);
+
+/// Result of a command: its exit code, or an error (exit 2).
+pub type CliResult = Result<i32, CliError>;
+
+#[derive(Parser, Debug)]
+#[command(name = "adfa", version, about = "Anytime, footprint-aware, incremental path planning")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Plan on the embedded demo map and show the result.
+    Demo(demo::DemoArgs),
+    /// Plan one path on a Moving AI map.
+    Plan(plan::PlanArgs),
+    /// Run Moving AI / GPPC scenario files and check every cost against the stored optimum.
+    Scen(scen::ScenArgs),
+}
+
+/// Parses `args` (program name first), runs the command and returns the exit code.
+pub fn main_with_args<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                print!("{e}");
+                return 0;
+            }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                eprint!("{e}");
+                return 2;
+            }
+            let text = e.to_string();
+            let line = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("invalid arguments");
+            eprintln!("adfa: {}", line.trim_start_matches("error: "));
+            return 2;
+        }
+    };
+    let result = match cli.command {
+        Command::Demo(a) => demo::run(a),
+        Command::Plan(a) => plan::run(a),
+        Command::Scen(a) => scen::run(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            let msg = e.to_string().replace('\n', " ");
+            eprintln!("adfa: {msg}");
+            2
+        }
+    }
+}
