@@ -10,3 +10,7 @@ pub mod movingai;
 pub use changes::{CellChange, ChangeSet};
 pub use error::GridError;
 pub use grid::{Cell, GridMap};
+pub use movingai::{
+    DynamicCommand, DynamicScenario, ParseError, ParseErrorKind, Patch, PatchSet, ScenKind,
+    ScenQuery, Scenario,
+};
