@@ -4,3 +4,7 @@
 pub use adfa_footprint as footprint;
 pub use adfa_grid_maps as grid;
 pub use adfa_search_core as core;
+
+pub mod cli;
+pub mod demo_map;
+pub mod scenarios;

@@ -39,6 +39,10 @@ pub trait Cost:
     /// The key of this cost; `a.key() < b.key()` iff `a < b` for valid costs.
     fn key(self) -> Self::Key;
 
+    /// A 32-bit image of the cost for breaking ties between equal priorities: monotone
+    /// (`a ≤ b` ⇒ `a.tie_key() ≤ b.tie_key()`) but possibly coarser than the cost.
+    fn tie_key(self) -> u32;
+
     /// Whether this value is acceptable as an edge cost: not NaN and not negative.
     fn is_valid_edge(self) -> bool;
 
@@ -65,6 +69,8 @@ macro_rules! impl_cost_uint {
             #[inline(always)]
             fn key(self) -> $t { self }
             #[inline(always)]
+            fn tie_key(self) -> u32 { self.min(u32::MAX as $t) as u32 }
+            #[inline(always)]
             fn is_valid_edge(self) -> bool { true }
             #[inline(always)]
             fn add_saturating(self, other: Self) -> Self { self.saturating_add(other) }
@@ -90,6 +96,8 @@ macro_rules! impl_cost_int {
             type Key = $t;
             #[inline(always)]
             fn key(self) -> $t { self }
+            #[inline(always)]
+            fn tie_key(self) -> u32 { self.clamp(0, u32::MAX as $t) as u32 }
             #[inline(always)]
             fn is_valid_edge(self) -> bool { self >= 0 }
             #[inline(always)]
@@ -120,6 +128,11 @@ macro_rules! impl_cost_float {
                 let b = self.to_bits() as $sbits;
                 let flipped = b ^ ((((b >> (<$sbits>::BITS - 1)) as $bits) >> 1) as $sbits);
                 (flipped as $bits) ^ (1 << (<$bits>::BITS - 1))
+            }
+            #[inline(always)]
+            fn tie_key(self) -> u32 {
+                // Non-negative floats order like their bits; f32 precision suffices for ties.
+                if self > 0.0 { (self as f32).to_bits() } else { 0 }
             }
             #[inline(always)]
             fn is_valid_edge(self) -> bool { self >= 0.0 }

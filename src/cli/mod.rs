@@ -51,7 +51,11 @@ from_error!(
 pub type CliResult = Result<i32, CliError>;
 
 #[derive(Parser, Debug)]
-#[command(name = "adfa", version, about = "Anytime, footprint-aware, incremental path planning")]
+#[command(
+    name = "adfa",
+    version,
+    about = "Anytime, footprint-aware, incremental path planning"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -86,7 +90,10 @@ where
                 return 2;
             }
             let text = e.to_string();
-            let line = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("invalid arguments");
+            let line = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("invalid arguments");
             eprintln!("adfa: {}", line.trim_start_matches("error: "));
             return 2;
         }

@@ -4,23 +4,12 @@ use super::args::{free_cell, parse_eps, parse_xy};
 use super::{CliError, CliResult};
 use adfa_grid_maps::movingai::read_map;
 use adfa_grid_maps::{Cell, Connectivity, GridMap, GridSpace, Manhattan, MoveCosts, Octile};
-use adfa_search_core::{
-    Engine, SearchOutcome, SearchParams, SearchStatus, Target, ZeroHeuristic,
-};
-use clap::{Args, ValueEnum};
+use adfa_search_core::{Engine, SearchOutcome, SearchParams, SearchStatus, Target, ZeroHeuristic};
+use clap::Args;
 use serde::Serialize;
 use std::path::PathBuf;
 
-/// The search algorithm of `adfa plan`.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Algo {
-    /// A* with the octile (8-connected) or Manhattan (4-connected) heuristic.
-    Astar,
-    /// Dijkstra's algorithm (A* with a zero heuristic).
-    Dijkstra,
-    /// Weighted A*: f = g + ε·h, cost ≤ ε·optimal.
-    Wastar,
-}
+pub use crate::scenarios::Algo;
 
 /// Arguments of `adfa plan`.
 #[derive(Args, Debug)]
@@ -35,7 +24,7 @@ pub struct PlanArgs {
     #[arg(long, value_parser = parse_xy)]
     goal: (i64, i64),
     /// 4 or 8 neighbours (8: no corner cutting, diagonals cost √2).
-    #[arg(long, default_value_t = 8, value_parser = clap::builder::PossibleValuesParser::new(["4", "8"]).map(|s| s.parse::<u8>().unwrap_or(8)))]
+    #[arg(long, default_value_t = 8, value_parser = parse_connectivity)]
     connectivity: u8,
     /// Search algorithm.
     #[arg(long, value_enum, default_value_t = Algo::Astar)]
@@ -46,6 +35,15 @@ pub struct PlanArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+}
+
+/// Parses a connectivity: 4 or 8.
+pub fn parse_connectivity(s: &str) -> Result<u8, String> {
+    match s.trim() {
+        "4" => Ok(4),
+        "8" => Ok(8),
+        _ => Err(format!("connectivity must be 4 or 8, got '{s}'")),
+    }
 }
 
 /// The JSON report of `adfa plan`.
@@ -75,19 +73,35 @@ pub fn run(args: PlanArgs) -> CliResult {
     let grid = read_map(&args.map)?;
     let start = free_cell(&grid, args.start, "start")?;
     let goal = free_cell(&grid, args.goal, "goal")?;
-    let connectivity = if args.connectivity == 4 { Connectivity::Four } else { Connectivity::Eight };
+    let connectivity = if args.connectivity == 4 {
+        Connectivity::Four
+    } else {
+        Connectivity::Eight
+    };
     let (outcome, path) = search_grid(&grid, connectivity, args.algo, args.eps, start, goal)?;
     let report = PlanReport {
         found: outcome.status.is_found(),
-        cost: outcome.status.is_found().then(|| outcome.cost.unwrap_or(0.0)),
-        steps: if outcome.status.is_found() { path.len().saturating_sub(1) } else { 0 },
+        cost: outcome
+            .status
+            .is_found()
+            .then(|| outcome.cost.unwrap_or(0.0)),
+        steps: if outcome.status.is_found() {
+            path.len().saturating_sub(1)
+        } else {
+            0
+        },
         expansions: outcome.stats.expanded,
         generated: outcome.stats.generated,
         seconds: outcome.stats.elapsed.as_secs_f64(),
         bound: outcome.status.is_found().then_some(outcome.bound),
         algo: format!("{:?}", args.algo).to_lowercase(),
         path: if outcome.status.is_found() {
-            path.iter().map(|&c| { let (x, y) = grid.xy(c); [x, y] }).collect()
+            path.iter()
+                .map(|&c| {
+                    let (x, y) = grid.xy(c);
+                    [x, y]
+                })
+                .collect()
         } else {
             Vec::new()
         },
@@ -134,20 +148,36 @@ pub fn search_grid(
     let target = Target(goal);
     let outcome = match (algo, connectivity) {
         (Algo::Dijkstra, _) => engine.search_into(
-            &space, start, &target, &ZeroHeuristic, &SearchParams::astar(), &mut path, &mut (),
+            &space,
+            start,
+            &target,
+            &ZeroHeuristic,
+            &SearchParams::astar(),
+            &mut path,
+            &mut (),
         )?,
         (_, Connectivity::Eight) => {
             let weight = if algo == Algo::Wastar { eps } else { 1.0 };
             engine.search_into(
-                &space, start, &target, &Octile::new(&space, goal),
-                &SearchParams::weighted(weight), &mut path, &mut (),
+                &space,
+                start,
+                &target,
+                &Octile::new(&space, goal),
+                &SearchParams::weighted(weight),
+                &mut path,
+                &mut (),
             )?
         }
         (_, Connectivity::Four) => {
             let weight = if algo == Algo::Wastar { eps } else { 1.0 };
             engine.search_into(
-                &space, start, &target, &Manhattan::new(&space, goal),
-                &SearchParams::weighted(weight), &mut path, &mut (),
+                &space,
+                start,
+                &target,
+                &Manhattan::new(&space, goal),
+                &SearchParams::weighted(weight),
+                &mut path,
+                &mut (),
             )?
         }
     };

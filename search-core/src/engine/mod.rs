@@ -11,8 +11,7 @@ use crate::{
     Budget, BudgetLimit, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError, SearchOutcome,
     SearchResult, SearchStats, SearchStatus,
 };
-use heap::Entry;
-use std::collections::BinaryHeap;
+use heap::{Entry, OpenList};
 use std::time::Instant;
 
 pub use crate::outcome::Path;
@@ -132,7 +131,7 @@ pub struct Engine<N, C: Cost> {
     /// Stamps in `query_base..current` belong to earlier iterations of this query: their `g`
     /// is valid, they are neither open nor closed now.
     pub(crate) query_base: u32,
-    pub(crate) heap: BinaryHeap<Entry<C::Key>>,
+    pub(crate) heap: OpenList<C::Key>,
     pub(crate) successors: Vec<(N, C)>,
     pub(crate) inconsistent: Vec<u32>,
     pub(crate) start_slot: u32,
@@ -155,7 +154,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             slots: Vec::new(),
             current: 2,
             query_base: 2,
-            heap: BinaryHeap::new(),
+            heap: OpenList::new(),
             successors: Vec::new(),
             inconsistent: Vec::new(),
             start_slot: 0,
@@ -277,7 +276,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         let f = g.add_saturating(heuristic.estimate(node).weighted(weight));
         self.heap.push(Entry {
             f: f.key(),
-            g: g.key(),
+            tie: g.tie_key(),
             slot,
         });
         Ok(slot)
@@ -292,7 +291,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         let f = s.g.add_saturating(h.weighted(weight));
         self.heap.push(Entry {
             f: f.key(),
-            g: s.g.key(),
+            tie: s.g.tie_key(),
             slot,
         });
         let _ = space_node;
@@ -331,10 +330,12 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             let Some(entry) = self.heap.pop() else {
                 break LoopEnd::Exhausted;
             };
-            let Entry { g: gkey, slot, .. } = entry;
+            let slot = entry.slot;
             let s = self.slots[slot as usize];
-            if s.stamp != cur || s.g.key() != gkey {
-                continue; // stale entry: closed already or superseded by a cheaper one
+            if s.stamp != cur {
+                // Stale: the node was closed through a cheaper entry. (A cheaper entry of the
+                // same node has a smaller f, as h is fixed per node, so it always pops first.)
+                continue;
             }
             if stats.expanded >= max_expansions {
                 self.heap.push(entry); // keep it for a later run
@@ -413,7 +414,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 let f = ng.add_saturating(heuristic.estimate(m).weighted(weight));
                 self.heap.push(Entry {
                     f: f.key(),
-                    g: ng.key(),
+                    tie: ng.tie_key(),
                     slot: j,
                 });
                 stats.generated += 1;
