@@ -11,6 +11,13 @@ pub use changes::{CellChange, ChangeSet};
 pub use error::GridError;
 pub use grid::{Cell, GridMap};
 pub mod heuristic;
+pub mod layers;
+pub mod render;
 pub mod space;
 pub use heuristic::{Euclidean, Manhattan, Octile};
 pub use space::{Connectivity, CornerPolicy, GridSpace, MoveCosts};
+pub use layers::{
+    Boundary, CellLayer, CellRect, Dilation, DistanceField, Inflation, InflationParams, LayerError,
+    LayerUpdate, LevelKind, LevelParams, ObstacleLevel, RingDecay, min_clearance,
+};
+pub use render::SvgMap;

@@ -1,0 +1,499 @@
+//! Euclidean distance transform: the distance from every cell centre to the nearest obstacle
+//! cell, in O(cells), with local incremental updates.
+//!
+//! **Metric.** An obstacle cell is the closed unit square around its centre, so the value of
+//! a cell is the distance from its centre to the nearest *point* of an obstacle cell (not to
+//! its centre): 0 on obstacles, 0.5 beside one, √0.5 diagonally, `k − 0.5` straight `k` cells
+//! away. This is the clearance a body centred on the cell has, which is what dilation and the
+//! footprint pre-checks need (a disc of radius `r` around the centre overlaps an obstacle iff
+//! the value is below `r`).
+//!
+//! **Algorithm.** Felzenszwalb–Huttenlocher's separable lower envelope of parabolas. The
+//! distance to a square is `hypot(h(dx), h(dy))` with `h(t) = max(|t| − ½, 0)`, which is still
+//! separable: a column pass gives `h(dy)²` to the nearest obstacle of each column, and the row
+//! pass takes, for each `x`, the minimum of its own column value and of the standard parabola
+//! envelope evaluated at the half-integers `x ± ½` (for a site `p < x`, `(x − p − ½)²` is the
+//! parabola of `p` read at `x − ½`; for `p > x` symmetrically). Two linear passes.
+//!
+//! **Cap and locality.** A field built with a cap stores `min(distance, cap)`. Changing one cell
+//! can then only alter values within `cap + ½` of it, so [`DistanceField::update`] recomputes
+//! just those windows (each from obstacles within a further `cap + ½`).
+
+use super::{CellRect, LayerError};
+use crate::{Cell, CellChange, GridMap};
+
+/// What the area outside the map counts as.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Default, Hash)]
+pub enum Boundary {
+    /// The outside is an obstacle: the map edge is a wall (the default; right for robots,
+    /// whose body may not leave the map).
+    #[default]
+    Obstacle,
+    /// The outside is free: only obstacle cells of the map count.
+    Free,
+}
+
+/// Distances (in cells) from each cell centre to the nearest obstacle cell, optionally capped.
+///
+/// ```
+/// use adfa_grid_maps::GridMap;
+/// use adfa_grid_maps::layers::{Boundary, DistanceField};
+/// let mut grid = GridMap::new(7, 5).unwrap();
+/// grid.set_free(0, 2, false).unwrap();
+/// let field = DistanceField::new(&grid, Boundary::Free);
+/// let at = |x, y| field.distance(grid.cell(x, y).unwrap());
+/// assert_eq!(at(0, 2), 0.0);
+/// assert_eq!(at(3, 2), 2.5); // three cells right: 2.5 to the obstacle's edge
+/// assert!((at(1, 3) - 0.5f32.hypot(0.5)).abs() < 1e-6); // diagonal neighbour: to its corner
+/// ```
+#[derive(Clone, Debug)]
+pub struct DistanceField {
+    width: u32,
+    height: u32,
+    stride: usize,
+    boundary: Boundary,
+    cap: f32,
+    dist: Vec<f32>,
+}
+
+const INF: f64 = f64::INFINITY;
+
+impl DistanceField {
+    /// The exact (uncapped) distance field of `grid`. Updates of an uncapped field recompute
+    /// the whole map; use [`DistanceField::capped`] for local updates.
+    pub fn new(grid: &GridMap, boundary: Boundary) -> Self {
+        Self::build(grid, boundary, f32::INFINITY)
+    }
+
+    /// A field storing `min(distance, cap)`: enough for every layer whose reach is `cap`, and
+    /// updated locally (within `cap + ½` of each changed cell).
+    ///
+    /// # Errors
+    /// [`LayerError::InvalidParameter`] when `cap` is NaN or negative.
+    pub fn capped(grid: &GridMap, boundary: Boundary, cap: f64) -> Result<Self, LayerError> {
+        if cap.is_nan() || cap < 0.0 {
+            return Err(LayerError::InvalidParameter {
+                name: "distance cap",
+                value: cap,
+            });
+        }
+        Ok(Self::build(grid, boundary, cap as f32))
+    }
+
+    fn build(grid: &GridMap, boundary: Boundary, cap: f32) -> Self {
+        let mut field = DistanceField {
+            width: grid.width(),
+            height: grid.height(),
+            stride: grid.stride(),
+            boundary,
+            cap,
+            dist: vec![0.0; grid.padded_len()],
+        };
+        let rows = grid.height() as usize + 2;
+        field.compute(grid, 0, 0, field.stride - 1, rows - 1, (0, 0, field.stride, rows));
+        field
+    }
+
+    /// The cap (`f32::INFINITY` when uncapped).
+    pub fn cap(&self) -> f32 {
+        self.cap
+    }
+
+    /// What the outside of the map counts as.
+    pub fn boundary(&self) -> Boundary {
+        self.boundary
+    }
+
+    /// Distance (in cells, capped) from the cell's centre to the nearest obstacle cell.
+    #[inline(always)]
+    pub fn distance(&self, cell: Cell) -> f32 {
+        self.dist[cell.index()]
+    }
+
+    /// Distance at `(x, y)`, or `None` outside the map.
+    pub fn distance_xy(&self, x: i64, y: i64) -> Option<f32> {
+        if x < 0 || y < 0 || x >= i64::from(self.width) || y >= i64::from(self.height) {
+            return None;
+        }
+        Some(self.dist[(y as usize + 1) * self.stride + x as usize + 1])
+    }
+
+    /// The padded distance array, indexed by [`Cell::index`] (border cells hold 0 when the
+    /// boundary is an obstacle).
+    #[inline]
+    pub fn raw(&self) -> &[f32] {
+        &self.dist
+    }
+
+    /// The smallest distance over `cells` (`f32::INFINITY` for no cells).
+    pub fn min_over(&self, cells: &[Cell]) -> f32 {
+        cells
+            .iter()
+            .map(|&c| self.distance(c))
+            .fold(f32::INFINITY, f32::min)
+    }
+
+    /// Whether this field was built for a grid of `grid`'s size.
+    pub fn matches(&self, grid: &GridMap) -> bool {
+        self.width == grid.width() && self.height == grid.height()
+    }
+
+    /// Cells (in padded coordinates, per axis) whose capped value can change when one cell
+    /// changes: `⌈cap + ½⌉`.
+    pub fn reach(&self) -> usize {
+        if self.cap.is_finite() {
+            (f64::from(self.cap) + 0.5).ceil() as usize
+        } else {
+            usize::MAX
+        }
+    }
+
+    /// Brings the field up to date after `changes` were applied to `grid`, recomputing only
+    /// the windows within [`DistanceField::reach`] of a changed cell. Returns the rectangles
+    /// (map coordinates, clipped to the map) whose values were recomputed.
+    ///
+    /// # Errors
+    /// [`LayerError::SizeMismatch`] when `grid` is not the grid the field was built for.
+    pub fn update(
+        &mut self,
+        grid: &GridMap,
+        changes: &[CellChange],
+    ) -> Result<Vec<CellRect>, LayerError> {
+        if !self.matches(grid) {
+            return Err(LayerError::SizeMismatch {
+                expected: (self.width, self.height),
+                found: (grid.width(), grid.height()),
+            });
+        }
+        if changes.is_empty() {
+            return Ok(Vec::new());
+        }
+        let reach = self.reach();
+        let full = CellRect::new(0, 0, self.width - 1, self.height - 1);
+        let rects = changed_regions(changes, reach, full);
+        let area: u64 = rects.iter().map(|r| r.area()).sum();
+        if reach == usize::MAX || area * 2 >= full.area() {
+            let rows = self.height as usize + 2;
+            self.compute(grid, 0, 0, self.stride - 1, rows - 1, (0, 0, self.stride, rows));
+            return Ok(vec![full]);
+        }
+        for r in &rects {
+            let (px0, py0, px1, py1) = (
+                r.x0 as usize + 1,
+                r.y0 as usize + 1,
+                r.x1 as usize + 1,
+                r.y1 as usize + 1,
+            );
+            let rows = self.height as usize + 2;
+            let wx0 = px0.saturating_sub(reach);
+            let wy0 = py0.saturating_sub(reach);
+            let wx1 = (px1 + reach).min(self.stride - 1);
+            let wy1 = (py1 + reach).min(rows - 1);
+            self.compute(grid, wx0, wy0, wx1, wy1, (px0, py0, px1 + 1, py1 + 1));
+        }
+        Ok(rects)
+    }
+
+    /// Computes distances from the obstacles inside the padded window `[wx0, wx1] × [wy0, wy1]`
+    /// and stores them for the padded cells in `write = (x0, y0, x1, y1)` (exclusive ends),
+    /// which must lie inside the window.
+    fn compute(
+        &mut self,
+        grid: &GridMap,
+        wx0: usize,
+        wy0: usize,
+        wx1: usize,
+        wy1: usize,
+        write: (usize, usize, usize, usize),
+    ) {
+        let (ww, wh) = (wx1 - wx0 + 1, wy1 - wy0 + 1);
+        let stride = self.stride;
+        let rows = self.height as usize + 2;
+        let free = grid.raw();
+        let border_blocks = self.boundary == Boundary::Obstacle;
+        let is_obstacle = |px: usize, py: usize| -> bool {
+            let i = py * stride + px;
+            if px == 0 || py == 0 || px == stride - 1 || py == rows - 1 {
+                border_blocks
+            } else {
+                !free[i]
+            }
+        };
+        // Column pass: h(dy)² to the nearest obstacle of the column (inside the window).
+        let mut col = vec![INF; ww * wh];
+        for x in 0..ww {
+            let mut last: Option<usize> = None;
+            for y in 0..wh {
+                if is_obstacle(wx0 + x, wy0 + y) {
+                    last = Some(y);
+                }
+                if let Some(l) = last {
+                    col[y * ww + x] = (y - l) as f64;
+                }
+            }
+            let mut next: Option<usize> = None;
+            for y in (0..wh).rev() {
+                if is_obstacle(wx0 + x, wy0 + y) {
+                    next = Some(y);
+                }
+                let v = &mut col[y * ww + x];
+                if let Some(n) = next {
+                    let t = (n - y) as f64;
+                    if t < *v {
+                        *v = t;
+                    }
+                }
+                if v.is_finite() {
+                    let h = if *v == 0.0 { 0.0 } else { *v - 0.5 };
+                    *v = h * h;
+                }
+            }
+        }
+        // Row pass.
+        let mut env = Envelope::with_capacity(ww);
+        let mut half = vec![INF; ww + 1];
+        let (x0, y0, x1, y1) = write;
+        for y in y0..y1 {
+            let wy = y - wy0;
+            let f = &col[wy * ww..(wy + 1) * ww];
+            env.build(f);
+            // half[j] = E(j − ½) for j = 0..=ww.
+            env.evaluate_half(f, &mut half);
+            for x in x0..x1 {
+                let wx = x - wx0;
+                let d2 = f[wx].min(half[wx]).min(half[wx + 1]);
+                let d = d2.sqrt() as f32;
+                self.dist[y * stride + x] = d.min(self.cap);
+            }
+        }
+    }
+}
+
+/// The lower envelope of the parabolas `(t − p)² + f(p)` over the sites `p` with finite `f`.
+struct Envelope {
+    v: Vec<usize>,
+    z: Vec<f64>,
+}
+
+impl Envelope {
+    fn with_capacity(n: usize) -> Self {
+        Envelope {
+            v: Vec::with_capacity(n),
+            z: Vec::with_capacity(n + 1),
+        }
+    }
+
+    fn build(&mut self, f: &[f64]) {
+        self.v.clear();
+        self.z.clear();
+        for (q, &fq) in f.iter().enumerate() {
+            if !fq.is_finite() {
+                continue;
+            }
+            let qf = q as f64;
+            loop {
+                let Some(&p) = self.v.last() else {
+                    self.v.push(q);
+                    self.z.push(-INF);
+                    break;
+                };
+                let pf = p as f64;
+                let s = ((fq + qf * qf) - (f[p] + pf * pf)) / (2.0 * (qf - pf));
+                if s <= *self.z.last().expect("z has one entry per site") {
+                    self.v.pop();
+                    self.z.pop();
+                } else {
+                    self.v.push(q);
+                    self.z.push(s);
+                    break;
+                }
+            }
+        }
+    }
+
+    /// `out[j] = E(j − ½)`, `INF` when there is no site.
+    fn evaluate_half(&self, f: &[f64], out: &mut [f64]) {
+        if self.v.is_empty() {
+            out.fill(INF);
+            return;
+        }
+        let mut k = 0;
+        for (j, o) in out.iter_mut().enumerate() {
+            let t = j as f64 - 0.5;
+            while k + 1 < self.v.len() && self.z[k + 1] < t {
+                k += 1;
+            }
+            let p = self.v[k];
+            let d = t - p as f64;
+            *o = d * d + f[p];
+        }
+    }
+}
+
+/// Rectangles (map coordinates) within `reach` of the changed cells, merged where they
+/// overlap or touch, clipped to `full`.
+pub(crate) fn changed_regions(changes: &[CellChange], reach: usize, full: CellRect) -> Vec<CellRect> {
+    let reach = reach.min(u32::MAX as usize) as u32;
+    let mut rects: Vec<CellRect> = changes
+        .iter()
+        .filter(|c| c.x <= full.x1 && c.y <= full.y1)
+        .map(|c| {
+            CellRect::new(
+                c.x.saturating_sub(reach),
+                c.y.saturating_sub(reach),
+                c.x.saturating_add(reach).min(full.x1),
+                c.y.saturating_add(reach).min(full.y1),
+            )
+        })
+        .collect();
+    merge_rects(&mut rects);
+    rects
+}
+
+/// Merges overlapping or edge-adjacent rectangles until none are left (quadratic in their
+/// number, which is small: one per cluster of changes).
+pub(crate) fn merge_rects(rects: &mut Vec<CellRect>) {
+    let mut merged = true;
+    while merged {
+        merged = false;
+        let mut i = 0;
+        while i < rects.len() {
+            let mut j = i + 1;
+            while j < rects.len() {
+                if rects[i].touches(&rects[j]) {
+                    let r = rects.swap_remove(j);
+                    rects[i] = rects[i].union(&r);
+                    merged = true;
+                } else {
+                    j += 1;
+                }
+            }
+            i += 1;
+        }
+    }
+}
+
+/// The smallest distance in metres from the centre of a cell of `path` to the nearest
+/// obstacle cell of `grid` (to the nearest point of that cell, see the [module docs](self)),
+/// for cells `resolution` metres wide. The map's edge does not count as an obstacle here.
+///
+/// `f64::INFINITY` for an empty path or a map without obstacles; 0 when the path touches
+/// an obstacle cell.
+///
+/// ```
+/// use adfa_grid_maps::{GridMap, layers::min_clearance};
+/// let mut grid = GridMap::new(10, 3).unwrap();
+/// grid.set_free(5, 0, false).unwrap();
+/// let path: Vec<_> = (0..10).map(|x| grid.cell(x, 2).unwrap()).collect();
+/// // Row 2 passes one free row below the obstacle: 1.5 cells to its edge.
+/// assert!((min_clearance(&grid, &path, 0.05) - 0.075).abs() < 1e-9);
+/// ```
+pub fn min_clearance(grid: &GridMap, path: &[Cell], resolution: f64) -> f64 {
+    let field = DistanceField::new(grid, Boundary::Free);
+    f64::from(field.min_over(path)) * resolution
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Brute force: distance from each cell centre to every obstacle square.
+    fn brute(grid: &GridMap, boundary: Boundary) -> Vec<f32> {
+        let (w, h) = (grid.width() as i64, grid.height() as i64);
+        let mut obs = Vec::new();
+        for y in -1..=h {
+            for x in -1..=w {
+                let inside = x >= 0 && y >= 0 && x < w && y < h;
+                if (inside && !grid.is_free_xy(x, y)) || (!inside && boundary == Boundary::Obstacle)
+                {
+                    obs.push((x, y));
+                }
+            }
+        }
+        let mut out = vec![0.0; grid.padded_len()];
+        for c in grid.cells() {
+            let (x, y) = grid.xy(c);
+            let (x, y) = (i64::from(x), i64::from(y));
+            let mut best = f64::INFINITY;
+            for &(ox, oy) in &obs {
+                let hx = ((x - ox).abs() as f64 - 0.5).max(0.0);
+                let hy = ((y - oy).abs() as f64 - 0.5).max(0.0);
+                best = best.min(hx.hypot(hy));
+            }
+            out[c.index()] = best as f32;
+        }
+        out
+    }
+
+    fn random_grid(seed: u64, w: u32, h: u32, density: u64) -> GridMap {
+        let mut s = seed | 1;
+        let mut g = GridMap::new(w, h).unwrap();
+        for y in 0..h {
+            for x in 0..w {
+                s ^= s << 13;
+                s ^= s >> 7;
+                s ^= s << 17;
+                if s % 100 < density {
+                    g.set_free(i64::from(x), i64::from(y), false).unwrap();
+                }
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn matches_brute_force() {
+        for seed in 0..30u64 {
+            let g = random_grid(seed * 7919 + 1, 13 + seed as u32 % 7, 9 + seed as u32 % 5, seed % 20);
+            for b in [Boundary::Obstacle, Boundary::Free] {
+                let f = DistanceField::new(&g, b);
+                let want = brute(&g, b);
+                for c in g.cells() {
+                    let (a, e) = (f.distance(c), want[c.index()]);
+                    assert!(
+                        (a - e).abs() < 1e-4 || (a.is_infinite() && e.is_infinite()),
+                        "seed {seed} {b:?} {:?}: {a} vs {e}",
+                        g.xy(c)
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn incremental_equals_rebuild() {
+        for seed in 0..20u64 {
+            let mut g = random_grid(seed * 31 + 5, 40, 30, 8);
+            let cap = 1.0 + (seed % 5) as f64;
+            let mut f = DistanceField::capped(&g, Boundary::Obstacle, cap).unwrap();
+            let mut s = seed + 99;
+            for _round in 0..4 {
+                let mut cs = crate::ChangeSet::default();
+                for _ in 0..(1 + s % 4) {
+                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    let (x, y) = ((s >> 33) as u32 % 40, (s >> 13) as u32 % 30);
+                    if (s >> 7) % 2 == 0 {
+                        cs.block(x, y);
+                    } else {
+                        cs.free(x, y);
+                    }
+                }
+                let applied = cs.apply(&mut g).unwrap();
+                f.update(&g, &applied).unwrap();
+                let fresh = DistanceField::capped(&g, Boundary::Obstacle, cap).unwrap();
+                assert_eq!(f.raw(), fresh.raw(), "seed {seed}");
+            }
+        }
+    }
+
+    #[test]
+    fn empty_map_with_free_boundary_is_infinite() {
+        let g = GridMap::new(4, 4).unwrap();
+        let f = DistanceField::new(&g, Boundary::Free);
+        assert!(f.distance(g.cell(1, 1).unwrap()).is_infinite());
+        let f = DistanceField::new(&g, Boundary::Obstacle);
+        assert_eq!(f.distance(g.cell(0, 2).unwrap()), 0.5);
+        assert_eq!(f.distance(g.cell(1, 2).unwrap()), 1.5);
+        assert!(DistanceField::capped(&g, Boundary::Free, f64::NAN).is_err());
+    }
+}

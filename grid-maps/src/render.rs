@@ -1,0 +1,3 @@
+//! SVG rendering (placeholder).
+/// Placeholder.
+pub struct SvgMap;
