@@ -15,9 +15,9 @@ pub mod layers;
 pub mod render;
 pub mod space;
 pub use heuristic::{Euclidean, Manhattan, Octile};
-pub use space::{Connectivity, CornerPolicy, GridSpace, MoveCosts};
 pub use layers::{
     Boundary, CellLayer, CellRect, Dilation, DistanceField, Inflation, InflationParams, LayerError,
     LayerUpdate, LevelKind, LevelParams, ObstacleLevel, RingDecay, min_clearance,
 };
 pub use render::SvgMap;
+pub use space::{Connectivity, CornerPolicy, GridSpace, MoveCosts};

@@ -128,7 +128,11 @@ impl CellLayer for Dilation {
         self.field.reach() as u32
     }
 
-    fn update(&mut self, grid: &GridMap, changes: &[CellChange]) -> Result<LayerUpdate, LayerError> {
+    fn update(
+        &mut self,
+        grid: &GridMap,
+        changes: &[CellChange],
+    ) -> Result<LayerUpdate, LayerError> {
         let regions = self.field.update(grid, changes)?;
         let mut changed = Vec::new();
         for r in &regions {

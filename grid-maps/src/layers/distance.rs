@@ -90,7 +90,14 @@ impl DistanceField {
             dist: vec![0.0; grid.padded_len()],
         };
         let rows = grid.height() as usize + 2;
-        field.compute(grid, 0, 0, field.stride - 1, rows - 1, (0, 0, field.stride, rows));
+        field.compute(
+            grid,
+            0,
+            0,
+            field.stride - 1,
+            rows - 1,
+            (0, 0, field.stride, rows),
+        );
         field
     }
 
@@ -174,7 +181,14 @@ impl DistanceField {
         let area: u64 = rects.iter().map(|r| r.area()).sum();
         if reach == usize::MAX || area * 2 >= full.area() {
             let rows = self.height as usize + 2;
-            self.compute(grid, 0, 0, self.stride - 1, rows - 1, (0, 0, self.stride, rows));
+            self.compute(
+                grid,
+                0,
+                0,
+                self.stride - 1,
+                rows - 1,
+                (0, 0, self.stride, rows),
+            );
             return Ok(vec![full]);
         }
         for r in &rects {
@@ -332,7 +346,11 @@ impl Envelope {
 
 /// Rectangles (map coordinates) within `reach` of the changed cells, merged where they
 /// overlap or touch, clipped to `full`.
-pub(crate) fn changed_regions(changes: &[CellChange], reach: usize, full: CellRect) -> Vec<CellRect> {
+pub(crate) fn changed_regions(
+    changes: &[CellChange],
+    reach: usize,
+    full: CellRect,
+) -> Vec<CellRect> {
     let reach = reach.min(u32::MAX as usize) as u32;
     let mut rects: Vec<CellRect> = changes
         .iter()
@@ -444,7 +462,12 @@ mod tests {
     #[test]
     fn matches_brute_force() {
         for seed in 0..30u64 {
-            let g = random_grid(seed * 7919 + 1, 13 + seed as u32 % 7, 9 + seed as u32 % 5, seed % 20);
+            let g = random_grid(
+                seed * 7919 + 1,
+                13 + seed as u32 % 7,
+                9 + seed as u32 % 5,
+                seed % 20,
+            );
             for b in [Boundary::Obstacle, Boundary::Free] {
                 let f = DistanceField::new(&g, b);
                 let want = brute(&g, b);
@@ -470,7 +493,9 @@ mod tests {
             for _round in 0..4 {
                 let mut cs = crate::ChangeSet::default();
                 for _ in 0..(1 + s % 4) {
-                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    s = s
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
                     let (x, y) = ((s >> 33) as u32 % 40, (s >> 13) as u32 % 30);
                     if (s >> 7) % 2 == 0 {
                         cs.block(x, y);

@@ -129,9 +129,9 @@ impl<C: Cost> Inflation<C> {
         let d = f64::from(self.field.distance(c));
         match self.params.cost_at(d) {
             None => BLOCKED,
-            Some(v) if self.params.max_cost > 0.0 => {
-                (v / self.params.max_cost * LEVELS).round().clamp(0.0, LEVELS) as u8
-            }
+            Some(v) if self.params.max_cost > 0.0 => (v / self.params.max_cost * LEVELS)
+                .round()
+                .clamp(0.0, LEVELS) as u8,
             Some(_) => 0,
         }
     }
@@ -195,7 +195,11 @@ impl<C: Cost> CellLayer for Inflation<C> {
         self.field.reach() as u32
     }
 
-    fn update(&mut self, grid: &GridMap, changes: &[CellChange]) -> Result<LayerUpdate, LayerError> {
+    fn update(
+        &mut self,
+        grid: &GridMap,
+        changes: &[CellChange],
+    ) -> Result<LayerUpdate, LayerError> {
         let regions = self.field.update(grid, changes)?;
         let mut changed = Vec::new();
         for r in &regions {

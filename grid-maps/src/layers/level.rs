@@ -324,8 +324,7 @@ impl<C: Cost> ObstacleLevel<C> {
             'rings: for d in 1..=k {
                 for dy in -d..=d {
                     for dx in -d..=d {
-                        if (dx.abs() == d || dy.abs() == d) && imp_at(&self.imp, px + dx, py + dy)
-                        {
+                        if (dx.abs() == d || dy.abs() == d) && imp_at(&self.imp, px + dx, py + dy) {
                             best = d;
                             break 'rings;
                         }
@@ -386,7 +385,11 @@ impl<C: Cost> CellLayer for ObstacleLevel<C> {
         self.field.reach() as u32 + self.params.rings + 1
     }
 
-    fn update(&mut self, grid: &GridMap, changes: &[CellChange]) -> Result<LayerUpdate, LayerError> {
+    fn update(
+        &mut self,
+        grid: &GridMap,
+        changes: &[CellChange],
+    ) -> Result<LayerUpdate, LayerError> {
         let field_rects = self.field.update(grid, changes)?;
         let mut changed = Vec::new();
         self.recompute(grid, &field_rects, &mut changed);

@@ -100,7 +100,8 @@ impl CellRect {
 
     /// Number of cells.
     pub fn area(&self) -> u64 {
-        (u64::from(self.x1) - u64::from(self.x0) + 1) * (u64::from(self.y1) - u64::from(self.y0) + 1)
+        (u64::from(self.x1) - u64::from(self.x0) + 1)
+            * (u64::from(self.y1) - u64::from(self.y0) + 1)
     }
 
     /// Whether `(x, y)` lies inside.
@@ -171,7 +172,8 @@ pub trait CellLayer {
     ///
     /// # Errors
     /// [`LayerError::SizeMismatch`] when `grid` is not the grid the layer was built for.
-    fn update(&mut self, grid: &GridMap, changes: &[CellChange]) -> Result<LayerUpdate, LayerError>;
+    fn update(&mut self, grid: &GridMap, changes: &[CellChange])
+    -> Result<LayerUpdate, LayerError>;
 }
 
 /// Shared storage of coded layers: one byte per cell indexing a cost table.
