@@ -1,0 +1,340 @@
+//! [`LatticeSpace`]: an (x, y, θ) lattice with 16 headings, forward moves and turns in place.
+
+use crate::headings::{HEADINGS, PRIMITIVES, primitive_length};
+use crate::{FootprintError, PoseChecker};
+use adfa_grid_maps::{Cell, GridMap};
+use adfa_search_core::{Cost, DenseSpace, Goal, Heuristic, NodeCost, Predecessors, SearchSpace};
+
+/// A lattice state: the reference point on a cell centre and one of 16 headings.
+#[derive(Copy, Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+pub struct LatticePose {
+    /// The cell.
+    pub cell: Cell,
+    /// Heading index 0..16 (see [`PRIMITIVES`]).
+    pub heading: u8,
+}
+
+/// Costs of lattice actions.
+#[derive(Copy, Clone, PartialEq, Debug)]
+pub struct LatticeCosts<C> {
+    /// Cost of the forward move of each heading.
+    pub forward: [C; HEADINGS],
+    /// Cost of one turn in place (one heading step, about 22.5°).
+    pub turn: C,
+}
+
+impl LatticeCosts<f64> {
+    /// Forward moves cost their length in cells; a turn step costs `turn`.
+    pub fn unit(turn: f64) -> Self {
+        LatticeCosts {
+            forward: core::array::from_fn(primitive_length),
+            turn,
+        }
+    }
+}
+
+impl LatticeCosts<u32> {
+    /// The paper's units: 10 per cell (10, 14, 22 for the three primitive lengths), and a
+    /// turn step of `turn`.
+    pub fn paper(turn: u32) -> Self {
+        LatticeCosts {
+            forward: core::array::from_fn(|h| (10.0 * primitive_length(h)).round() as u32),
+            turn,
+        }
+    }
+}
+
+/// The exact footprint-aware space: states (cell, heading); from each state a forward move
+/// along the heading's primitive (needs the body free at both ends, and in between for
+/// bodies shorter than the move) and turns in place to the neighbouring headings (needs the
+/// whole rotation free; see [`PoseChecker`] for the sampling).
+///
+/// Edges are not symmetric (the robot does not drive backwards); [`Predecessors`] enumerates
+/// the true incoming edges, so backward searches (D* Lite) run on it too.
+///
+/// ```
+/// use adfa_footprint::{CellGoal, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker};
+/// use adfa_grid_maps::GridMap;
+/// use adfa_search_core::{Engine, SearchParams};
+/// let grid = GridMap::new(24, 24).unwrap();
+/// let fp = Footprint::new(0.5, 0.3, 0.1).unwrap();
+/// let checker = PoseChecker::new(&grid, &fp).unwrap();
+/// let space = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25)).unwrap();
+/// let start = LatticePose { cell: grid.cell(5, 5).unwrap(), heading: 0 };
+/// let goal = grid.cell(18, 18).unwrap();
+/// let r = Engine::new()
+///     .search(&space, start, &CellGoal(goal), &space.euclidean(goal), &SearchParams::astar())
+///     .unwrap();
+/// assert_eq!(r.path.unwrap().nodes.last().unwrap().cell, goal);
+/// ```
+#[derive(Copy, Clone, Debug)]
+pub struct LatticeSpace<'a, C = f64> {
+    grid: &'a GridMap,
+    checker: &'a PoseChecker,
+    costs: LatticeCosts<C>,
+    deltas: [isize; HEADINGS],
+}
+
+/// The goal "reach this cell at any heading".
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash)]
+pub struct CellGoal(pub Cell);
+
+impl Goal<LatticePose> for CellGoal {
+    #[inline(always)]
+    fn is_goal(&self, node: LatticePose) -> bool {
+        node.cell == self.0
+    }
+}
+
+/// Euclidean distance to a goal cell, times the cheapest forward cost per cell of length:
+/// admissible on the lattice (turns cost ≥ 0).
+#[derive(Copy, Clone, Debug)]
+pub struct LatticeEuclidean<C> {
+    stride: usize,
+    gx: f64,
+    gy: f64,
+    scale: f64,
+    integral: bool,
+    _c: core::marker::PhantomData<C>,
+}
+
+impl<C: Cost> Heuristic<LatticePose, C> for LatticeEuclidean<C> {
+    #[inline]
+    fn estimate(&self, node: LatticePose) -> C {
+        let i = node.cell.index();
+        let (x, y) = ((i % self.stride) as f64, (i / self.stride) as f64);
+        let d = (x - self.gx).hypot(y - self.gy) * self.scale;
+        // Integer costs round to nearest in `from_f64`: floor first to stay admissible.
+        let d = if self.integral { d.floor() } else { d };
+        C::from_f64(d).unwrap_or_else(C::zero)
+    }
+}
+
+/// A cell layer applied to lattice states: entering a state pays the entry cost of its
+/// cell (turning in place on a costly cell pays it again per turn step).
+#[derive(Copy, Clone, Debug)]
+pub struct OnCell<L>(pub L);
+
+impl<C, L: NodeCost<Cell, C>> NodeCost<LatticePose, C> for OnCell<L> {
+    #[inline(always)]
+    fn entry_cost(&self, node: LatticePose) -> Option<C> {
+        self.0.entry_cost(node.cell)
+    }
+}
+
+impl<'a, C: Cost> LatticeSpace<'a, C> {
+    /// The lattice over `grid` for the checker's footprint.
+    ///
+    /// # Errors
+    /// [`FootprintError::SizeMismatch`] when the checker was built for another grid size.
+    pub fn new(
+        grid: &'a GridMap,
+        checker: &'a PoseChecker,
+        costs: LatticeCosts<C>,
+    ) -> Result<Self, FootprintError> {
+        if checker.size() != (grid.width(), grid.height()) {
+            return Err(FootprintError::SizeMismatch {
+                expected: checker.size(),
+                found: (grid.width(), grid.height()),
+            });
+        }
+        let w = grid.stride() as isize;
+        let deltas = core::array::from_fn(|h| {
+            let (dx, dy) = PRIMITIVES[h];
+            dx as isize + dy as isize * w
+        });
+        Ok(LatticeSpace {
+            grid,
+            checker,
+            costs,
+            deltas,
+        })
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &'a GridMap {
+        self.grid
+    }
+
+    /// The collision checker.
+    pub fn checker(&self) -> &'a PoseChecker {
+        self.checker
+    }
+
+    /// The admissible Euclidean heuristic to `goal`.
+    pub fn euclidean(&self, goal: Cell) -> LatticeEuclidean<C> {
+        let i = goal.index();
+        let s = self.grid.stride();
+        let scale = (0..HEADINGS)
+            .map(|h| self.costs.forward[h].to_f64() / primitive_length(h))
+            .fold(f64::INFINITY, f64::min);
+        LatticeEuclidean {
+            stride: s,
+            gx: (i % s) as f64,
+            gy: (i / s) as f64,
+            scale: scale.max(0.0),
+            integral: C::from_f64(0.5).map(Cost::to_f64) != Some(0.5),
+            _c: core::marker::PhantomData,
+        }
+    }
+
+    /// Every heading at `cell` whose pose is free, as states.
+    pub fn poses_at(&self, cell: Cell) -> impl Iterator<Item = LatticePose> + '_ {
+        (0..HEADINGS as u8)
+            .map(move |heading| LatticePose { cell, heading })
+            .filter(move |p| self.is_valid_node(*p))
+    }
+
+    /// The target of the forward move from `from`, if it stays on the map.
+    #[inline]
+    fn forward_target(&self, from: Cell, h: usize) -> Option<Cell> {
+        let s = self.grid.stride();
+        let i = from.index();
+        let (px, py) = ((i % s) as i64, (i / s) as i64);
+        let (dx, dy) = PRIMITIVES[h];
+        let (nx, ny) = (px + i64::from(dx), py + i64::from(dy));
+        (nx >= 1
+            && ny >= 1
+            && nx <= i64::from(self.grid.width())
+            && ny <= i64::from(self.grid.height()))
+        .then(|| Cell::from_index((i as isize + self.deltas[h]) as usize))
+    }
+
+    #[inline]
+    fn forward_ok(&self, from: Cell, to: Cell, h: usize) -> bool {
+        self.grid.is_free(to)
+            && self.checker.pose_free(from, h)
+            && self.checker.pose_free(to, h)
+            && self.checker.sweep_free(from, h)
+    }
+
+    fn in_map(&self, c: Cell) -> bool {
+        let (i, w) = (c.index(), self.grid.stride());
+        i < self.grid.padded_len() && {
+            let (x, y) = (i % w, i / w);
+            x >= 1 && y >= 1 && x <= self.grid.width() as usize && y <= self.grid.height() as usize
+        }
+    }
+}
+
+impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
+    type Node = LatticePose;
+    type Cost = C;
+
+    #[inline]
+    fn successors(&self, node: LatticePose, out: &mut Vec<(LatticePose, C)>) {
+        let h = node.heading as usize % HEADINGS;
+        let c = node.cell;
+        if !self.checker.pose_free(c, h) {
+            return;
+        }
+        if let Some(to) = self.forward_target(c, h) {
+            if self.forward_ok(c, to, h) {
+                out.push((
+                    LatticePose {
+                        cell: to,
+                        heading: h as u8,
+                    },
+                    self.costs.forward[h],
+                ));
+            }
+        }
+        let left = (h + 1) % HEADINGS;
+        if self.checker.turn_free(c, h) {
+            out.push((
+                LatticePose {
+                    cell: c,
+                    heading: left as u8,
+                },
+                self.costs.turn,
+            ));
+        }
+        let right = (h + HEADINGS - 1) % HEADINGS;
+        if self.checker.turn_free(c, right) {
+            out.push((
+                LatticePose {
+                    cell: c,
+                    heading: right as u8,
+                },
+                self.costs.turn,
+            ));
+        }
+    }
+
+    fn edge_cost(&self, from: LatticePose, to: LatticePose) -> Option<C> {
+        if !self.is_valid_node(from) || !self.is_valid_node(to) {
+            return None;
+        }
+        let mut buf = Vec::with_capacity(3);
+        self.successors(from, &mut buf);
+        buf.into_iter().find(|&(n, _)| n == to).map(|(_, c)| c)
+    }
+
+    fn is_valid_node(&self, node: LatticePose) -> bool {
+        (node.heading as usize) < HEADINGS
+            && self.in_map(node.cell)
+            && self.grid.is_free(node.cell)
+            && self.checker.pose_free(node.cell, node.heading as usize)
+    }
+}
+
+impl<C: Cost> DenseSpace for LatticeSpace<'_, C> {
+    #[inline(always)]
+    fn node_bound(&self) -> usize {
+        self.grid.padded_len() * HEADINGS
+    }
+    #[inline(always)]
+    fn index(&self, node: LatticePose) -> usize {
+        node.cell.index() * HEADINGS + node.heading as usize
+    }
+    #[inline(always)]
+    fn node(&self, index: usize) -> LatticePose {
+        LatticePose {
+            cell: Cell::from_index(index / HEADINGS),
+            heading: (index % HEADINGS) as u8,
+        }
+    }
+}
+
+impl<C: Cost> Predecessors for LatticeSpace<'_, C> {
+    fn predecessors(&self, node: LatticePose, out: &mut Vec<(LatticePose, C)>) {
+        let h = node.heading as usize % HEADINGS;
+        let c = node.cell;
+        if !self.checker.pose_free(c, h) {
+            return;
+        }
+        // Forward move into `node`: from the cell one primitive behind, same heading.
+        let back = (h + HEADINGS / 2) % HEADINGS;
+        if let Some(from) = self.forward_target(c, back) {
+            if self.forward_ok(from, c, h) {
+                out.push((
+                    LatticePose {
+                        cell: from,
+                        heading: h as u8,
+                    },
+                    self.costs.forward[h],
+                ));
+            }
+        }
+        // Turns are symmetric: the same sweep in either direction.
+        let right = (h + HEADINGS - 1) % HEADINGS;
+        if self.checker.turn_free(c, right) {
+            out.push((
+                LatticePose {
+                    cell: c,
+                    heading: right as u8,
+                },
+                self.costs.turn,
+            ));
+        }
+        if self.checker.turn_free(c, h) {
+            out.push((
+                LatticePose {
+                    cell: c,
+                    heading: ((h + 1) % HEADINGS) as u8,
+                },
+                self.costs.turn,
+            ));
+        }
+    }
+}
