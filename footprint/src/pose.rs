@@ -303,7 +303,7 @@ impl PoseChecker {
                 match self.mode {
                     ExactTest::Stencil => {
                         let (w, h) = (f64::from(self.width), f64::from(self.height));
-                        !st.collides(&self.free, i, x, y, w, h, d)
+                        !st.collides(&self.free, i, (x, y), (w, h), d)
                     }
                     ExactTest::Geometric => {
                         let (dx, dy) = PRIMITIVES[heading % HEADINGS];
@@ -350,7 +350,7 @@ impl PoseChecker {
                     &self.turn_stencils[class - self.n_pose]
                 };
                 let (w, h) = (f64::from(self.width), f64::from(self.height));
-                st.collides(&self.free, i, x, y, w, h, d)
+                st.collides(&self.free, i, (x, y), (w, h), d)
             }
             ExactTest::Geometric => {
                 if class < self.n_pose {

@@ -126,10 +126,8 @@ impl Stencil {
         &self,
         free: &[bool],
         i: usize,
-        x: f64,
-        y: f64,
-        w: f64,
-        h: f64,
+        (x, y): (f64, f64),
+        (w, h): (f64, f64),
         d: f32,
     ) -> bool {
         let b = &self.bounds;

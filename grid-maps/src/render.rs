@@ -77,6 +77,9 @@ enum Overlay {
     },
 }
 
+/// Cells sharing one colour and opacity.
+type ShadeGroup = (String, f64, Vec<(u32, u32)>);
+
 #[derive(Clone, Debug)]
 struct LegendEntry {
     label: String,
@@ -189,7 +192,7 @@ impl SvgMap {
 
     /// Shades every cell for which `shade` returns a colour and opacity.
     pub fn shade(mut self, grid: &GridMap, shade: impl Fn(Cell) -> Option<(String, f64)>) -> Self {
-        let mut groups: Vec<(String, f64, Vec<(u32, u32)>)> = Vec::new();
+        let mut groups: Vec<ShadeGroup> = Vec::new();
         for c in grid.cells() {
             if let Some((colour, op)) = shade(c) {
                 match groups.iter_mut().find(|g| g.0 == colour && g.1 == op) {
