@@ -190,6 +190,16 @@ impl Footprint {
         ]
     }
 
+    /// The body's outline at `(x, y, θ)` in the coordinates of
+    /// [`SvgMap`](adfa_grid_maps::SvgMap) (cell `(x, y)` spans `[x, x+1] × [y, y+1]`), ready for
+    /// [`SvgMap::polygon`](adfa_grid_maps::SvgMap::polygon).
+    pub fn outline(&self, x: f64, y: f64, theta: f64) -> Vec<(f64, f64)> {
+        self.corners(x, y, theta)
+            .iter()
+            .map(|&(a, b)| (a + 0.5, b + 0.5))
+            .collect()
+    }
+
     /// Checks that the body fits `grid` (`resolution`-metre cells) in some axis-aligned
     /// orientation.
     ///
