@@ -346,11 +346,7 @@ impl Envelope {
 
 /// Rectangles (map coordinates) within `reach` of the changed cells, merged where they
 /// overlap or touch, clipped to `full`.
-pub(crate) fn changed_regions(
-    changes: &[CellChange],
-    reach: usize,
-    full: CellRect,
-) -> Vec<CellRect> {
+fn changed_regions(changes: &[CellChange], reach: usize, full: CellRect) -> Vec<CellRect> {
     let reach = reach.min(u32::MAX as usize) as u32;
     let mut rects: Vec<CellRect> = changes
         .iter()

@@ -37,10 +37,10 @@
 //! assert!(path.nodes.iter().all(|&c| grid.xy(c).1 != 7)); // row 7 borders the map edge: F0
 //! ```
 
-mod dilation;
-mod distance;
-mod inflation;
-mod level;
+pub mod dilation;
+pub mod distance;
+pub mod inflation;
+pub mod level;
 
 pub use dilation::Dilation;
 pub use distance::{Boundary, DistanceField, min_clearance};
