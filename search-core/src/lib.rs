@@ -5,6 +5,7 @@
 //!   other space.
 //! - [`Cost`]: integers and floats, with a total-order key.
 //! - [`Heuristic`], [`Goal`]: closures or small types.
+//! - [`adapters`]: petgraph graphs (feature `petgraph`) and successor closures as spaces.
 //! - [`Engine`]: one reusable best-first engine giving A*, weighted A* and Dijkstra, with a
 //!   [`Budget`], an [`Observer`] hook and [`SearchStats`].
 //!
@@ -28,6 +29,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod adapters;
 pub mod budget;
 pub mod convenience;
 pub mod cost;
@@ -43,6 +45,9 @@ pub mod paths;
 pub mod search;
 pub mod space;
 
+#[cfg(feature = "petgraph")]
+pub use adapters::{EdgeCost, MapWeight, PetgraphSpace, Weight};
+pub use adapters::{FillSpace, FnSpace, astar_fn, dijkstra_fn};
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
 pub use cost::Cost;
