@@ -1,2 +1,3 @@
 //! Rectangular robot footprints for adfa.
 #![deny(missing_docs)]
+pub mod roadmap;
