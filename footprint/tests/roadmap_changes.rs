@@ -18,6 +18,20 @@ fn snapshot(rm: &Roadmap) -> (Vec<bool>, Vec<bool>) {
     )
 }
 
+/// Successors (fast adjacency flags) agree with the edge records after every edit.
+fn flags_agree(rm: &Roadmap) -> bool {
+    let mut out = Vec::new();
+    rm.edges().all(|e| {
+        out.clear();
+        rm.successors(e.a, &mut out);
+        let fwd = out.iter().any(|&(m, _)| m == e.b);
+        out.clear();
+        rm.successors(e.b, &mut out);
+        let back = out.iter().any(|&(m, _)| m == e.a);
+        fwd == e.free && back == e.free
+    })
+}
+
 fn base_roadmap(seed: u64) -> Roadmap {
     let cfg = RoadmapConfig::new(0.5, 0.3).unwrap();
     let walls = vec![
@@ -53,6 +67,7 @@ proptest! {
             prop_assert_eq!(got_e, want_e);
             prop_assert_eq!(got_n, want_n);
             prop_assert_eq!(changes.freed_edges().count() + changes.freed_nodes().count(), 0);
+            prop_assert!(flags_agree(&rm));
             // Adding never frees anything.
             prop_assert!((0..before_e.len()).all(|i| before_e[i] || !after_e[i]));
         }
@@ -68,6 +83,7 @@ proptest! {
             let got: BTreeSet<u32> = changes.freed_edges().map(|(e, _, _)| e.0).collect();
             prop_assert_eq!(got, want);
             prop_assert!(rm.remove_obstacle(id).is_err());
+            prop_assert!(flags_agree(&rm));
         }
         prop_assert_eq!(snapshot(&rm), original);
     }

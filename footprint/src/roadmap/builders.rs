@@ -168,14 +168,21 @@ impl Roadmap {
         prm.validate()?;
         let mut rng = SplitMix64::new(prm.seed);
         let (lo, hi) = (prm.bounds.min, prm.bounds.max);
-        let mut added = Vec::with_capacity(prm.samples);
+        let mut accepted = Vec::with_capacity(prm.samples);
         let mut attempts = 0usize;
-        while added.len() < prm.samples && attempts < prm.max_attempts {
+        while accepted.len() < prm.samples && attempts < prm.max_attempts {
             attempts += 1;
             let p = [rng.range(lo[0], hi[0]), rng.range(lo[1], hi[1])];
             if self.point_is_free(p) {
-                added.push(NodeId(self.push_node(p)?));
+                accepted.push(p);
             }
+        }
+        // Number the samples along a Z-order curve: nodes close in the plane get close ids,
+        // so a search touches far fewer cache lines than with ids in sampling order.
+        accepted.sort_by_cached_key(|&p| morton_key(p, &prm.bounds));
+        let mut added = Vec::with_capacity(accepted.len());
+        for p in accepted {
+            added.push(NodeId(self.push_node(p)?));
         }
         self.rebuild_node_tree();
         let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(added.len() * prm.neighbours);
@@ -239,6 +246,20 @@ impl Roadmap {
         self.rebuild_edge_tree();
         Ok(added)
     }
+}
+
+/// The Z-order (Morton) key of `p` quantised to 16 bits per axis over `bounds`.
+fn morton_key(p: Point2, bounds: &Bounds) -> u32 {
+    let q = |v: f64, lo: f64, hi: f64| (((v - lo) / (hi - lo)).clamp(0.0, 1.0) * 65535.0) as u32;
+    let spread = |mut x: u32| {
+        x &= 0xFFFF;
+        x = (x | (x << 8)) & 0x00FF_00FF;
+        x = (x | (x << 4)) & 0x0F0F_0F0F;
+        x = (x | (x << 2)) & 0x3333_3333;
+        (x | (x << 1)) & 0x5555_5555
+    };
+    spread(q(p[0], bounds.min[0], bounds.max[0]))
+        | (spread(q(p[1], bounds.min[1], bounds.max[1])) << 1)
 }
 
 /// Offset points outside the convex corners of a counter-clockwise polygon.

@@ -27,7 +27,7 @@ pub(crate) fn dot(a: Point2, b: Point2) -> f64 {
 #[inline]
 pub fn distance(a: Point2, b: Point2) -> f64 {
     let d = sub(b, a);
-    d[0].hypot(d[1])
+    (d[0] * d[0] + d[1] * d[1]).sqrt()
 }
 
 /// `(b - a) × (c - a)`: positive when `a, b, c` turn counter-clockwise.

@@ -47,6 +47,18 @@ struct EdgeRecord {
     blockers: u32,
 }
 
+/// One adjacency entry: the neighbour, the edge id (with [`BLOCKED`] set while the edge is
+/// unusable, kept in sync by [`Roadmap::refresh_edge`]) and the edge length, so expanding a
+/// node reads only its own adjacency list.
+#[derive(Copy, Clone, Debug)]
+struct Adj {
+    to: u32,
+    edge: u32,
+    length: f64,
+}
+
+const BLOCKED: u32 = 1 << 31;
+
 type NodeEntry = GeomWithData<Point2, u32>;
 type EdgeEntry = GeomWithData<Rectangle<Point2>, u32>;
 
@@ -60,7 +72,7 @@ pub struct Roadmap {
     config: RoadmapConfig,
     positions: Vec<Point2>,
     node_blockers: Vec<u32>,
-    adjacency: Vec<Vec<(u32, u32)>>,
+    adjacency: Vec<Vec<Adj>>,
     edges: Vec<EdgeRecord>,
     node_tree: RTree<NodeEntry>,
     edge_tree: RTree<EdgeEntry>,
@@ -276,8 +288,8 @@ impl Roadmap {
         self.adjacency
             .get(a.index())?
             .iter()
-            .find(|&&(m, _)| m == b.0)
-            .map(|&(_, e)| EdgeId(e))
+            .find(|adj| adj.to == b.0)
+            .map(|adj| EdgeId(adj.edge & !BLOCKED))
     }
 
     /// Connects `a` and `b` with an undirected edge (returning the existing one if they are
@@ -321,7 +333,7 @@ impl Roadmap {
         }
         let id = u32::try_from(self.edges.len())
             .ok()
-            .filter(|&i| i < u32::MAX - 1)
+            .filter(|&i| i < BLOCKED - 1)
             .ok_or(RoadmapError::TooLarge)?;
         let mut hits = core::mem::take(&mut self.hits);
         hits.clear();
@@ -343,8 +355,22 @@ impl Roadmap {
             blockers: hits.len() as u32,
         });
         self.hits = hits;
-        self.adjacency[a as usize].push((b, id));
-        self.adjacency[b as usize].push((a, id));
+        let flag = if self.edge_free(&self.edges[id as usize]) {
+            0
+        } else {
+            BLOCKED
+        };
+        let length = self.edges[id as usize].length;
+        self.adjacency[a as usize].push(Adj {
+            to: b,
+            edge: id | flag,
+            length,
+        });
+        self.adjacency[b as usize].push(Adj {
+            to: a,
+            edge: id | flag,
+            length,
+        });
         Ok(Some(EdgeId(id)))
     }
 
@@ -501,7 +527,8 @@ impl Roadmap {
             if self.node_blockers[n as usize] == 0 {
                 changes.push(RoadmapChange::NodeBlocked(NodeId(n)));
                 // Its usable edges become unusable too.
-                for &(_, e) in &self.adjacency[n as usize] {
+                for adj in &self.adjacency[n as usize] {
+                    let e = adj.edge & !BLOCKED;
                     let rec = self.edges[e as usize];
                     if self.edge_free(&rec) {
                         changes.push(RoadmapChange::EdgeBlocked {
@@ -514,6 +541,7 @@ impl Roadmap {
             }
             self.node_blockers[n as usize] += 1;
         }
+        self.refresh_around(&nodes, &edges);
         let rec = self.obstacles.get_mut(id).expect("just inserted");
         rec.blocked_nodes = nodes;
         rec.blocked_edges = edges;
@@ -538,10 +566,12 @@ impl Roadmap {
         for &i in &rec.blocked_edges {
             self.edges[i as usize].blockers -= 1;
         }
+        self.refresh_around(&rec.blocked_nodes, &rec.blocked_edges);
         for &n in &rec.blocked_nodes {
             if self.node_blockers[n as usize] == 0 {
                 changes.push(RoadmapChange::NodeFreed(NodeId(n)));
-                for &(_, e) in &self.adjacency[n as usize] {
+                for adj in &self.adjacency[n as usize] {
+                    let e = adj.edge & !BLOCKED;
                     let rec = self.edges[e as usize];
                     if self.edge_free(&rec) {
                         changes.push(RoadmapChange::EdgeFreed {
@@ -567,6 +597,32 @@ impl Roadmap {
         Ok(changes)
     }
 
+    /// Re-derives the usable flag of edge `e` in both adjacency entries.
+    fn refresh_edge(&mut self, e: u32) {
+        let rec = self.edges[e as usize];
+        let flag = if self.edge_free(&rec) { 0 } else { BLOCKED };
+        for end in [rec.a, rec.b] {
+            for adj in &mut self.adjacency[end as usize] {
+                if adj.edge & !BLOCKED == e {
+                    adj.edge = e | flag;
+                }
+            }
+        }
+    }
+
+    /// Refreshes the flags of `edges` and of every edge at `nodes`.
+    fn refresh_around(&mut self, nodes: &[u32], edges: &[u32]) {
+        for &e in edges {
+            self.refresh_edge(e);
+        }
+        for &n in nodes {
+            for k in 0..self.adjacency[n as usize].len() {
+                let e = self.adjacency[n as usize][k].edge & !BLOCKED;
+                self.refresh_edge(e);
+            }
+        }
+    }
+
     /// Turning points of a path on this roadmap (see [`turning_points`](super::turning_points)).
     pub fn turning_points(&self, path: &[NodeId], min_angle: f64) -> Vec<usize> {
         let pts: Vec<Point2> = path
@@ -589,12 +645,11 @@ impl SearchSpace for Roadmap {
         if self.node_blockers[node.index()] != 0 {
             return;
         }
-        for &(m, e) in adj {
-            let rec = &self.edges[e as usize];
-            if rec.blockers == 0 && self.node_blockers[m as usize] == 0 {
-                out.push((NodeId(m), rec.length));
-            }
-        }
+        out.extend(
+            adj.iter()
+                .filter(|a| a.edge & BLOCKED == 0)
+                .map(|a| (NodeId(a.to), a.length)),
+        );
     }
 
     fn edge_cost(&self, from: NodeId, to: NodeId) -> Option<f64> {

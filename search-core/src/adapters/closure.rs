@@ -10,7 +10,7 @@
 //!   returning `Ok(Some((path, cost)))`.
 //!
 //! Both spaces number their nodes on first sight: wrap them in
-//! [`HashIndexed`](crate::HashIndexed) to run the [`Engine`](crate::Engine) on them, or use
+//! [`HashIndexed`] to run the [`Engine`] on them, or use
 //! the one-call functions, which do it for you.
 
 use crate::{
