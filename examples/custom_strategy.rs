@@ -1,0 +1,200 @@
+//! A research variant written outside the library, plugged in through the traits:
+//!
+//! 1. a user-defined cost layer (`NodeCost`): a wall-proximity penalty computed by a BFS the
+//!    user writes, stacked onto a grid with `Layered`;
+//! 2. a user-defined search strategy (`PathSearch`): weighted A* first, then — if the budget
+//!    allows — plain A*, keeping the better path ("two-shot anytime");
+//! 3. a user-defined relay policy on a path: the turning point with the most clearance.
+//!
+//! Run: `cargo run --example custom_strategy`
+
+use adfa::core::{
+    BestFirst, Budget, DenseSpace, Goal, Heuristic, Layered, NodeCost, PathSearch, SearchError,
+    SearchOutcome, SearchParams, Target, astar, path_cost,
+};
+use adfa::grid::{Cell, GridMap, GridSpace, Octile};
+use std::collections::VecDeque;
+
+/// Penalty for entering a cell close to a wall: `weight × (radius − d)` for a cell at BFS
+/// distance `d < radius` from the nearest blocked cell.
+struct WallPenalty {
+    distance: Vec<u32>,
+    radius: u32,
+    weight: f64,
+}
+
+impl WallPenalty {
+    fn new(grid: &GridMap, radius: u32, weight: f64) -> Self {
+        let mut distance = vec![u32::MAX; grid.padded_len()];
+        let mut queue = VecDeque::new();
+        for c in grid.cells() {
+            if !grid.is_free(c) {
+                distance[c.index()] = 0;
+                queue.push_back(c);
+            }
+        }
+        while let Some(c) = queue.pop_front() {
+            let (x, y) = grid.xy(c);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+                if let Some(n) = grid.cell(i64::from(x) + dx, i64::from(y) + dy) {
+                    if distance[n.index()] == u32::MAX {
+                        distance[n.index()] = distance[c.index()] + 1;
+                        queue.push_back(n);
+                    }
+                }
+            }
+        }
+        WallPenalty {
+            distance,
+            radius,
+            weight,
+        }
+    }
+
+    fn clearance(&self, c: Cell) -> u32 {
+        self.distance[c.index()]
+    }
+}
+
+impl NodeCost<Cell, f64> for WallPenalty {
+    fn entry_cost(&self, c: Cell) -> Option<f64> {
+        let d = self.distance[c.index()];
+        Some(self.weight * f64::from(self.radius.saturating_sub(d)))
+    }
+}
+
+/// Weighted A* for a quick first path, then A* with whatever budget is left; the better wins.
+struct TwoShot<N, C: adfa::core::Cost> {
+    fast: BestFirst<N, C>,
+    exact: BestFirst<N, C>,
+}
+
+impl<S: DenseSpace> PathSearch<S> for TwoShot<S::Node, S::Cost> {
+    fn search_path<G, H>(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: &G,
+        heuristic: &H,
+        budget: &Budget,
+        path: &mut Vec<S::Node>,
+    ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
+    where
+        G: Goal<S::Node> + ?Sized,
+        H: Heuristic<S::Node, S::Cost>,
+    {
+        let first = self
+            .fast
+            .search_path(space, start, goal, heuristic, budget, path)?;
+        if budget.interrupted().is_some() || !first.status.is_found() {
+            return Ok(first);
+        }
+        let mut better = Vec::new();
+        let second = self
+            .exact
+            .search_path(space, start, goal, heuristic, budget, &mut better)?;
+        match (second.status.is_found(), second.cost, first.cost) {
+            (true, Some(c2), Some(c1)) if c2 <= c1 => {
+                *path = better;
+                let mut o = second;
+                o.stats.accumulate(&first.stats);
+                Ok(o)
+            }
+            _ => Ok(first),
+        }
+    }
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // A 60 × 40 room with two walls and a doorway.
+    let mut grid = GridMap::new(60, 40)?;
+    for y in 0..30 {
+        grid.set_free(20, y, false)?;
+    }
+    for y in 10..40 {
+        grid.set_free(40, y, false)?;
+    }
+    let space = GridSpace::eight(&grid);
+    let (start, goal) = (grid.free_cell(2, 2)?, grid.free_cell(57, 37)?);
+    let h = Octile::new(&space, goal);
+
+    // Plain A* hugs the wall ends.
+    let plain_run = astar(&space, start, goal, h)?;
+    let plain = plain_run.solution().ok_or("no path")?;
+
+    // The user's layer, stacked on the library's grid space.
+    let layered = Layered::new(space, WallPenalty::new(&grid, 4, 0.5));
+    let penalty = &layered.layer;
+    let mut strategy = TwoShot {
+        fast: BestFirst::weighted(2.0),
+        exact: BestFirst::astar(),
+    };
+    let mut path = Vec::new();
+    let o = strategy.search_path(
+        &layered,
+        start,
+        &Target(goal),
+        &h,
+        &Budget::unlimited(),
+        &mut path,
+    )?;
+    let min_clearance = |p: &[Cell]| p.iter().map(|&c| penalty.clearance(c)).min().unwrap_or(0);
+    println!(
+        "plain A*:   length {:.2}, min clearance {} cells, {} expansions",
+        plain.cost,
+        min_clearance(&plain.nodes),
+        plain_run.stats.expanded
+    );
+    let length = path_cost(&space, &path).ok_or("invalid path")?;
+    println!(
+        "two-shot:   length {:.2} (layered cost {:.2}), min clearance {} cells, {} expansions",
+        length,
+        o.cost.unwrap_or(f64::NAN),
+        min_clearance(&path),
+        o.stats.expanded
+    );
+    assert!(min_clearance(&path) >= min_clearance(&plain.nodes));
+    assert!(length + 1e-9 >= plain.cost);
+
+    // The same layer under a plain engine call, for comparison with ε = 1 only.
+    let check = adfa::core::Engine::new().search(
+        &layered,
+        start,
+        &Target(goal),
+        &h,
+        &SearchParams::astar(),
+    )?;
+    let best = check.solution().ok_or("no path")?.cost;
+    assert!(o.cost.unwrap_or(f64::INFINITY) <= best + 1e-9);
+
+    // A user relay policy: among the path's turning points (direction changes), the one with
+    // the most clearance (ties: the later one).
+    // TODO(lead): plug this in as the relay policy of SplicingReplanner once merged.
+    let turning: Vec<usize> = (1..path.len().saturating_sub(1))
+        .filter(|&i| {
+            let (a, b, c) = (grid.xy(path[i - 1]), grid.xy(path[i]), grid.xy(path[i + 1]));
+            let d1 = (
+                i64::from(b.0) - i64::from(a.0),
+                i64::from(b.1) - i64::from(a.1),
+            );
+            let d2 = (
+                i64::from(c.0) - i64::from(b.0),
+                i64::from(c.1) - i64::from(b.1),
+            );
+            d1 != d2
+        })
+        .collect();
+    let relay = turning
+        .iter()
+        .copied()
+        .max_by_key(|&i| (penalty.clearance(path[i]), i));
+    if let Some(i) = relay {
+        println!(
+            "relay policy: {} turning points; most open one at path index {i} {:?} (clearance {})",
+            turning.len(),
+            grid.xy(path[i]),
+            penalty.clearance(path[i])
+        );
+    }
+    Ok(())
+}
