@@ -6,7 +6,9 @@
 use adfa::footprint::roadmap::{Bounds, NodeId, Polygon, PrmConfig, Roadmap, RoadmapConfig};
 use adfa_search_core::{Engine, PetgraphSpace, SearchParams, Target, costs_agree};
 use criterion::{Criterion, criterion_group, criterion_main};
+use petgraph::csr::Csr;
 use petgraph::graph::{NodeIndex, UnGraph};
+use petgraph::visit::EdgeRef;
 use std::hint::black_box;
 
 const NODES: usize = 100_000;
@@ -146,6 +148,52 @@ fn bench_astar(c: &mut Criterion) {
             })
         });
         if !shuffle {
+            // The same graph as petgraph's compressed sparse rows (edges sorted per node).
+            let mut arcs: Vec<(u32, u32, f64)> = g
+                .edge_references()
+                .flat_map(|e| {
+                    let (a, b) = (e.source().index() as u32, e.target().index() as u32);
+                    [(a, b, *e.weight()), (b, a, *e.weight())]
+                })
+                .collect();
+            arcs.sort_by_key(|&(a, b, _)| (a, b));
+            let csr: Csr<(), f64> = Csr::from_sorted_edges(&arcs).expect("sorted");
+            let pos: Vec<[f64; 2]> = g.node_weights().copied().collect();
+            let cspace = PetgraphSpace::weights(&csr);
+            let mut csr_engine = Engine::new();
+            group.bench_function("adfa_engine_on_petgraph_csr", |b| {
+                b.iter(|| {
+                    let mut total = 0.0;
+                    for &(s, t) in &qs {
+                        let (s, t) = (s as u32, t as u32);
+                        let goal = pos[t as usize];
+                        let h = |n: u32| dist(pos[n as usize], goal);
+                        let r = csr_engine
+                            .search(&cspace, s, &Target(t), &h, &SearchParams::astar())
+                            .expect("valid");
+                        total += r.path.map_or(0.0, |p| p.cost);
+                    }
+                    black_box(total)
+                })
+            });
+            group.bench_function("petgraph_algo_astar_csr", |b| {
+                b.iter(|| {
+                    let mut total = 0.0;
+                    for &(s, t) in &qs {
+                        let (s, t) = (s as u32, t as u32);
+                        let goal = pos[t as usize];
+                        let r = petgraph::algo::astar(
+                            &csr,
+                            s,
+                            |n| n == t,
+                            |e| *e.weight(),
+                            |n: u32| dist(pos[n as usize], goal),
+                        );
+                        total += r.map_or(0.0, |(c, _)| c);
+                    }
+                    black_box(total)
+                })
+            });
             let mut rm_engine = Engine::new();
             group.bench_function("adfa_engine_on_roadmap", |b| {
                 b.iter(|| {

@@ -1,5 +1,6 @@
 //! The [`Roadmap`] graph: nodes, edges, obstacles, and its search-space implementation.
 
+use super::adjacency::AdjStore;
 use super::changes::{RoadmapChange, RoadmapChanges};
 use super::geometry::{Point2, Polygon, distance};
 use super::obstacles::{ObstacleId, ObstacleSet, Probe};
@@ -50,7 +51,7 @@ struct EdgeRecord {
 /// One adjacency entry: the neighbour, the edge id (with [`BLOCKED`] set while the edge is
 /// unusable, kept in sync by [`Roadmap::refresh_edge`]) and the edge length, so expanding a
 /// node reads only its own adjacency list.
-#[derive(Copy, Clone, Debug)]
+#[derive(Copy, Clone, Debug, Default)]
 struct Adj {
     to: u32,
     edge: u32,
@@ -72,7 +73,7 @@ pub struct Roadmap {
     config: RoadmapConfig,
     positions: Vec<Point2>,
     node_blockers: Vec<u32>,
-    adjacency: Vec<Vec<Adj>>,
+    adjacency: AdjStore<Adj>,
     edges: Vec<EdgeRecord>,
     node_tree: RTree<NodeEntry>,
     edge_tree: RTree<EdgeEntry>,
@@ -92,7 +93,7 @@ impl Roadmap {
             config,
             positions: Vec::new(),
             node_blockers: Vec::new(),
-            adjacency: Vec::new(),
+            adjacency: AdjStore::default(),
             edges: Vec::new(),
             node_tree: RTree::new(),
             edge_tree: RTree::new(),
@@ -252,7 +253,7 @@ impl Roadmap {
         self.node_blockers.push(hits.len() as u32);
         self.hits = hits;
         self.positions.push(p);
-        self.adjacency.push(Vec::new());
+        self.adjacency.add_node();
         Ok(id)
     }
 
@@ -267,6 +268,7 @@ impl Roadmap {
     }
 
     pub(crate) fn rebuild_edge_tree(&mut self) {
+        self.adjacency.compact();
         let entries = (0..self.edges.len())
             .map(|i| {
                 let e = self.edges[i];
@@ -361,16 +363,22 @@ impl Roadmap {
             BLOCKED
         };
         let length = self.edges[id as usize].length;
-        self.adjacency[a as usize].push(Adj {
-            to: b,
-            edge: id | flag,
-            length,
-        });
-        self.adjacency[b as usize].push(Adj {
-            to: a,
-            edge: id | flag,
-            length,
-        });
+        self.adjacency.push(
+            a as usize,
+            Adj {
+                to: b,
+                edge: id | flag,
+                length,
+            },
+        );
+        self.adjacency.push(
+            b as usize,
+            Adj {
+                to: a,
+                edge: id | flag,
+                length,
+            },
+        );
         Ok(Some(EdgeId(id)))
     }
 

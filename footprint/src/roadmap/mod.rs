@@ -36,6 +36,7 @@
 //! assert!(path.nodes.iter().any(|&n| roadmap.position(n).unwrap()[1] > 7.0));
 //! ```
 
+mod adjacency;
 mod builders;
 mod changes;
 mod geometry;
