@@ -7,4 +7,5 @@ pub use adfa_search_core as core;
 
 pub mod cli;
 pub mod demo_map;
+pub mod graph_file;
 pub mod scenarios;

@@ -38,3 +38,4 @@ pub use grid::FootprintGrid;
 pub use headings::{HEADINGS, PRIMITIVES, heading_angle, primitive_length, turn_span};
 pub use lattice::{CellGoal, LatticeCosts, LatticeEuclidean, LatticePose, LatticeSpace, OnCell};
 pub use pose::{ExactTest, PoseChecker, TURN_SAMPLE_GAP};
+pub mod roadmap;
