@@ -1,28 +1,70 @@
-//! `adfa plan`: one query on a map.
+//! `adfa plan`: one query on a Moving AI map (point robot, FA* layers, rectangular footprint,
+//! (x, y, θ) lattice) or on a JSON graph.
 
 use super::args::{free_cell, parse_eps, parse_xy};
 use super::{CliError, CliResult};
+use crate::graph_file;
+use adfa_footprint::{
+    CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, OnCell,
+    PoseChecker,
+};
 use adfa_grid_maps::movingai::read_map;
-use adfa_grid_maps::{Cell, Connectivity, GridMap, GridSpace, Manhattan, MoveCosts, Octile};
-use adfa_search_core::{Engine, SearchOutcome, SearchParams, SearchStatus, Target, ZeroHeuristic};
-use clap::Args;
+use adfa_grid_maps::render::Marker;
+use adfa_grid_maps::{
+    Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
+    Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
+};
+use adfa_search_core::{
+    DenseSpace, Engine, Goal, Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, Target,
+    ZeroHeuristic,
+};
+use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
 
 pub use crate::scenarios::Algo;
 
+/// The cost layer of a footprint plan.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum LayerChoice {
+    /// The paper's obstacle level F (edge cells F0, corner cells F1, over `--rings` rings).
+    Paper,
+    /// Nav2-style inflation: cost falling exponentially from the inscribed radius.
+    Inflation,
+    /// No extra cost.
+    None,
+}
+
+/// How the body is checked against obstacles.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum BodyCheck {
+    /// Exact rectangle at the move's heading at both ends of every move.
+    Exact,
+    /// The paper's FA*: a point robot on the map dilated by the inscribed radius.
+    Dilated,
+}
+
 /// Arguments of `adfa plan`.
 #[derive(Args, Debug)]
 pub struct PlanArgs {
     /// Moving AI `.map` file.
-    #[arg(long)]
-    map: PathBuf,
+    #[arg(long, required_unless_present = "graph", conflicts_with = "graph")]
+    map: Option<PathBuf>,
     /// Start cell as X,Y (column, row; 0,0 is top-left).
-    #[arg(long, value_parser = parse_xy)]
-    start: (i64, i64),
+    #[arg(long, value_parser = parse_xy, required_unless_present = "graph")]
+    start: Option<(i64, i64)>,
     /// Goal cell as X,Y.
-    #[arg(long, value_parser = parse_xy)]
-    goal: (i64, i64),
+    #[arg(long, value_parser = parse_xy, required_unless_present = "graph")]
+    goal: Option<(i64, i64)>,
+    /// JSON graph file (see the README) instead of a map.
+    #[arg(long, requires_all = ["start_node", "goal_node"])]
+    graph: Option<PathBuf>,
+    /// Start node id of `--graph`.
+    #[arg(long)]
+    start_node: Option<u64>,
+    /// Goal node id of `--graph`.
+    #[arg(long)]
+    goal_node: Option<u64>,
     /// 4 or 8 neighbours (8: no corner cutting, diagonals cost √2).
     #[arg(long, default_value_t = 8, value_parser = parse_connectivity)]
     connectivity: u8,
@@ -32,6 +74,33 @@ pub struct PlanArgs {
     /// Heuristic weight ε for `wastar` (≥ 1).
     #[arg(long, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
+    /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3); needs --resolution.
+    #[arg(long, requires = "resolution")]
+    footprint: Option<String>,
+    /// Cell size in metres.
+    #[arg(long, value_parser = parse_positive)]
+    resolution: Option<f64>,
+    /// Cost layer around obstacles (with --footprint).
+    #[arg(long, value_enum, default_value_t = LayerChoice::Paper)]
+    layer: LayerChoice,
+    /// F0, the edge-cell level, in the paper's units (a straight move costs 10).
+    #[arg(long, value_parser = parse_non_negative, default_value = "15")]
+    f0: f64,
+    /// F1, the corner-cell level, in the paper's units.
+    #[arg(long, value_parser = parse_non_negative, default_value = "5")]
+    f1: f64,
+    /// Rings of cells beyond the dilation that carry a level (≤ 64).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
+    rings: u32,
+    /// Plan over (x, y, θ) with 16 headings and turns in place (with --footprint).
+    #[arg(long, requires = "footprint")]
+    lattice: bool,
+    /// Body check of footprint plans.
+    #[arg(long, value_enum, default_value_t = BodyCheck::Exact)]
+    body: BodyCheck,
+    /// Write an SVG of the map, the layer and the path (grid plans).
+    #[arg(long)]
+    svg: Option<PathBuf>,
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
@@ -46,14 +115,30 @@ pub fn parse_connectivity(s: &str) -> Result<u8, String> {
     }
 }
 
+/// Parses a finite number > 0.
+pub fn parse_positive(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("expected a finite number > 0, got '{s}'")),
+    }
+}
+
+/// Parses a finite number ≥ 0.
+pub fn parse_non_negative(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("expected a finite number >= 0, got '{s}'")),
+    }
+}
+
 /// The JSON report of `adfa plan`.
-#[derive(Serialize, Debug)]
+#[derive(Serialize, Debug, Default)]
 pub struct PlanReport {
     /// Whether a path was found.
     pub found: bool,
-    /// Path cost (cells, √2 diagonals), `null` without a path.
+    /// Path cost (moves of 1 and √2, plus layer costs), `null` without a path.
     pub cost: Option<f64>,
-    /// Number of moves.
+    /// Number of moves (lattice: forward moves and turns).
     pub steps: usize,
     /// Nodes expanded.
     pub expansions: u64,
@@ -65,46 +150,171 @@ pub struct PlanReport {
     pub bound: Option<f64>,
     /// Algorithm name.
     pub algo: String,
-    /// The path as `[x, y]` cells, empty without a path.
+    /// The path as `[x, y]` cells (grids), empty without a path.
     pub path: Vec<[u32; 2]>,
+    /// The path as node ids (graphs).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub path_ids: Option<Vec<u64>>,
+    /// Lattice headings (0..16) along the path.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub headings: Option<Vec<u8>>,
+    /// Geometric length of the path in metres (with --resolution).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// Smallest distance in metres from a path cell centre to an obstacle cell.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min_clearance: Option<f64>,
 }
 
-pub fn run(args: PlanArgs) -> CliResult {
-    let grid = read_map(&args.map)?;
-    let start = free_cell(&grid, args.start, "start")?;
-    let goal = free_cell(&grid, args.goal, "goal")?;
-    let connectivity = if args.connectivity == 4 {
-        Connectivity::Four
-    } else {
-        Connectivity::Eight
+/// A finished search: its outcome and path.
+struct Planned<N> {
+    outcome: SearchOutcome<N, f64>,
+    path: Vec<N>,
+}
+
+/// Runs the selected algorithm on any dense space with `f64` costs.
+fn search<S, G, H>(
+    space: &S,
+    (start, start_label): (S::Node, &str),
+    goal: &G,
+    heuristic: &H,
+    algo: Algo,
+    eps: f64,
+) -> Result<Planned<S::Node>, CliError>
+where
+    S: DenseSpace<Cost = f64>,
+    G: Goal<S::Node>,
+    H: Heuristic<S::Node, f64>,
+{
+    if !space.is_valid_node(start) {
+        return Err(CliError::new(format!(
+            "start {start_label} is not a valid position: the body collides there, or the cost layer makes it impassable"
+        )));
+    }
+    let mut engine = Engine::new();
+    let mut path = Vec::new();
+    let outcome = match algo {
+        Algo::Dijkstra => engine.search_into(
+            space,
+            start,
+            goal,
+            &ZeroHeuristic,
+            &SearchParams::astar(),
+            &mut path,
+            &mut (),
+        )?,
+        Algo::Astar | Algo::Wastar => {
+            let w = if algo == Algo::Wastar { eps } else { 1.0 };
+            engine.search_into(
+                space,
+                start,
+                goal,
+                heuristic,
+                &SearchParams::weighted(w),
+                &mut path,
+                &mut (),
+            )?
+        }
     };
-    let (outcome, path) = search_grid(&grid, connectivity, args.algo, args.eps, start, goal)?;
-    let report = PlanReport {
-        found: outcome.status.is_found(),
-        cost: outcome
-            .status
-            .is_found()
-            .then(|| outcome.cost.unwrap_or(0.0)),
-        steps: if outcome.status.is_found() {
-            path.len().saturating_sub(1)
+    Ok(Planned { outcome, path })
+}
+
+fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
+    let found = p.outcome.status.is_found();
+    PlanReport {
+        found,
+        cost: found.then(|| p.outcome.cost.unwrap_or(0.0)),
+        steps: if found {
+            p.path.len().saturating_sub(1)
         } else {
             0
         },
-        expansions: outcome.stats.expanded,
-        generated: outcome.stats.generated,
-        seconds: outcome.stats.elapsed.as_secs_f64(),
-        bound: outcome.status.is_found().then_some(outcome.bound),
-        algo: format!("{:?}", args.algo).to_lowercase(),
-        path: if outcome.status.is_found() {
-            path.iter()
-                .map(|&c| {
-                    let (x, y) = grid.xy(c);
-                    [x, y]
-                })
-                .collect()
-        } else {
-            Vec::new()
-        },
+        expansions: p.outcome.stats.expanded,
+        generated: p.outcome.stats.generated,
+        seconds: p.outcome.stats.elapsed.as_secs_f64(),
+        bound: found.then_some(p.outcome.bound),
+        algo: format!("{algo:?}").to_lowercase(),
+        ..PlanReport::default()
+    }
+}
+
+/// The layer chosen on the command line, as one [`NodeCost`] type.
+enum CliLayer {
+    None,
+    Paper(ObstacleLevel<f64>),
+    Inflation(Inflation<f64>),
+}
+
+impl NodeCost<Cell, f64> for CliLayer {
+    #[inline]
+    fn entry_cost(&self, cell: Cell) -> Option<f64> {
+        match self {
+            CliLayer::None => Some(0.0),
+            CliLayer::Paper(l) => l.entry_cost(cell),
+            CliLayer::Inflation(l) => l.entry_cost(cell),
+        }
+    }
+}
+
+impl NodeCost<Cell, f64> for &CliLayer {
+    #[inline]
+    fn entry_cost(&self, cell: Cell) -> Option<f64> {
+        (**self).entry_cost(cell)
+    }
+}
+
+fn build_layer(grid: &GridMap, fp: &Footprint, args: &PlanArgs) -> Result<CliLayer, CliError> {
+    let r = fp.inscribed_cells();
+    Ok(match args.layer {
+        LayerChoice::None => CliLayer::None,
+        LayerChoice::Paper => CliLayer::Paper(
+            ObstacleLevel::new(
+                grid,
+                LevelParams {
+                    f0: args.f0 / 10.0,
+                    f1: args.f1 / 10.0,
+                    rings: args.rings,
+                    ..LevelParams::unit(r)
+                },
+            )
+            .map_err(|e| CliError::new(e.to_string()))?,
+        ),
+        LayerChoice::Inflation => CliLayer::Inflation(
+            Inflation::new(
+                grid,
+                InflationParams::new(r, r + f64::from(args.rings.max(1)), args.f0 / 10.0),
+            )
+            .map_err(|e| CliError::new(e.to_string()))?,
+        ),
+    })
+}
+
+fn cells_xy(grid: &GridMap, cells: &[Cell]) -> Vec<[u32; 2]> {
+    cells
+        .iter()
+        .map(|&c| {
+            let (x, y) = grid.xy(c);
+            [x, y]
+        })
+        .collect()
+}
+
+/// Euclidean length through the cell centres, in metres.
+fn length_m(grid: &GridMap, cells: &[Cell], resolution: f64) -> f64 {
+    cells
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (grid.xy(w[0]), grid.xy(w[1]));
+            (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
+        })
+        .sum::<f64>()
+        * resolution
+}
+
+pub fn run(args: PlanArgs) -> CliResult {
+    let report = match &args.graph {
+        Some(file) => plan_graph(file, &args)?,
+        None => plan_grid(&args)?,
     };
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
@@ -114,16 +324,254 @@ pub fn run(args: PlanArgs) -> CliResult {
     Ok(0)
 }
 
+fn plan_graph(file: &std::path::Path, args: &PlanArgs) -> Result<PlanReport, CliError> {
+    let g = graph_file::load(file).map_err(|e| CliError::new(e.to_string()))?;
+    let node = |id: Option<u64>, role: &str| {
+        let id = id.ok_or_else(|| CliError::new(format!("--graph needs --{role}-node")))?;
+        g.node_of(id)
+            .ok_or_else(|| CliError::new(format!("{role} node {id} is not in the graph")))
+    };
+    let (s, t) = (
+        node(args.start_node, "start")?,
+        node(args.goal_node, "goal")?,
+    );
+    let p = search(
+        &g,
+        (s, "node"),
+        &Target(t),
+        &g.heuristic(t),
+        args.algo,
+        args.eps,
+    )?;
+    let mut report = base_report(&p, args.algo);
+    if report.found {
+        report.path_ids = Some(p.path.iter().filter_map(|&n| g.id(n)).collect());
+    } else {
+        report.path_ids = Some(Vec::new());
+    }
+    Ok(report)
+}
+
+fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
+    let map = args
+        .map
+        .as_ref()
+        .ok_or_else(|| CliError::new("--map is required"))?;
+    let grid = read_map(map)?;
+    let start_xy = args
+        .start
+        .ok_or_else(|| CliError::new("--start is required"))?;
+    let goal_xy = args
+        .goal
+        .ok_or_else(|| CliError::new("--goal is required"))?;
+    let start = free_cell(&grid, start_xy, "start")?;
+    let label = format!("({},{})", start_xy.0, start_xy.1);
+    let goal = free_cell(&grid, goal_xy, "goal")?;
+    let Some(fp_text) = &args.footprint else {
+        if args.lattice {
+            return Err(CliError::new("--lattice needs --footprint"));
+        }
+        let conn = if args.connectivity == 4 {
+            Connectivity::Four
+        } else {
+            Connectivity::Eight
+        };
+        let space = GridSpace::new(&grid, conn, MoveCosts::unit());
+        let p = if conn == Connectivity::Eight {
+            search(
+                &space,
+                (start, &label),
+                &Target(goal),
+                &Octile::new(&space, goal),
+                args.algo,
+                args.eps,
+            )?
+        } else {
+            search(
+                &space,
+                (start, &label),
+                &Target(goal),
+                &Manhattan::new(&space, goal),
+                args.algo,
+                args.eps,
+            )?
+        };
+        let mut report = base_report(&p, args.algo);
+        if report.found {
+            report.path = cells_xy(&grid, &p.path);
+            if let Some(res) = args.resolution {
+                report.length_m = Some(length_m(&grid, &p.path, res));
+                report.min_clearance = Some(min_clearance(&grid, &p.path, res));
+            }
+        }
+        write_svg(args, &grid, None, &p.path, start_xy, goal_xy)?;
+        return Ok(report);
+    };
+    if args.connectivity == 4 {
+        return Err(CliError::new(
+            "footprint planning is 8-connected (or --lattice)",
+        ));
+    }
+    let res = args
+        .resolution
+        .ok_or_else(|| CliError::new("--footprint needs --resolution"))?;
+    let fp = Footprint::parse(fp_text, res).map_err(|e| CliError::new(e.to_string()))?;
+    fp.check_fits(&grid)
+        .map_err(|e| CliError::new(e.to_string()))?;
+    let layer = build_layer(&grid, &fp, args)?;
+    let (p_cells, mut report, headings) = if args.lattice {
+        let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
+        let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
+            .map_err(|e| CliError::new(e.to_string()))?;
+        let space = Layered::new(lattice, OnCell(&layer));
+        let heading = start_heading(&grid, &checker, start, goal).ok_or_else(|| {
+            CliError::new(format!(
+                "start ({},{}) is in collision at every heading",
+                start_xy.0, start_xy.1
+            ))
+        })?;
+        let s = LatticePose {
+            cell: start,
+            heading,
+        };
+        let p = search(
+            &space,
+            (s, &label),
+            &CellGoal(goal),
+            &lattice.euclidean(goal),
+            args.algo,
+            args.eps,
+        )?;
+        let report = base_report(&p, args.algo);
+        let mut cells: Vec<Cell> = p.path.iter().map(|q| q.cell).collect();
+        cells.dedup();
+        let headings = p.path.iter().map(|q| q.heading).collect::<Vec<_>>();
+        (cells, report, Some(headings))
+    } else if args.body == BodyCheck::Dilated {
+        let dilated = match &layer {
+            CliLayer::Paper(l) => l.dilated_map(&grid),
+            CliLayer::Inflation(l) => l.dilated_map(&grid),
+            CliLayer::None => Dilation::new(&grid, fp.inscribed_cells())
+                .map_err(|e| CliError::new(e.to_string()))?
+                .dilated_map(&grid),
+        };
+        for (xy, what) in [(start_xy, "start"), (goal_xy, "goal")] {
+            if !dilated.is_free_xy(xy.0, xy.1) {
+                return Err(CliError::new(format!(
+                    "{what} ({},{}) is within the body's inscribed radius of an obstacle",
+                    xy.0, xy.1
+                )));
+            }
+        }
+        let inner = GridSpace::eight(&dilated);
+        let space = Layered::new(inner, &layer);
+        let p = search(
+            &space,
+            (start, &label),
+            &Target(goal),
+            &Octile::new(&inner, goal),
+            args.algo,
+            args.eps,
+        )?;
+        (p.path.clone(), base_report(&p, args.algo), None)
+    } else {
+        let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
+        let fgrid = FootprintGrid::new(&grid, &checker, MoveCosts::unit())
+            .map_err(|e| CliError::new(e.to_string()))?;
+        let space = Layered::new(fgrid, &layer);
+        let p = search(
+            &space,
+            (start, &label),
+            &Target(goal),
+            &fgrid.octile(goal),
+            args.algo,
+            args.eps,
+        )?;
+        (p.path.clone(), base_report(&p, args.algo), None)
+    };
+    if report.found {
+        report.path = cells_xy(&grid, &p_cells);
+        report.length_m = Some(length_m(&grid, &p_cells, res));
+        report.min_clearance = Some(min_clearance(&grid, &p_cells, res));
+        report.headings = headings;
+    }
+    let level = match &layer {
+        CliLayer::Paper(l) => Some(l),
+        _ => None,
+    };
+    write_svg(args, &grid, level, &p_cells, start_xy, goal_xy)?;
+    Ok(report)
+}
+
+/// The heading at `start` pointing most directly at the goal among those where the body is
+/// free (lattice plans start from a standing robot of unknown heading).
+fn start_heading(grid: &GridMap, checker: &PoseChecker, start: Cell, goal: Cell) -> Option<u8> {
+    let (sx, sy) = grid.xy(start);
+    let (gx, gy) = grid.xy(goal);
+    let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
+    (0..adfa_footprint::HEADINGS)
+        .filter(|&h| checker.pose_free(start, h))
+        .min_by(|&a, &b| {
+            let da = angle_gap(adfa_footprint::heading_angle(a), want);
+            let db = angle_gap(adfa_footprint::heading_angle(b), want);
+            da.total_cmp(&db)
+        })
+        .map(|h| h as u8)
+}
+
+fn angle_gap(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+fn write_svg(
+    args: &PlanArgs,
+    grid: &GridMap,
+    level: Option<&ObstacleLevel<f64>>,
+    path: &[Cell],
+    start: (i64, i64),
+    goal: (i64, i64),
+) -> Result<(), CliError> {
+    let Some(file) = &args.svg else { return Ok(()) };
+    let mut svg = SvgMap::new(grid).title(format!(
+        "adfa plan ({})",
+        format!("{:?}", args.algo).to_lowercase()
+    ));
+    if let Some(l) = level {
+        svg = svg.level(grid, l);
+    }
+    if !path.is_empty() {
+        svg = svg.path(grid, path, "#1f77b4", "path");
+    }
+    svg = svg
+        .marker(start.0 as u32, start.1 as u32, Marker::Start, "start")
+        .marker(goal.0 as u32, goal.1 as u32, Marker::Goal, "goal");
+    svg.save(file)
+        .map_err(|e| CliError::new(format!("{}: cannot write: {e}", file.display())))
+}
+
 fn print_text(r: &PlanReport) {
     match r.cost {
-        Some(cost) => println!(
-            "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms ({})",
-            r.steps,
-            r.bound.unwrap_or(f64::INFINITY),
-            r.expansions,
-            r.seconds * 1e3,
-            r.algo
-        ),
+        Some(cost) => {
+            print!(
+                "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms ({})",
+                r.steps,
+                r.bound.unwrap_or(f64::INFINITY),
+                r.expansions,
+                r.seconds * 1e3,
+                r.algo
+            );
+            if let Some(l) = r.length_m {
+                print!(", length {l:.3} m");
+            }
+            if let Some(c) = r.min_clearance {
+                print!(", min clearance {c:.3} m");
+            }
+            println!();
+            if let Some(ids) = &r.path_ids {
+                println!("path: {ids:?}");
+            }
+        }
         None => println!(
             "no path: {} expansions, {:.3} ms ({})",
             r.expansions,
@@ -131,56 +579,4 @@ fn print_text(r: &PlanReport) {
             r.algo
         ),
     }
-}
-
-/// Runs one grid search with unit costs (1, √2) and returns its outcome and path.
-pub fn search_grid(
-    grid: &GridMap,
-    connectivity: Connectivity,
-    algo: Algo,
-    eps: f64,
-    start: Cell,
-    goal: Cell,
-) -> Result<(SearchOutcome<Cell, f64>, Vec<Cell>), CliError> {
-    let space = GridSpace::new(grid, connectivity, MoveCosts::unit());
-    let mut engine = Engine::new();
-    let mut path = Vec::new();
-    let target = Target(goal);
-    let outcome = match (algo, connectivity) {
-        (Algo::Dijkstra, _) => engine.search_into(
-            &space,
-            start,
-            &target,
-            &ZeroHeuristic,
-            &SearchParams::astar(),
-            &mut path,
-            &mut (),
-        )?,
-        (_, Connectivity::Eight) => {
-            let weight = if algo == Algo::Wastar { eps } else { 1.0 };
-            engine.search_into(
-                &space,
-                start,
-                &target,
-                &Octile::new(&space, goal),
-                &SearchParams::weighted(weight),
-                &mut path,
-                &mut (),
-            )?
-        }
-        (_, Connectivity::Four) => {
-            let weight = if algo == Algo::Wastar { eps } else { 1.0 };
-            engine.search_into(
-                &space,
-                start,
-                &target,
-                &Manhattan::new(&space, goal),
-                &SearchParams::weighted(weight),
-                &mut path,
-                &mut (),
-            )?
-        }
-    };
-    debug_assert!(outcome.status != SearchStatus::Found || !path.is_empty());
-    Ok((outcome, path))
 }
