@@ -9,3 +9,8 @@ pub mod cli;
 pub mod demo_map;
 pub mod graph_file;
 pub mod scenarios;
+
+/// The README's Rust examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
