@@ -8,7 +8,7 @@ use num_traits::{Bounded, Zero};
 ///
 /// Implemented for `u16`, `u32`, `u64`, `usize`, `i32`, `i64`, `f32` and `f64`. The engine only
 /// ever adds non-negative edge costs, so integer sums saturate instead of wrapping and floats
-/// are ordered through a total-order [`Cost::Key`].
+/// are ordered through a total-order `u64` [`Cost::key`].
 ///
 /// Edge costs that are NaN or negative are rejected by the engine with
 /// [`SearchError::InvalidEdgeCost`](crate::SearchError::InvalidEdgeCost), never a panic.
@@ -33,11 +33,9 @@ pub trait Cost:
     + Sync
     + 'static
 {
-    /// A totally ordered image of the cost, used as the priority-queue key.
-    type Key: Ord + Copy + Debug;
-
-    /// The key of this cost; `a.key() < b.key()` iff `a < b` for valid costs.
-    fn key(self) -> Self::Key;
+    /// A totally ordered `u64` image of the cost, used as the priority-queue key:
+    /// `a.key() < b.key()` iff `a < b` for valid costs (floats: IEEE total order).
+    fn key(self) -> u64;
 
     /// A 32-bit image of the cost for breaking ties between equal priorities: monotone
     /// (`a ≤ b` ⇒ `a.tie_key() ≤ b.tie_key()`) but possibly coarser than the cost.
@@ -65,9 +63,8 @@ pub trait Cost:
 macro_rules! impl_cost_uint {
     ($($t:ty),*) => {$(
         impl Cost for $t {
-            type Key = $t;
             #[inline(always)]
-            fn key(self) -> $t { self }
+            fn key(self) -> u64 { self as u64 }
             #[inline(always)]
             fn tie_key(self) -> u32 { self.min(u32::MAX as $t) as u32 }
             #[inline(always)]
@@ -93,9 +90,8 @@ impl_cost_uint!(u16, u32, u64, usize);
 macro_rules! impl_cost_int {
     ($($t:ty),*) => {$(
         impl Cost for $t {
-            type Key = $t;
             #[inline(always)]
-            fn key(self) -> $t { self }
+            fn key(self) -> u64 { (self as i64 as u64) ^ (1 << 63) }
             #[inline(always)]
             fn tie_key(self) -> u32 { self.clamp(0, u32::MAX as $t) as u32 }
             #[inline(always)]
@@ -121,13 +117,12 @@ impl_cost_int!(i32, i64);
 macro_rules! impl_cost_float {
     ($($t:ty => $bits:ty, $sbits:ty),*) => {$(
         impl Cost for $t {
-            type Key = $bits;
             #[inline(always)]
-            fn key(self) -> $bits {
+            fn key(self) -> u64 {
                 // IEEE total order (as `total_cmp`), mapped to an unsigned integer.
                 let b = self.to_bits() as $sbits;
                 let flipped = b ^ ((((b >> (<$sbits>::BITS - 1)) as $bits) >> 1) as $sbits);
-                (flipped as $bits) ^ (1 << (<$bits>::BITS - 1))
+                ((flipped as $bits) ^ (1 << (<$bits>::BITS - 1))) as u64
             }
             #[inline(always)]
             fn tie_key(self) -> u32 {

@@ -1,34 +1,49 @@
-//! The open list: a 4-ary min-heap of 16-byte entries with lazy deletion.
+//! The open list: a binary min-heap of 16-byte entries with lazy deletion.
 //!
-//! A 4-ary heap has half the depth of a binary one and its children share a cache line,
-//! which matters more than the extra comparisons per level on large frontiers.
+//! Entries are single `u128`s, so ordering two of them is one integer comparison. Measured
+//! against `std::collections::BinaryHeap` with (f, g, slot) entries and against 4- and 8-ary
+//! layouts on random512-30-0 (user time of 120 long queries: binary u128 1.20–1.30 s, 4-ary
+//! 1.29–1.42 s, std 1.53 s), the binary layout was fastest.
 
-/// One open-list entry: priority `f`, tie-break `tie` (larger first: the deepest node wins
-/// among equal `f`), and the node's slot.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub(crate) struct Entry<K> {
-    pub f: K,
-    pub tie: u32,
-    pub slot: u32,
-}
+/// One open-list entry packed into a `u128`: priority `f` (high 64 bits), the complement of
+/// the tie-break key (larger tie first: the deepest node wins among equal `f`), then the slot
+/// (a deterministic last resort). One integer comparison orders two entries.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) struct Entry(u128);
 
-impl<K: Ord + Copy> Entry<K> {
+impl Entry {
+    #[inline(always)]
+    pub fn new(f: u64, tie: u32, slot: u32) -> Self {
+        Entry((u128::from(f) << 64) | (u128::from(!tie) << 32) | u128::from(slot))
+    }
+
+    #[inline(always)]
+    pub fn slot(self) -> u32 {
+        self.0 as u32
+    }
+
+    #[inline(always)]
+    #[allow(dead_code)] // used by the anytime drivers
+    pub fn f(self) -> u64 {
+        (self.0 >> 64) as u64
+    }
+
     /// Whether `self` must leave the heap before `other`.
     #[inline(always)]
     fn before(&self, other: &Self) -> bool {
-        self.f < other.f || (self.f == other.f && self.tie > other.tie)
+        self.0 < other.0
     }
 }
 
-const ARITY: usize = 4;
+const ARITY: usize = 2;
 
-/// A d-ary (d = 4) min-heap ordered by [`Entry::before`].
+/// A d-ary (d = [`ARITY`]) min-heap ordered by [`Entry::before`].
 #[derive(Clone, Debug)]
-pub(crate) struct OpenList<K> {
-    data: Vec<Entry<K>>,
+pub(crate) struct OpenList {
+    data: Vec<Entry>,
 }
 
-impl<K: Ord + Copy> OpenList<K> {
+impl OpenList {
     pub fn new() -> Self {
         OpenList { data: Vec::new() }
     }
@@ -47,12 +62,12 @@ impl<K: Ord + Copy> OpenList<K> {
     /// The entries in no particular order.
     #[inline]
     #[allow(dead_code)] // used by the anytime drivers
-    pub fn entries(&self) -> &[Entry<K>] {
+    pub fn entries(&self) -> &[Entry] {
         &self.data
     }
 
     #[inline]
-    pub fn push(&mut self, e: Entry<K>) {
+    pub fn push(&mut self, e: Entry) {
         let mut i = self.data.len();
         self.data.push(e);
         // Sift up with a hole: move parents down until `e` fits.
@@ -69,7 +84,7 @@ impl<K: Ord + Copy> OpenList<K> {
     }
 
     #[inline]
-    pub fn pop(&mut self) -> Option<Entry<K>> {
+    pub fn pop(&mut self) -> Option<Entry> {
         let last = self.data.pop()?;
         let n = self.data.len();
         if n == 0 {
@@ -117,21 +132,17 @@ mod tests {
             state = state
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
-            let e = Entry {
-                f: (state >> 58) as u32,
-                tie: (state >> 20) as u32 % 7,
-                slot,
-            };
+            let e = Entry::new(state >> 58, (state >> 20) as u32 % 7, slot);
             items.push(e);
             h.push(e);
             if slot % 3 == 0 {
                 // interleave pops to exercise partial heaps
                 let popped = h.pop().unwrap();
-                items.retain(|x| x.slot != popped.slot);
+                items.retain(|x| x.slot() != popped.slot());
                 assert!(items.iter().all(|x| !x.before(&popped)));
             }
         }
-        let mut prev: Option<Entry<u32>> = None;
+        let mut prev: Option<Entry> = None;
         while let Some(e) = h.pop() {
             if let Some(p) = prev {
                 assert!(!e.before(&p), "{e:?} popped after {p:?}");

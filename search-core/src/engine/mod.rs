@@ -131,7 +131,7 @@ pub struct Engine<N, C: Cost> {
     /// Stamps in `query_base..current` belong to earlier iterations of this query: their `g`
     /// is valid, they are neither open nor closed now.
     pub(crate) query_base: u32,
-    pub(crate) heap: OpenList<C::Key>,
+    pub(crate) heap: OpenList,
     pub(crate) successors: Vec<(N, C)>,
     pub(crate) inconsistent: Vec<u32>,
     pub(crate) start_slot: u32,
@@ -274,11 +274,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         s.parent = NO_PARENT;
         s.stamp = cur;
         let f = g.add_saturating(heuristic.estimate(node).weighted(weight));
-        self.heap.push(Entry {
-            f: f.key(),
-            tie: g.tie_key(),
-            slot,
-        });
+        self.heap.push(Entry::new(f.key(), g.tie_key(), slot));
         Ok(slot)
     }
 
@@ -289,11 +285,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         let s = &mut self.slots[slot as usize];
         s.stamp = cur;
         let f = s.g.add_saturating(h.weighted(weight));
-        self.heap.push(Entry {
-            f: f.key(),
-            tie: s.g.tie_key(),
-            slot,
-        });
+        self.heap.push(Entry::new(f.key(), s.g.tie_key(), slot));
         let _ = space_node;
     }
 
@@ -330,7 +322,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             let Some(entry) = self.heap.pop() else {
                 break LoopEnd::Exhausted;
             };
-            let slot = entry.slot;
+            let slot = entry.slot();
             let s = self.slots[slot as usize];
             if s.stamp != cur {
                 // Stale: the node was closed through a cheaper entry. (A cheaper entry of the
@@ -412,11 +404,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 t.g = ng;
                 t.parent = slot;
                 let f = ng.add_saturating(heuristic.estimate(m).weighted(weight));
-                self.heap.push(Entry {
-                    f: f.key(),
-                    tie: ng.tie_key(),
-                    slot: j,
-                });
+                self.heap.push(Entry::new(f.key(), ng.tie_key(), j));
                 stats.generated += 1;
                 observer.on_generate(m, node, ng);
             }
