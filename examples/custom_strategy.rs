@@ -198,3 +198,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     Ok(())
 }
+
+#[test]
+fn example_runs() {
+    main().expect("the example runs");
+}

@@ -124,3 +124,8 @@ fn main() {
     );
     assert!(!p.nodes.contains(&sids[4]));
 }
+
+#[test]
+fn example_runs() {
+    main();
+}
