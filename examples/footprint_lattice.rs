@@ -14,7 +14,7 @@ fn main() {
     let mut grid = GridMap::new(40, 20).unwrap();
     for x in 0..40 {
         for y in 0..20 {
-            let in_corridor = (8..13).contains(&y) || x < 8 || x >= 32;
+            let in_corridor = (8..13).contains(&y) || !(8..32).contains(&x);
             if !in_corridor {
                 grid.set_free(x, y, false).unwrap();
             }
