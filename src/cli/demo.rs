@@ -78,32 +78,12 @@ pub fn run(args: DemoArgs) -> CliResult {
         return Ok(0);
     }
     println!(
-        "adfa demo: {}x{} map, start ({sx},{sy}) 'S', goal ({gx},{gy}) 'G', A* path '*'\n",
+        "adfa demo: {}x{} map ({} m cells), start ({sx},{sy}) 'S', goal ({gx},{gy}) 'G', A* path '*'\n",
         grid.width(),
-        grid.height()
+        grid.height(),
+        demo_map::RESOLUTION
     );
-    let on_path: std::collections::HashSet<Cell> = astar_path.iter().copied().collect();
-    for y in 0..grid.height() {
-        let line: String = (0..grid.width())
-            .map(|x| {
-                let c = grid
-                    .cell(i64::from(x), i64::from(y))
-                    .expect("inside the map");
-                if c == start {
-                    'S'
-                } else if c == goal {
-                    'G'
-                } else if on_path.contains(&c) {
-                    '*'
-                } else if grid.is_free(c) {
-                    '.'
-                } else {
-                    '#'
-                }
-            })
-            .collect();
-        println!("  {line}");
-    }
+    print_map(&grid, &astar_path, (sx, sy), (gx, gy));
     println!(
         "\n{:<12} {:>10} {:>7} {:>11} {:>10}",
         "algorithm", "cost", "steps", "expansions", "time ms"
@@ -119,4 +99,37 @@ pub fn run(args: DemoArgs) -> CliResult {
         );
     }
     Ok(0)
+}
+
+/// Prints `grid` downsampled to one character per 4 × 8 cells.
+fn print_map(grid: &adfa_grid_maps::GridMap, path: &[Cell], start: (i64, i64), goal: (i64, i64)) {
+    let on_path: std::collections::HashSet<(u32, u32)> = path
+        .iter()
+        .map(|&c| {
+            let (x, y) = grid.xy(c);
+            (x / 4, y / 8)
+        })
+        .collect();
+    for by in 0..grid.height().div_ceil(8) {
+        let line: String = (0..grid.width().div_ceil(4))
+            .map(|bx| {
+                let inside = |(x, y): (i64, i64)| x / 4 == i64::from(bx) && y / 8 == i64::from(by);
+                if inside(start) {
+                    return 'S';
+                }
+                if inside(goal) {
+                    return 'G';
+                }
+                if on_path.contains(&(bx, by)) {
+                    return '*';
+                }
+                let blocked = (0..8)
+                    .flat_map(|dy| (0..4).map(move |dx| (bx * 4 + dx, by * 8 + dy)))
+                    .filter(|&(x, y)| !grid.is_free_xy(i64::from(x), i64::from(y)))
+                    .count();
+                if blocked >= 8 { '#' } else { '.' }
+            })
+            .collect();
+        println!("  {line}");
+    }
 }
