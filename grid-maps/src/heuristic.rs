@@ -113,6 +113,10 @@ impl<C: Cost> Heuristic<Cell, C> for Euclidean<C> {
     fn estimate(&self, node: Cell) -> C {
         let (dx, dy) = self.to.delta(node);
         let d = f64::from(dx).hypot(f64::from(dy)) * self.scale;
-        C::from_f64(d).unwrap_or_else(C::zero)
+        // Round integer costs down (never up): that keeps the heuristic consistent.
+        match C::from_f64(d) {
+            Some(c) if c.to_f64() <= d => c,
+            _ => C::from_f64(d - 1.0).unwrap_or_else(C::zero),
+        }
     }
 }
