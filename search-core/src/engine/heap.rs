@@ -1,7 +1,8 @@
 //! The open list: a binary min-heap of 16-byte entries with lazy deletion.
 //!
 //! Entries are single `u128`s, so ordering two of them is one integer comparison; pops use
-//! Floyd's bottom-up sift (14 % fewer instructions than the textbook sift-down). Measured
+//! Floyd's bottom-up sift (the whole search ran 14 % fewer instructions than with the textbook
+//! sift-down, on random512-30-0 under callgrind). Measured
 //! against `std::collections::BinaryHeap` with (f, g, slot) entries and against 4- and 8-ary
 //! layouts on random512-30-0 (user time of 120 long queries: binary u128 1.20–1.30 s, 4-ary
 //! 1.29–1.42 s, std 1.53 s), the binary layout was fastest.
