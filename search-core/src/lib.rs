@@ -7,6 +7,8 @@
 //! - [`Heuristic`], [`Goal`]: closures or small types.
 //! - [`Engine`]: one reusable best-first engine giving A*, weighted A* and Dijkstra, with a
 //!   [`Budget`], an [`Observer`] hook and [`SearchStats`].
+//! - [`anytime`]: ARA* ([`AraStar`]) and restarting weighted A* over an [`EpsSchedule`],
+//!   reporting each [`Improvement`] with its proven bound.
 //!
 //! ```
 //! use adfa_search_core::{astar, HashIndexed, SearchSpace};
@@ -28,6 +30,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod anytime;
 pub mod budget;
 pub mod convenience;
 pub mod cost;
@@ -43,6 +46,10 @@ pub mod paths;
 pub mod search;
 pub mod space;
 
+pub use anytime::{
+    AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch, AraStar, EpsDecrement,
+    EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
+};
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
 pub use cost::Cost;

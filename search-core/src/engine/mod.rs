@@ -11,7 +11,7 @@ use crate::{
     Budget, BudgetLimit, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError, SearchOutcome,
     SearchResult, SearchStats, SearchStatus,
 };
-use heap::Entry;
+pub(crate) use heap::Entry;
 use std::collections::BinaryHeap;
 use std::time::Instant;
 
