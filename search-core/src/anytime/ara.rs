@@ -84,6 +84,11 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
             improvements: Vec::new(),
         }
     }
+
+    /// The improvements of the last search, in order.
+    pub fn improvements(&self) -> &[Improvement<C>] {
+        &self.improvements
+    }
 }
 
 /// Whether the expansion limit is used up.

@@ -54,6 +54,11 @@ impl<N: Copy + core::fmt::Debug, C: Cost> RestartingWeighted<N, C> {
             improvements: Vec::new(),
         }
     }
+
+    /// The improvements of the last search, in order.
+    pub fn improvements(&self) -> &[Improvement<C>] {
+        &self.improvements
+    }
 }
 
 impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {

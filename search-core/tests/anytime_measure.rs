@@ -1,0 +1,368 @@
+//! Measurements behind the anytime figures (not assertions): run with
+//! `cargo test --release -p adfa-search-core --test anytime_measure -- --ignored --nocapture`.
+//!
+//! - `figures`: per query of the longest scenario queries of 512² and larger maps, the time of
+//!   optimal A*, of ARA*'s first solution (ε = 2.5) and whole schedule (2.5 → 1.5 → 1), and of
+//!   restarting weighted A* over the same schedule; medians of the per-query ratios.
+//! - `deadline_lateness`: how late the result comes after the deadline, over many runs with
+//!   deadlines spread over the searches' running time.
+//!
+//! Knobs: ADFA_MEASURE_MAPS (comma list), ADFA_MEASURE_QUERIES (per map), ADFA_MEASURE_REPS.
+
+mod anytime_common;
+
+use adfa_grid_maps::{Cell, GridSpace, Octile};
+use adfa_search_core::{
+    AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, BestFirst, Budget, BudgetLimit, PathSearch,
+    RestartingWeighted, Target,
+};
+use anytime_common::{data_dir, load_map, load_scen, longest};
+use std::time::{Duration, Instant};
+
+fn env_usize(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+fn maps() -> Vec<String> {
+    std::env::var("ADFA_MEASURE_MAPS")
+        .unwrap_or_else(|_| {
+            "random512-30-0,random512-40-1,maze512-4-0,maze512-32-9,ost100d,brc202d".into()
+        })
+        .split(',')
+        .map(str::to_owned)
+        .collect()
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() {
+        f64::NAN
+    } else {
+        v[v.len() / 2]
+    }
+}
+
+/// Smallest of `reps` timings of `f` (the least disturbed run on a shared machine).
+fn best_of<R>(reps: usize, mut f: impl FnMut() -> R) -> (Duration, R) {
+    let mut best = Duration::MAX;
+    let mut out = None;
+    for _ in 0..reps.max(1) {
+        let t = Instant::now();
+        let r = f();
+        best = best.min(t.elapsed());
+        out = Some(r);
+    }
+    (best, out.unwrap())
+}
+
+#[test]
+#[ignore = "measurement; run with --release --ignored --nocapture"]
+fn figures() {
+    let Some(dir) = data_dir() else { return };
+    let nq = env_usize("ADFA_MEASURE_QUERIES", 20);
+    let reps = env_usize("ADFA_MEASURE_REPS", 3);
+    println!(
+        "{:<16} {:>3} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}",
+        "map",
+        "n",
+        "A* ms",
+        "first/A*",
+        "full/A*",
+        "rst/full",
+        "Σfirst",
+        "Σfull",
+        "Σrst/Σfull",
+        "expfull/A*"
+    );
+    let mut astar = BestFirst::<Cell, f64>::astar();
+    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+    let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            println!("{name}: missing");
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        let qs = longest(&load_scen(&dir, &name), nq);
+        let (mut first, mut full, mut rst, mut expr) = (vec![], vec![], vec![], vec![]);
+        let (mut s_astar, mut s_first, mut s_full, mut s_rst) = (0.0, 0.0, 0.0, 0.0);
+        let mut path = Vec::new();
+        for q in &qs {
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+            let h = Octile::new(&space, g);
+            let b = Budget::unlimited();
+            let (ta, oa) = best_of(reps, || {
+                astar
+                    .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                    .unwrap()
+            });
+            let (tf, of) = best_of(reps, || {
+                ara.search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                    .unwrap()
+            });
+            // Time to the first solution: the best of `reps` first-improvement stamps.
+            let mut t_first = f64::INFINITY;
+            for _ in 0..reps.max(1) {
+                ara.search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                    .unwrap();
+                t_first = t_first.min(ara.improvements()[0].seconds);
+            }
+            let (tr, _) = best_of(reps, || {
+                restart
+                    .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                    .unwrap()
+            });
+            assert!((of.cost.unwrap() - oa.cost.unwrap()).abs() < 1e-6);
+            let ta = ta.as_secs_f64();
+            first.push(t_first / ta);
+            full.push(tf.as_secs_f64() / ta);
+            rst.push(tr.as_secs_f64() / tf.as_secs_f64());
+            expr.push(of.stats.expanded as f64 / oa.stats.expanded as f64);
+            s_astar += ta;
+            s_first += t_first;
+            s_full += tf.as_secs_f64();
+            s_rst += tr.as_secs_f64();
+        }
+        println!(
+            "{:<16} {:>3} {:>9.3} {:>8.3} {:>8.3} {:>8.2} {:>8.3} {:>8.3} {:>8.2} {:>8.3}",
+            name,
+            qs.len(),
+            1e3 * s_astar / qs.len() as f64,
+            median(&mut first),
+            median(&mut full),
+            median(&mut rst),
+            s_first / s_astar,
+            s_full / s_astar,
+            s_rst / s_full,
+            median(&mut expr),
+        );
+    }
+    println!(
+        "first/A*, full/A*, rst/full, expfull/A*: medians of per-query ratios (best of {reps} runs each);"
+    );
+    println!("Σ: ratios of summed times over the map's queries.");
+}
+
+#[test]
+#[ignore = "measurement; run with --release --ignored --nocapture"]
+fn deadline_lateness() {
+    let Some(dir) = data_dir() else { return };
+    let nq = env_usize("ADFA_MEASURE_QUERIES", 20);
+    let runs_per_query = env_usize("ADFA_MEASURE_REPS", 25);
+    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+    let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+    let mut all_ara = Vec::new();
+    let mut all_rst = Vec::new();
+    println!(
+        "{:<16} {:>6} {:>10} {:>10} {:>10}   (lateness in µs, deadline-stopped runs)",
+        "map", "runs", "median", "p99", "worst"
+    );
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        let qs = longest(&load_scen(&dir, &name), nq);
+        let mut late = Vec::new();
+        let mut path = Vec::new();
+        for (qi, q) in qs.iter().enumerate() {
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+            let h = Octile::new(&space, g);
+            let t = Instant::now();
+            ara.search_anytime(
+                &space,
+                s,
+                &Target(g),
+                &h,
+                &Budget::unlimited(),
+                &mut path,
+                |_, _| {},
+            )
+            .unwrap();
+            let full = t.elapsed();
+            for r in 0..runs_per_query {
+                // Deadlines spread evenly over (0, 1.1 × the full run), shifted per query.
+                let frac =
+                    ((r as f64 + 0.5 + qi as f64 * 0.37) / runs_per_query as f64).fract() * 1.1;
+                let limit = full.mul_f64(frac);
+                for (which, sink) in [(0, &mut late), (1, &mut all_rst)] {
+                    let budget = Budget::unlimited().with_time_limit(limit);
+                    let deadline = budget.deadline.unwrap();
+                    let o = if which == 0 {
+                        ara.search_anytime(&space, s, &Target(g), &h, &budget, &mut path, |_, _| {})
+                    } else {
+                        restart.search_anytime(
+                            &space,
+                            s,
+                            &Target(g),
+                            &h,
+                            &budget,
+                            &mut path,
+                            |_, _| {},
+                        )
+                    }
+                    .unwrap();
+                    let back = Instant::now();
+                    if o.end == AnytimeEnd::Budget(BudgetLimit::Deadline) {
+                        sink.push(back.saturating_duration_since(deadline).as_secs_f64() * 1e6);
+                    }
+                }
+            }
+        }
+        all_ara.extend_from_slice(&late);
+        let n = late.len();
+        let worst = late.iter().copied().fold(0.0, f64::max);
+        let med = median(&mut late);
+        let p99 = if n > 0 {
+            late[(n * 99 / 100).min(n - 1)]
+        } else {
+            f64::NAN
+        };
+        println!(
+            "{:<16} {:>6} {:>10.1} {:>10.1} {:>10.1}",
+            name, n, med, p99, worst
+        );
+    }
+    for (label, v) in [("ARA* all", &mut all_ara), ("restart all", &mut all_rst)] {
+        let n = v.len();
+        let worst = v.iter().copied().fold(0.0, f64::max);
+        let med = median(v);
+        let p99 = if n > 0 {
+            v[(n * 99 / 100).min(n - 1)]
+        } else {
+            f64::NAN
+        };
+        println!(
+            "{:<16} {:>6} {:>10.1} {:>10.1} {:>10.1}",
+            label, n, med, p99, worst
+        );
+    }
+}
+
+#[test]
+#[ignore = "measurement; run with --release --ignored --nocapture"]
+fn per_iteration() {
+    if std::env::var_os("ADFA_MEASURE_INT").is_some() {
+        return per_iteration_int();
+    }
+    let Some(dir) = data_dir() else { return };
+    let nq = env_usize("ADFA_MEASURE_QUERIES", 5);
+    let mut astar = BestFirst::<Cell, f64>::astar();
+    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        for q in longest(&load_scen(&dir, &name), nq) {
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+            let h = Octile::new(&space, g);
+            let b = Budget::unlimited();
+            let mut path = Vec::new();
+            let oa = astar
+                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .unwrap();
+            let o = ara
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap();
+            let mut imps: Vec<String> = ara
+                .improvements()
+                .iter()
+                .map(|i| {
+                    format!(
+                        "eps {} cost {:.1} bound {:.3} exp {} t {:.1}ms",
+                        i.eps,
+                        i.cost,
+                        i.bound,
+                        i.expansions,
+                        i.seconds * 1e3
+                    )
+                })
+                .collect();
+            let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+            let orst = restart
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap();
+            imps.push(format!(
+                "restart: {:?} total exp {} {:.1}ms",
+                restart
+                    .improvements()
+                    .iter()
+                    .map(|i| (i.eps, i.expansions))
+                    .collect::<Vec<_>>(),
+                orst.stats.expanded,
+                orst.stats.elapsed.as_secs_f64() * 1e3
+            ));
+            println!(
+                "{name} opt {:.1} A* exp {} {:.1}ms | ARA* exp {} reopened {} {:.1}ms\n   {}",
+                oa.cost.unwrap(),
+                oa.stats.expanded,
+                oa.stats.elapsed.as_secs_f64() * 1e3,
+                o.stats.expanded,
+                o.stats.reopened,
+                o.stats.elapsed.as_secs_f64() * 1e3,
+                imps.join("\n   ")
+            );
+        }
+    }
+}
+
+fn per_iteration_int() {
+    let Some(dir) = data_dir() else { return };
+    let nq = env_usize("ADFA_MEASURE_QUERIES", 5);
+    let mut astar = BestFirst::<Cell, u32>::astar();
+    let mut ara = AraStar::<Cell, u32>::new(AnytimeConfig::default());
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::new(
+            &grid,
+            adfa_grid_maps::Connectivity::Eight,
+            adfa_grid_maps::MoveCosts::paper(),
+        );
+        for q in longest(&load_scen(&dir, &name), nq) {
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+            let h = Octile::new(&space, g);
+            let b = Budget::unlimited();
+            let mut path = Vec::new();
+            let oa = astar
+                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .unwrap();
+            let o = ara
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap();
+            let imps: Vec<String> = ara
+                .improvements()
+                .iter()
+                .map(|i| {
+                    format!(
+                        "eps {} cost {:.1} bound {:.3} exp {} t {:.1}ms",
+                        i.eps,
+                        i.cost as f64,
+                        i.bound,
+                        i.expansions,
+                        i.seconds * 1e3
+                    )
+                })
+                .collect();
+            println!(
+                "{name} opt {:.1} A* exp {} {:.1}ms | ARA* exp {} reopened {} {:.1}ms\n   {}",
+                oa.cost.unwrap() as f64,
+                oa.stats.expanded,
+                oa.stats.elapsed.as_secs_f64() * 1e3,
+                o.stats.expanded,
+                o.stats.reopened,
+                o.stats.elapsed.as_secs_f64() * 1e3,
+                imps.join("\n   ")
+            );
+        }
+    }
+}
