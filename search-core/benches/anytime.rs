@@ -1,1 +1,138 @@
-fn main() {}
+//! Criterion benchmarks of the anytime drivers on Moving AI maps (512² and larger): per map,
+//! the time of a batch of long scenario queries for
+//! - `astar`: optimal A* (the reference),
+//! - `ara_first`: ARA*'s first solution (schedule `2.5` only),
+//! - `ara_full`: ARA* over 2.5 → 1.5 → 1,
+//! - `restart_full`: weighted A* restarted at 2.5, 1.5 and 1.
+//!
+//! `cargo bench -p adfa-search-core --bench anytime`; data from ADFA_BENCH_DATA or
+//! `<workspace>/../shared/benchmarks/movingai` (skipped with a note when absent). Knobs:
+//! ADFA_BENCH_MAPS (comma list), ADFA_BENCH_QUERIES (per map, default 8). Per-query ratios
+//! and the deadline lateness are printed by the `anytime_measure` ignored tests.
+
+#[path = "../tests/anytime_common/mod.rs"]
+mod anytime_common;
+
+use adfa_grid_maps::{Cell, GridSpace, Octile};
+use adfa_search_core::{
+    AnytimeConfig, AnytimeSearch, AraStar, BestFirst, Budget, EpsList, PathSearch,
+    RestartingWeighted, Target,
+};
+use anytime_common::{data_dir, load_map, load_scen, longest};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn bench(c: &mut Criterion) {
+    let Some(dir) = data_dir() else { return };
+    let maps = std::env::var("ADFA_BENCH_MAPS")
+        .unwrap_or_else(|_| "random512-30-0,random512-40-1,maze512-4-0,ost100d,brc202d".into());
+    let n: usize = std::env::var("ADFA_BENCH_QUERIES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(8);
+    for name in maps.split(',') {
+        let Some(grid) = load_map(&dir, name) else {
+            eprintln!("note: {name} missing; skipping");
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        let queries: Vec<(Cell, Cell)> = longest(&load_scen(&dir, name), n)
+            .iter()
+            .filter_map(|q| {
+                Some((
+                    grid.cell(q.start.0, q.start.1)?,
+                    grid.cell(q.goal.0, q.goal.1)?,
+                ))
+            })
+            .collect();
+        let mut group = c.benchmark_group(format!("anytime/{name}/{}q", queries.len()));
+        group
+            .sample_size(10)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(3));
+        let budget = Budget::unlimited();
+        let mut path = Vec::new();
+
+        let mut astar = BestFirst::<Cell, f64>::astar();
+        group.bench_function("astar", |b| {
+            b.iter(|| {
+                for &(s, g) in &queries {
+                    let h = Octile::new(&space, g);
+                    black_box(
+                        astar
+                            .search_path(&space, s, &Target(g), &h, &budget, &mut path)
+                            .unwrap(),
+                    );
+                }
+            })
+        });
+        let mut first =
+            AraStar::<Cell, f64>::new(AnytimeConfig::new(EpsList::new(vec![2.5]).unwrap()));
+        group.bench_function("ara_first", |b| {
+            b.iter(|| {
+                for &(s, g) in &queries {
+                    let h = Octile::new(&space, g);
+                    black_box(
+                        first
+                            .search_anytime(
+                                &space,
+                                s,
+                                &Target(g),
+                                &h,
+                                &budget,
+                                &mut path,
+                                |_, _| {},
+                            )
+                            .unwrap(),
+                    );
+                }
+            })
+        });
+        let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+        group.bench_function("ara_full", |b| {
+            b.iter(|| {
+                for &(s, g) in &queries {
+                    let h = Octile::new(&space, g);
+                    black_box(
+                        ara.search_anytime(
+                            &space,
+                            s,
+                            &Target(g),
+                            &h,
+                            &budget,
+                            &mut path,
+                            |_, _| {},
+                        )
+                        .unwrap(),
+                    );
+                }
+            })
+        });
+        let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+        group.bench_function("restart_full", |b| {
+            b.iter(|| {
+                for &(s, g) in &queries {
+                    let h = Octile::new(&space, g);
+                    black_box(
+                        restart
+                            .search_anytime(
+                                &space,
+                                s,
+                                &Target(g),
+                                &h,
+                                &budget,
+                                &mut path,
+                                |_, _| {},
+                            )
+                            .unwrap(),
+                    );
+                }
+            })
+        });
+        group.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

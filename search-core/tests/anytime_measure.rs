@@ -366,3 +366,68 @@ fn per_iteration_int() {
         }
     }
 }
+
+/// Why later iterations cost what they cost: per re-expansion, how much g improved.
+#[test]
+#[ignore = "measurement; run with --release --ignored --nocapture"]
+fn reexpansion_census() {
+    #[derive(Default)]
+    struct Census {
+        last: std::collections::HashMap<Cell, f64>,
+        goal: Option<Cell>,
+        deltas: Vec<f64>,
+        same: usize,
+    }
+    impl adfa_search_core::Observer<Cell, f64> for Census {
+        fn on_expand(&mut self, node: Cell, g: f64) {
+            if Some(node) == self.goal {
+                return;
+            }
+            if let Some(prev) = self.last.insert(node, g) {
+                if g >= prev {
+                    self.same += 1;
+                } else {
+                    self.deltas.push(prev - g);
+                }
+            }
+        }
+    }
+    let Some(dir) = data_dir() else { return };
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        let q = longest(&load_scen(&dir, &name), 1)[0];
+        let s = grid.cell(q.start.0, q.start.1).unwrap();
+        let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+        let h = Octile::new(&space, g);
+        let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+        let mut c = Census {
+            goal: Some(g),
+            ..Default::default()
+        };
+        let o = ara
+            .search_observed(
+                &space,
+                s,
+                &Target(g),
+                &h,
+                &Budget::unlimited(),
+                &mut Vec::new(),
+                |_, _| {},
+                &mut c,
+            )
+            .unwrap();
+        let n = c.deltas.len();
+        let mut d = c.deltas.clone();
+        let med = median(&mut d);
+        let small = c.deltas.iter().filter(|&&x| x < 1.0).count();
+        println!(
+            "{name}: {} expansions, {} distinct nodes, {n} re-expansions (median g drop {med:.3}, {small} below 1 cell), {} without improvement",
+            o.stats.expanded,
+            c.last.len(),
+            c.same
+        );
+    }
+}

@@ -289,3 +289,44 @@ fn seeded_sweep_of_tight_bounds() {
     }
     assert!(checked > 7000, "only {checked} solvable cases");
 }
+
+/// Records, per node, the g of its last expansion and fails on a re-expansion that does not
+/// lower g (ARA* re-expands a node only when its g improved).
+#[derive(Default)]
+struct ReexpansionCheck {
+    last: std::collections::HashMap<Cell, f64>,
+    goal: Option<Cell>,
+    violations: usize,
+    reexpanded: usize,
+}
+
+impl adfa_search_core::Observer<Cell, f64> for ReexpansionCheck {
+    fn on_expand(&mut self, node: Cell, g: f64) {
+        if Some(node) == self.goal {
+            return; // the goal is taken off the open list, never expanded
+        }
+        if let Some(&prev) = self.last.get(&node) {
+            self.reexpanded += 1;
+            if g >= prev {
+                self.violations += 1;
+            }
+        }
+        self.last.insert(node, g);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// No wasted work: a node is expanded again only with a strictly smaller g.
+    #[test]
+    fn reexpansions_only_after_improvement((w, h, mask, s, g) in grid_strategy(), steps in schedule_strategy()) {
+        let (grid, s, g) = setup(w, h, &mask, s, g);
+        let space = GridSpace::eight(&grid);
+        let heur = Octile::new(&space, g);
+        let mut ara = AraStar::new(AnytimeConfig::new(EpsList::new(steps).unwrap()));
+        let mut check = ReexpansionCheck { goal: Some(g), ..Default::default() };
+        ara.search_observed(&space, s, &Target(g), &heur, &Budget::unlimited(), &mut Vec::new(), |_, _| {}, &mut check).unwrap();
+        prop_assert_eq!(check.violations, 0, "{} of {} re-expansions without improvement", check.violations, check.reexpanded);
+    }
+}

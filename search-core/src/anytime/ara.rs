@@ -7,8 +7,8 @@ use super::{
 };
 use crate::engine::LoopEnd;
 use crate::{
-    Budget, BudgetLimit, ClosedPolicy, Cost, DenseSpace, Engine, Goal, Heuristic, PathSearch,
-    SearchError, SearchOutcome, SearchParams, SearchStats, SearchStatus,
+    Budget, BudgetLimit, ClosedPolicy, Cost, DenseSpace, Engine, Goal, Heuristic, Observer,
+    PathSearch, SearchError, SearchOutcome, SearchParams, SearchStats, SearchStatus,
 };
 use std::time::Instant;
 
@@ -96,21 +96,30 @@ fn out_of_expansions(budget: &Budget, stats: &SearchStats) -> bool {
     budget.max_expansions.is_some_and(|m| stats.expanded >= m)
 }
 
-impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
-    fn search_anytime<G, H, F>(
+impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
+    /// [`AnytimeSearch::search_anytime`] with an [`Observer`] that sees every expansion and
+    /// generation of every iteration (expansion traces for replays; `()` costs nothing).
+    ///
+    /// # Errors
+    /// As [`AnytimeSearch::search_anytime`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn search_observed<S, G, H, F, O>(
         &mut self,
         space: &S,
-        start: S::Node,
+        start: N,
         goal: &G,
         heuristic: &H,
         budget: &Budget,
-        path: &mut Vec<S::Node>,
+        path: &mut Vec<N>,
         mut on_improvement: F,
-    ) -> Result<AnytimeOutcome<S::Node, S::Cost>, SearchError>
+        observer: &mut O,
+    ) -> Result<AnytimeOutcome<N, C>, SearchError>
     where
-        G: Goal<S::Node> + ?Sized,
-        H: Heuristic<S::Node, S::Cost>,
-        F: FnMut(&Improvement<S::Cost>, &[S::Node]),
+        S: DenseSpace<Node = N, Cost = C>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, C>,
+        F: FnMut(&Improvement<C>, &[N]),
+        O: Observer<N, C>,
     {
         let t0 = Instant::now();
         path.clear();
@@ -131,7 +140,7 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
         eng.start_slot = eng.seed(
             space,
             start,
-            <S::Cost as num_traits::Zero>::zero(),
+            <C as num_traits::Zero>::zero(),
             heuristic,
             eps,
         )?;
@@ -150,18 +159,12 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
         let mut stats = SearchStats::default();
         let mut best = None;
         let mut goal_slot = None;
-        let mut incumbent: Option<S::Cost> = None;
+        let mut incumbent: Option<C> = None;
         let mut proven = f64::INFINITY;
         let mut done_eps = f64::INFINITY;
         let end = loop {
             let r = eng.run_loop(
-                space,
-                goal,
-                heuristic,
-                &params,
-                &mut (),
-                &mut stats,
-                &mut best,
+                space, goal, heuristic, &params, observer, &mut stats, &mut best,
             )?;
             match r {
                 LoopEnd::Goal(slot) => {
@@ -175,8 +178,17 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
                         incumbent = Some(c);
                     }
                     let cost = incumbent.unwrap_or(c);
-                    let (gathered, lb) = eng.gather_open(space, heuristic, goal_slot);
-                    let tightened = proven.min(eps).min(lower_bound_ratio(cost, lb)).max(1.0);
+                    // After the deadline (or a cancel) the answer goes back at once, with
+                    // the ε bound: the lower bound costs a pass over OPEN.
+                    let late = budget.interrupted();
+                    let gathered = match late {
+                        None => Some(eng.gather_open(space, heuristic, goal_slot)),
+                        Some(_) => None,
+                    };
+                    let ratio = gathered
+                        .as_ref()
+                        .map_or(f64::INFINITY, |(_, lb)| lower_bound_ratio(cost, *lb));
+                    let tightened = proven.min(eps).min(ratio).max(1.0);
                     if better || tightened < proven {
                         proven = tightened;
                         let imp = Improvement {
@@ -193,20 +205,27 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
                     while k < steps.len() && steps[k] >= proven {
                         k += 1; // already proven: nothing to search for
                     }
-                    if proven <= 1.0 || k >= steps.len() {
-                        eng.drop_gathered(gathered);
-                        break AnytimeEnd::Finished;
-                    }
-                    if let Some(limit) = budget.interrupted() {
-                        eng.drop_gathered(gathered);
-                        break AnytimeEnd::Budget(limit);
-                    }
+                    let finished = proven <= 1.0 || k >= steps.len();
+                    // Checked again: the callback may have cancelled.
+                    let late = late.or_else(|| budget.interrupted());
+                    let (gathered, goal_g) = match (gathered, late) {
+                        (Some((gathered, _)), None) if !finished => (gathered, eng.g(slot)),
+                        (gathered, late) => {
+                            if let Some((gathered, _)) = gathered {
+                                eng.drop_gathered(gathered);
+                            }
+                            break match (finished, late) {
+                                (false, Some(limit)) => AnytimeEnd::Budget(limit),
+                                _ => AnytimeEnd::Finished,
+                            };
+                        }
+                    };
                     if out_of_expansions(budget, &stats) {
                         eng.drop_gathered(gathered);
                         break AnytimeEnd::Budget(BudgetLimit::Expansions);
                     }
                     eps = steps[k];
-                    eng.reopen_gathered(space, heuristic, gathered, eps);
+                    eng.reopen_gathered(space, heuristic, gathered, eps, slot, goal_g);
                     params.weight = eps;
                     params.budget.deadline = budget.deadline;
                 }
@@ -219,7 +238,9 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
                     };
                 }
                 LoopEnd::Budget(limit) => {
-                    if let Some(cost) = incumbent {
+                    // Without clock pressure (an expansion limit), tighten the bound with the
+                    // interrupted iteration's open list; after a deadline or cancel, return.
+                    if let (Some(cost), BudgetLimit::Expansions) = (incumbent, limit) {
                         let (gathered, lb) = eng.gather_open(space, heuristic, goal_slot);
                         proven = proven.min(lower_bound_ratio(cost, lb)).max(1.0);
                         eng.drop_gathered(gathered);
@@ -254,6 +275,35 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
             eps: done_eps,
             stats,
         })
+    }
+}
+
+impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
+    fn search_anytime<G, H, F>(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: &G,
+        heuristic: &H,
+        budget: &Budget,
+        path: &mut Vec<S::Node>,
+        on_improvement: F,
+    ) -> Result<AnytimeOutcome<S::Node, S::Cost>, SearchError>
+    where
+        G: Goal<S::Node> + ?Sized,
+        H: Heuristic<S::Node, S::Cost>,
+        F: FnMut(&Improvement<S::Cost>, &[S::Node]),
+    {
+        self.search_observed(
+            space,
+            start,
+            goal,
+            heuristic,
+            budget,
+            path,
+            on_improvement,
+            &mut (),
+        )
     }
 
     fn improvements(&self) -> &[Improvement<S::Cost>] {

@@ -55,13 +55,16 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     }
 
     /// Starts the next iteration with the gathered nodes open, keyed `g + eps·h`
-    /// (duplicates dropped).
+    /// (duplicates dropped). Nodes with `g + h ≥ goal_g` (other than the goal) can never be
+    /// expanded before the goal again, at any ε ≥ 1: they are left out (not open, `g` kept).
     pub(crate) fn reopen_gathered<S, H>(
         &mut self,
         space: &S,
         heuristic: &H,
         gathered: Gathered<C::Key>,
         eps: f64,
+        goal_slot: u32,
+        goal_g: C,
     ) where
         S: DenseSpace<Node = N, Cost = C>,
         H: Heuristic<N, C>,
@@ -75,8 +78,11 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             if s.stamp == cur {
                 return false; // already reinserted (a node improved twice while closed)
             }
-            s.stamp = cur;
             let h = heuristic.estimate(space.node(e.slot as usize));
+            if e.slot != goal_slot && s.g.add_saturating(h) >= goal_g {
+                return false;
+            }
+            s.stamp = cur;
             e.f = s.g.add_saturating(h.weighted(eps)).key();
             e.g = s.g.key();
             true
