@@ -86,7 +86,10 @@ where
     Ok(())
 }
 
-fn grid_strategy() -> impl Strategy<Value = (u32, u32, Vec<bool>, (u32, u32), (u32, u32))> {
+/// Width, height, free mask, start, goal.
+type GridCase = (u32, u32, Vec<bool>, (u32, u32), (u32, u32));
+
+fn grid_strategy() -> impl Strategy<Value = GridCase> {
     (3u32..28, 3u32..28, 0.0f64..0.45).prop_flat_map(|(w, h, density)| {
         let n = (w * h) as usize;
         (

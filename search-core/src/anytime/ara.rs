@@ -24,9 +24,15 @@ use std::time::Instant;
 /// open for the next iteration.
 ///
 /// After each iteration the bound `min(ε, cost / min over OPEN ∪ INCONS of (g + h))` is
-/// proven (1 when nothing is open), and schedule steps at or above it are skipped. When the
-/// budget ends an iteration, the best solution so far is returned with the bound tightened by
-/// the interrupted iteration's open list.
+/// proven (1 when nothing is open), and schedule steps at or above it are skipped. Between
+/// iterations, open nodes with `g + h > g(goal)` are dropped (they can never be expanded
+/// before the goal again).
+///
+/// Budget: the expansion limit counts all iterations. When the budget ends an iteration, the
+/// best solution so far is returned. After a deadline or a cancel the driver returns at once:
+/// a solution found past the deadline carries the bound ε (computing the lower bound would
+/// take a pass over the open list); an expansion limit instead tightens the bound with the
+/// interrupted iteration's open list.
 ///
 /// Goals: any [`Goal`] predicate. Goal nodes are not expanded (as in the engine), and the
 /// bounds hold when the heuristic is admissible with respect to the goal set (in particular
@@ -208,8 +214,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
                     let finished = proven <= 1.0 || k >= steps.len();
                     // Checked again: the callback may have cancelled.
                     let late = late.or_else(|| budget.interrupted());
-                    let (gathered, goal_g) = match (gathered, late) {
-                        (Some((gathered, _)), None) if !finished => (gathered, eng.g(slot)),
+                    let gathered = match (gathered, late) {
+                        (Some((gathered, _)), None) if !finished => gathered,
                         (gathered, late) => {
                             if let Some((gathered, _)) = gathered {
                                 eng.drop_gathered(gathered);
@@ -225,7 +231,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
                         break AnytimeEnd::Budget(BudgetLimit::Expansions);
                     }
                     eps = steps[k];
-                    eng.reopen_gathered(space, heuristic, gathered, eps, slot, goal_g);
+                    eng.reopen_gathered(space, heuristic, gathered, eps, slot);
                     params.weight = eps;
                     params.budget.deadline = budget.deadline;
                 }

@@ -55,8 +55,12 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     }
 
     /// Starts the next iteration with the gathered nodes open, keyed `g + eps·h`
-    /// (duplicates dropped). Nodes with `g + h ≥ goal_g` (other than the goal) can never be
-    /// expanded before the goal again, at any ε ≥ 1: they are left out (not open, `g` kept).
+    /// (duplicates dropped).
+    ///
+    /// Nodes whose key exceeds the goal's at both ε = 1 and ε = `eps` exceed it at every ε in
+    /// between, so they can never be expanded before the goal in this or a later iteration
+    /// (the goal stays open, and its key only falls): they are left out (not open, `g` kept;
+    /// a cheaper path reopens them as usual). With `h = 0` on the goal this is `g + h > g(goal)`.
     pub(crate) fn reopen_gathered<S, H>(
         &mut self,
         space: &S,
@@ -64,11 +68,14 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         gathered: Gathered<C::Key>,
         eps: f64,
         goal_slot: u32,
-        goal_g: C,
     ) where
         S: DenseSpace<Node = N, Cost = C>,
         H: Heuristic<N, C>,
     {
+        let goal_g = self.slots[goal_slot as usize].g;
+        let goal_h = heuristic.estimate(space.node(goal_slot as usize));
+        let goal_one = goal_g.add_saturating(goal_h);
+        let goal_eps = goal_g.add_saturating(goal_h.weighted(eps));
         self.begin_iteration();
         let cur = self.current;
         let slots = &mut self.slots;
@@ -79,11 +86,12 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 return false; // already reinserted (a node improved twice while closed)
             }
             let h = heuristic.estimate(space.node(e.slot as usize));
-            if e.slot != goal_slot && s.g.add_saturating(h) >= goal_g {
+            let f = s.g.add_saturating(h.weighted(eps));
+            if e.slot != goal_slot && f > goal_eps && s.g.add_saturating(h) > goal_one {
                 return false;
             }
             s.stamp = cur;
-            e.f = s.g.add_saturating(h.weighted(eps)).key();
+            e.f = f.key();
             e.g = s.g.key();
             true
         });
