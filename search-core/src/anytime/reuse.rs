@@ -105,3 +105,88 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         self.heap = BinaryHeap::from(entries);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{AnytimeSearch, AraStar, Budget, DenseSpace, SearchSpace, Target};
+
+    /// A 16×16 8-connected grid with a wall, costs 10/14 (no corner rule needed here).
+    struct Grid;
+    const W: i32 = 16;
+    fn blocked(x: i32, y: i32) -> bool {
+        x == 8 && y < 13
+    }
+    impl SearchSpace for Grid {
+        type Node = (i32, i32);
+        type Cost = u32;
+        fn successors(&self, (x, y): (i32, i32), out: &mut Vec<((i32, i32), u32)>) {
+            for dx in -1..=1 {
+                for dy in -1..=1 {
+                    let (nx, ny) = (x + dx, y + dy);
+                    if (dx, dy) != (0, 0)
+                        && (0..W).contains(&nx)
+                        && (0..W).contains(&ny)
+                        && !blocked(nx, ny)
+                    {
+                        out.push(((nx, ny), if dx != 0 && dy != 0 { 14 } else { 10 }));
+                    }
+                }
+            }
+        }
+    }
+    impl DenseSpace for Grid {
+        fn node_bound(&self) -> usize {
+            (W * W) as usize
+        }
+        fn index(&self, (x, y): (i32, i32)) -> usize {
+            (y * W + x) as usize
+        }
+        fn node(&self, i: usize) -> (i32, i32) {
+            (i as i32 % W, i as i32 / W)
+        }
+    }
+
+    #[test]
+    fn stamp_wraparound_between_iterations_keeps_results() {
+        let goal = (15, 0);
+        let h = |(x, y): (i32, i32)| {
+            let (dx, dy) = ((goal.0 - x).unsigned_abs(), (goal.1 - y).unsigned_abs());
+            10 * dx.max(dy) + 4 * dx.min(dy)
+        };
+        let mut fresh = AraStar::default();
+        let want = fresh
+            .run(&Grid, (0, 0), &Target(goal), &h, &Budget::unlimited())
+            .unwrap();
+        assert!(
+            want.improvements.len() >= 2,
+            "several iterations, so the wrap falls between them"
+        );
+        for offset in [1034, 1032, 1030, 1028, 1026, 1024, 1020] {
+            // Every begin_query / begin_iteration adds 2: land the wrap on every step.
+            // (Stamps only grow: jump forward from a used engine, never back.)
+            let mut warm = AraStar::default();
+            warm.run(&Grid, (3, 5), &Target(goal), &h, &Budget::unlimited())
+                .unwrap();
+            warm.engine.current = u32::MAX - offset;
+            warm.engine.query_base = warm.engine.current;
+            for _ in 0..3 {
+                let got = warm
+                    .run(&Grid, (0, 0), &Target(goal), &h, &Budget::unlimited())
+                    .unwrap();
+                assert_eq!(got.path, want.path, "offset {offset}");
+                assert_eq!(got.stats.expanded, want.stats.expanded, "offset {offset}");
+                assert_eq!(
+                    got.improvements,
+                    want.improvements
+                        .iter()
+                        .zip(&got.improvements)
+                        .map(|(w, g)| crate::Improvement {
+                            seconds: g.seconds,
+                            ..*w
+                        })
+                        .collect::<Vec<_>>()
+                );
+            }
+        }
+    }
+}
