@@ -13,8 +13,8 @@ mod anytime_common;
 
 use adfa_grid_maps::{Cell, GridSpace, Octile};
 use adfa_search_core::{
-    AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, BestFirst, Budget, BudgetLimit, PathSearch,
-    RestartingWeighted, Target,
+    AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, BestFirst, Budget, BudgetLimit,
+    EpsDecrement, EpsList, PathSearch, RestartingWeighted, Target,
 };
 use anytime_common::{data_dir, load_map, load_scen, longest};
 use std::time::{Duration, Instant};
@@ -34,6 +34,17 @@ fn maps() -> Vec<String> {
         .split(',')
         .map(str::to_owned)
         .collect()
+}
+
+/// ADFA_MEASURE_SCHEDULE: a list such as `2.5,1.5,1`, or `dec:<step>` for 2.5 down to 1.
+fn schedule() -> AnytimeConfig {
+    match std::env::var("ADFA_MEASURE_SCHEDULE") {
+        Ok(s) if s.starts_with("dec:") => {
+            AnytimeConfig::new(EpsDecrement::new(2.5, s[4..].parse().unwrap(), 1.0).unwrap())
+        }
+        Ok(s) => AnytimeConfig::new(s.parse::<EpsList>().unwrap()),
+        Err(_) => AnytimeConfig::default(),
+    }
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -78,8 +89,10 @@ fn figures() {
         "expfull/A*"
     );
     let mut astar = BestFirst::<Cell, f64>::astar();
-    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
-    let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+    let cfg = schedule();
+    println!("schedule {:?}", cfg.schedule);
+    let mut ara = AraStar::<Cell, f64>::new(cfg.clone());
+    let mut restart = RestartingWeighted::<Cell, f64>::new(cfg);
     for name in maps() {
         let Some(grid) = load_map(&dir, &name) else {
             println!("{name}: missing");
@@ -153,8 +166,8 @@ fn deadline_lateness() {
     let Some(dir) = data_dir() else { return };
     let nq = env_usize("ADFA_MEASURE_QUERIES", 20);
     let runs_per_query = env_usize("ADFA_MEASURE_REPS", 25);
-    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
-    let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+    let mut ara = AraStar::<Cell, f64>::new(schedule());
+    let mut restart = RestartingWeighted::<Cell, f64>::new(schedule());
     let mut all_ara = Vec::new();
     let mut all_rst = Vec::new();
     println!(

@@ -14,6 +14,15 @@
 //! A zero or past deadline is valid: the search stops at its first budget check and reports
 //! [`AnytimeEnd::Budget`] without a solution — unless
 //! [`AnytimeConfig::at_least_one_solution`] asks for the first one regardless of the clock.
+//! The clock and the cancel flag are read every
+//! [`CHECK_INTERVAL`](crate::budget::CHECK_INTERVAL) expansions and between iterations; after
+//! them the driver returns without further passes over the open list.
+//!
+//! Where reuse pays: ARA* re-expands a node in a later iteration only when its `g` improved,
+//! but on grids the `g` values of a weighted search are mostly suboptimal, and an improvement
+//! propagates to everything reached through the node. With few, large ε steps (the paper's
+//! 2.5 → 1.5 → 1) ARA* then does about the work of the restarts; with many small steps it is
+//! several times cheaper (the `anytime_measure` tests print the figures).
 //!
 //! ```
 //! use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, HashIndexed, SearchSpace, Target};
