@@ -444,3 +444,45 @@ fn reexpansion_census() {
         );
     }
 }
+
+/// One query, for profilers (`valgrind --tool=callgrind`, `perf`): ADFA_PROFILE =
+/// `astar` | `ara` | `restart`, on the longest query of the first ADFA_MEASURE_MAPS map.
+#[test]
+#[ignore = "profiling target"]
+fn profile_one() {
+    let Some(dir) = data_dir() else { return };
+    let name = maps()[0].clone();
+    let Some(grid) = load_map(&dir, &name) else {
+        return;
+    };
+    let space = GridSpace::eight(&grid);
+    let q = longest(&load_scen(&dir, &name), 1)[0];
+    let s = grid.cell(q.start.0, q.start.1).unwrap();
+    let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+    let h = Octile::new(&space, g);
+    let b = Budget::unlimited();
+    let mut path = Vec::new();
+    let which = std::env::var("ADFA_PROFILE").unwrap_or_else(|_| "ara".into());
+    let t = Instant::now();
+    let exp = match which.as_str() {
+        "astar" => {
+            BestFirst::<Cell, f64>::astar()
+                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .unwrap()
+                .stats
+        }
+        "restart" => {
+            RestartingWeighted::<Cell, f64>::new(schedule())
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap()
+                .stats
+        }
+        _ => {
+            AraStar::<Cell, f64>::new(schedule())
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap()
+                .stats
+        }
+    };
+    println!("{which} on {name}: {exp:?}, in {:?}", t.elapsed());
+}
