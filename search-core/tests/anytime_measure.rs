@@ -222,7 +222,16 @@ fn deadline_lateness() {
                     .unwrap();
                     let back = Instant::now();
                     if o.end == AnytimeEnd::Budget(BudgetLimit::Deadline) {
-                        sink.push(back.saturating_duration_since(deadline).as_secs_f64() * 1e6);
+                        let l = back.saturating_duration_since(deadline).as_secs_f64() * 1e6;
+                        sink.push(l);
+                        if which == 0 && std::env::var_os("ADFA_MEASURE_VERBOSE").is_some() {
+                            println!(
+                                "  {name} q{qi} found {} eps {} exp {} late {l:.1}µs",
+                                o.status.is_found(),
+                                o.eps,
+                                o.stats.expanded
+                            );
+                        }
                     }
                 }
             }
