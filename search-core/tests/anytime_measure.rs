@@ -76,7 +76,7 @@ fn figures() {
     let nq = env_usize("ADFA_MEASURE_QUERIES", 20);
     let reps = env_usize("ADFA_MEASURE_REPS", 3);
     println!(
-        "{:<16} {:>3} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}",
+        "{:<15} {:>3} {:>7} | {:>8} {:>8} {:>8} | {:>7} {:>7} {:>8} | {:>8} {:>8} {:>8}",
         "map",
         "n",
         "A* ms",
@@ -85,8 +85,10 @@ fn figures() {
         "rst/full",
         "Σfirst",
         "Σfull",
-        "Σrst/Σfull",
-        "expfull/A*"
+        "Σrst/full",
+        "xfirst",
+        "xfull",
+        "xrst/full"
     );
     let mut astar = BestFirst::<Cell, f64>::astar();
     let cfg = schedule();
@@ -100,7 +102,7 @@ fn figures() {
         };
         let space = GridSpace::eight(&grid);
         let qs = longest(&load_scen(&dir, &name), nq);
-        let (mut first, mut full, mut rst, mut expr) = (vec![], vec![], vec![], vec![]);
+        let mut r: [Vec<f64>; 6] = Default::default();
         let (mut s_astar, mut s_first, mut s_full, mut s_rst) = (0.0, 0.0, 0.0, 0.0);
         let mut path = Vec::new();
         for q in &qs {
@@ -108,56 +110,76 @@ fn figures() {
             let g = grid.cell(q.goal.0, q.goal.1).unwrap();
             let h = Octile::new(&space, g);
             let b = Budget::unlimited();
-            let (ta, oa) = best_of(reps, || {
-                astar
-                    .search_path(&space, s, &Target(g), &h, &b, &mut path)
-                    .unwrap()
-            });
-            let (tf, of) = best_of(reps, || {
-                ara.search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                    .unwrap()
-            });
-            // Time to the first solution: the best of `reps` first-improvement stamps.
-            let mut t_first = f64::INFINITY;
+            // Interleaved repetitions, the fastest of each kept (least disturbed by load).
+            let (mut ta, mut tf, mut t1, mut tr) = (f64::MAX, f64::MAX, f64::MAX, f64::MAX);
+            let (mut oa, mut of, mut or) = (None, None, None);
+            let mut x1 = 0;
             for _ in 0..reps.max(1) {
-                ara.search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                    .unwrap();
-                t_first = t_first.min(ara.improvements()[0].seconds);
+                let (t, o) = best_of(1, || {
+                    astar
+                        .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                        .unwrap()
+                });
+                ta = ta.min(t.as_secs_f64());
+                oa = Some(o);
+                let (t, o) = best_of(1, || {
+                    ara.search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                        .unwrap()
+                });
+                tf = tf.min(t.as_secs_f64());
+                t1 = t1.min(ara.improvements()[0].seconds);
+                x1 = ara.improvements()[0].expansions;
+                of = Some(o);
+                let (t, o) = best_of(1, || {
+                    restart
+                        .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                        .unwrap()
+                });
+                tr = tr.min(t.as_secs_f64());
+                or = Some(o);
             }
-            let (tr, _) = best_of(reps, || {
-                restart
-                    .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                    .unwrap()
-            });
+            let (oa, of, or) = (oa.unwrap(), of.unwrap(), or.unwrap());
             assert!((of.cost.unwrap() - oa.cost.unwrap()).abs() < 1e-6);
-            let ta = ta.as_secs_f64();
-            first.push(t_first / ta);
-            full.push(tf.as_secs_f64() / ta);
-            rst.push(tr.as_secs_f64() / tf.as_secs_f64());
-            expr.push(of.stats.expanded as f64 / oa.stats.expanded as f64);
+            let xa = oa.stats.expanded as f64;
+            for (v, x) in r.iter_mut().zip([
+                t1 / ta,
+                tf / ta,
+                tr / tf,
+                x1 as f64 / xa,
+                of.stats.expanded as f64 / xa,
+                or.stats.expanded as f64 / of.stats.expanded as f64,
+            ]) {
+                v.push(x);
+            }
             s_astar += ta;
-            s_first += t_first;
-            s_full += tf.as_secs_f64();
-            s_rst += tr.as_secs_f64();
+            s_first += t1;
+            s_full += tf;
+            s_rst += tr;
         }
+        let [a, b, c, d, e, f] = &mut r;
         println!(
-            "{:<16} {:>3} {:>9.3} {:>8.3} {:>8.3} {:>8.2} {:>8.3} {:>8.3} {:>8.2} {:>8.3}",
+            "{:<15} {:>3} {:>7.2} | {:>8.3} {:>8.3} {:>8.2} | {:>7.3} {:>7.3} {:>8.2} | {:>8.3} {:>8.3} {:>8.2}",
             name,
             qs.len(),
             1e3 * s_astar / qs.len() as f64,
-            median(&mut first),
-            median(&mut full),
-            median(&mut rst),
+            median(a),
+            median(b),
+            median(c),
             s_first / s_astar,
             s_full / s_astar,
             s_rst / s_full,
-            median(&mut expr),
+            median(d),
+            median(e),
+            median(f),
         );
     }
     println!(
-        "first/A*, full/A*, rst/full, expfull/A*: medians of per-query ratios (best of {reps} runs each);"
+        "first = ARA*'s first solution, full = ARA* to the end of the schedule, rst = restarting WA*;"
     );
-    println!("Σ: ratios of summed times over the map's queries.");
+    println!(
+        "columns 4-6: medians of per-query time ratios (fastest of {reps} interleaved runs); Σ: summed"
+    );
+    println!("times; x: medians of per-query expansion ratios (load-independent).");
 }
 
 #[test]
