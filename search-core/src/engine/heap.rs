@@ -25,7 +25,7 @@ impl Entry {
     }
 
     #[inline(always)]
-    #[allow(dead_code)] // used by the anytime drivers
+    #[allow(dead_code)] // used in tests
     pub fn f(self) -> u64 {
         (self.0 >> 64) as u64
     }
@@ -59,11 +59,39 @@ impl OpenList {
         self.data.len()
     }
 
-    /// The entries in no particular order.
-    #[inline]
-    #[allow(dead_code)] // used by the anytime drivers
-    pub fn entries(&self) -> &[Entry] {
-        &self.data
+    /// Takes the entries out (in no particular order), leaving the list empty.
+    pub fn take_entries(&mut self) -> Vec<Entry> {
+        core::mem::take(&mut self.data)
+    }
+
+    /// Replaces the contents with `entries`, heapified in O(n) (bottom-up).
+    pub fn set_entries(&mut self, entries: Vec<Entry>) {
+        self.data = entries;
+        let n = self.data.len();
+        for i in (0..n / 2).rev() {
+            self.sift_down(i);
+        }
+    }
+
+    fn sift_down(&mut self, mut hole: usize) {
+        let d = self.data.as_mut_slice();
+        let n = d.len();
+        let e = d[hole];
+        loop {
+            let mut child = 2 * hole + 1;
+            if child >= n {
+                break;
+            }
+            if child + 1 < n && d[child + 1].before(&d[child]) {
+                child += 1;
+            }
+            if !d[child].before(&e) {
+                break;
+            }
+            d[hole] = d[child];
+            hole = child;
+        }
+        d[hole] = e;
     }
 
     #[inline]
@@ -133,6 +161,21 @@ impl OpenList {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn set_entries_heapifies() {
+        let mut h = OpenList::new();
+        let v: Vec<Entry> = (0..500u32)
+            .map(|i| Entry::new(u64::from((i * 7919) % 211), i % 3, i))
+            .collect();
+        h.set_entries(v.clone());
+        let mut sorted = v;
+        sorted.sort();
+        for want in sorted {
+            assert_eq!(h.pop(), Some(want));
+        }
+        assert!(h.pop().is_none());
+    }
 
     #[test]
     fn pops_in_order_with_ties_toward_larger_tie() {

@@ -11,7 +11,8 @@ use crate::{
     Budget, BudgetLimit, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError, SearchOutcome,
     SearchResult, SearchStats, SearchStatus,
 };
-use heap::{Entry, OpenList};
+pub(crate) use heap::Entry;
+use heap::OpenList;
 use std::time::Instant;
 
 pub use crate::outcome::Path;
