@@ -40,6 +40,7 @@ pub mod layered;
 pub mod observer;
 pub mod outcome;
 pub mod paths;
+pub mod replan;
 pub mod search;
 pub mod space;
 
@@ -55,5 +56,9 @@ pub use layered::{Layered, NodeCost};
 pub use observer::{ExpansionTrace, Observer};
 pub use outcome::{Path, SearchOutcome, SearchResult, SearchStats, SearchStatus};
 pub use paths::{costs_agree, path_cost};
+pub use replan::{
+    DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner,
+    SpliceTarget, Splicing,
+};
 pub use search::{BestFirst, PathSearch};
 pub use space::{DenseSpace, Predecessors, SearchSpace};

@@ -1,0 +1,210 @@
+//! Incremental replanning: plan once, then follow the robot and the map changes.
+//!
+//! A [`Replanner`] owns the current path and whatever search state it keeps between calls,
+//! but never a borrow of the space: the caller passes the space to every call, mutating the
+//! map (grid, cost layer) in between.
+//!
+//! - [`Splicing`]: the paper's DA* (and DFA* when the space carries the FA* cost layer): keep
+//!   the old path, validate it on the new map, pick a relay point by a [`RelayPolicy`], search
+//!   only from there (to the goal or back onto the old path's valid suffix) and splice. Generic
+//!   over the inner [`PathSearch`](crate::PathSearch), so the anytime driver plugs in too.
+//! - [`DStarLite`]: Koenig & Likhachev's optimal incremental search (backward, with the `km`
+//!   key modifier), on flat arrays.
+//! - [`FromScratch`]: a fresh search from the robot every time, the honest reference.
+//!
+//! ```
+//! use adfa_search_core::replan::{FromScratch, Replanner, Splicing};
+//! use adfa_search_core::{DenseSpace, SearchSpace};
+//! /// A corridor 0..10; nodes in `blocked` are walls.
+//! struct Corridor { blocked: Vec<usize> }
+//! impl SearchSpace for Corridor {
+//!     type Node = usize;
+//!     type Cost = u32;
+//!     fn successors(&self, n: usize, out: &mut Vec<(usize, u32)>) {
+//!         for m in [n.wrapping_sub(1), n + 1] {
+//!             if m < 10 && !self.blocked.contains(&m) { out.push((m, 1)); }
+//!         }
+//!     }
+//!     fn is_valid_node(&self, n: usize) -> bool { n < 10 && !self.blocked.contains(&n) }
+//! }
+//! impl DenseSpace for Corridor {
+//!     fn node_bound(&self) -> usize { 10 }
+//!     fn index(&self, n: usize) -> usize { n }
+//!     fn node(&self, i: usize) -> usize { i }
+//! }
+//! let h = |_: &Corridor, goal: usize| move |n: usize| goal.abs_diff(n) as u32;
+//! let mut space = Corridor { blocked: vec![] };
+//! let mut da = Splicing::da(h);
+//! let first = da.plan(&space, 0, 9).unwrap();
+//! assert_eq!(first.cost, Some(9));
+//! // The robot walks to 3; a wall appears behind it: the path ahead is untouched.
+//! space.blocked.push(1);
+//! let again = da.update(&space, 3, &[1]).unwrap();
+//! assert_eq!((again.cost, again.stats.expanded), (Some(6), 0));
+//! assert_eq!(da.path().first(), Some(&3));
+//! // A wall ahead cuts the corridor: no path any more.
+//! space.blocked.push(6);
+//! assert!(da.update(&space, 3, &[6]).unwrap().cost.is_none());
+//! let mut astar = FromScratch::astar(h);
+//! assert!(astar.plan(&space, 3, 9).unwrap().cost.is_none());
+//! ```
+
+mod dstar_lite;
+mod keyed_heap;
+mod marks;
+mod relay;
+mod scratch;
+mod splice;
+
+pub use dstar_lite::DStarLite;
+pub use relay::{LastBefore, MinF, RelayCandidate, RelayPolicy, RelayRule, turning_points};
+pub use scratch::FromScratch;
+pub use splice::{SpliceTarget, Splicing};
+
+use crate::{Heuristic, SearchError, SearchSpace, SearchStats, SearchStatus};
+use thiserror::Error;
+
+/// Builds the heuristic toward a node: the goal for forward searches, the robot's cell for
+/// D* Lite's backward search (which therefore needs a symmetric estimate, as every grid
+/// metric is).
+///
+/// Implemented for closures and functions `Fn(&S, S::Node) -> H`. Replanners rebuild the
+/// heuristic on every call (it is cheap for grid metrics), so it may read the space.
+pub trait HeuristicFactory<S: SearchSpace> {
+    /// The heuristic built.
+    type Heuristic: Heuristic<S::Node, S::Cost>;
+    /// An admissible, consistent estimate of the cost between each node and `target`.
+    fn toward(&self, space: &S, target: S::Node) -> Self::Heuristic;
+}
+
+impl<S, H, F> HeuristicFactory<S> for F
+where
+    S: SearchSpace,
+    H: Heuristic<S::Node, S::Cost>,
+    F: Fn(&S, S::Node) -> H,
+{
+    type Heuristic = H;
+    #[inline]
+    fn toward(&self, space: &S, target: S::Node) -> H {
+        self(space, target)
+    }
+}
+
+/// What a replanning call did to the path.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash)]
+pub enum ReplanAction {
+    /// The old path was still valid on the new map: kept (re-costed), zero expansions.
+    Kept,
+    /// A new piece was searched from a relay point and spliced into the old path.
+    Spliced {
+        /// Where the spliced search ended: back on the old path or at the goal.
+        target: SpliceTarget,
+    },
+    /// A full search from the robot (first plan, from-scratch replanning, or a fallback).
+    Full,
+    /// Incremental repair of kept search state (D* Lite).
+    Repaired,
+}
+
+/// What one [`Replanner::plan`] or [`Replanner::update`] call returns.
+#[derive(Clone, PartialEq, Debug)]
+pub struct ReplanOutcome<N, C> {
+    /// `Found` when [`Replanner::path`] leads from the robot to the goal; `NoPath` when the
+    /// goal is unreachable (the path is then empty); `BudgetExhausted` when the search
+    /// budget ended before any path was found (the path is then empty too).
+    pub status: SearchStatus,
+    /// What was done.
+    pub action: ReplanAction,
+    /// Cost of [`Replanner::path`] on the current space, when there is a path.
+    pub cost: Option<C>,
+    /// The relay point the splice started from (splicing replanners only).
+    pub relay: Option<N>,
+    /// Suboptimality bound proven for the path (`cost ≤ bound × optimal`): 1 for optimal
+    /// searches, ε for weighted ones, `f64::INFINITY` for kept or spliced paths.
+    pub bound: f64,
+    /// Counters summed over every search of this call (vertex expansions for D* Lite).
+    pub stats: SearchStats,
+    /// Number of searches run by this call (0 for a kept path).
+    pub searches: u32,
+}
+
+impl<N, C> ReplanOutcome<N, C> {
+    /// An outcome with no path and no work done.
+    pub(crate) fn empty(status: SearchStatus, action: ReplanAction) -> Self {
+        ReplanOutcome {
+            status,
+            action,
+            cost: None,
+            relay: None,
+            bound: f64::INFINITY,
+            stats: SearchStats::default(),
+            searches: 0,
+        }
+    }
+}
+
+/// What can go wrong while replanning.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ReplanError {
+    /// [`Replanner::update`] was called before [`Replanner::plan`].
+    #[error("update called before plan: there is no goal yet")]
+    NotPlanned,
+    /// The robot's node is not a valid node of the space.
+    #[error("robot node {0} is not a valid node of the space")]
+    InvalidRobot(String),
+    /// The goal node is outside the space.
+    #[error("goal node {0} is outside the space")]
+    InvalidGoal(String),
+    /// The space's node bound changed between calls (it must stay fixed for one plan).
+    #[error("the space's node bound changed from {planned} to {now} since planning")]
+    BoundChanged {
+        /// Bound when planning.
+        planned: usize,
+        /// Bound now.
+        now: usize,
+    },
+    /// An error of an inner search.
+    #[error(transparent)]
+    Search(#[from] SearchError),
+}
+
+/// An incremental planner: [`plan`](Replanner::plan) once, then
+/// [`update`](Replanner::update) with the robot's position and the nodes whose passability or
+/// entry cost changed since the last call.
+///
+/// `changed` lists nodes whose validity or entry cost changed; every edge incident to such a
+/// node may have changed, and on grids so may the diagonal moves passing its corners (edges
+/// between two neighbours of a changed node). Replanners that validate their path against the
+/// space (splicing, from scratch) may ignore it; D* Lite relies on it.
+pub trait Replanner<S: SearchSpace> {
+    /// Plans from `start` to `goal`, forgetting any earlier plan.
+    ///
+    /// # Errors
+    /// [`ReplanError::InvalidRobot`] for an invalid start, and errors of the inner search.
+    fn plan(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: S::Node,
+    ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError>;
+
+    /// The robot is now at `robot` and the nodes in `changed` changed: returns the new path's
+    /// outcome. The path is then [`Replanner::path`], starting at `robot`.
+    ///
+    /// # Errors
+    /// [`ReplanError::NotPlanned`] before the first plan, [`ReplanError::InvalidRobot`] when the
+    /// robot's node is invalid, and errors of the inner search.
+    fn update(
+        &mut self,
+        space: &S,
+        robot: S::Node,
+        changed: &[S::Node],
+    ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError>;
+
+    /// The current path from the robot's node to the goal, both included (empty when there
+    /// is none).
+    fn path(&self) -> &[S::Node];
+
+    /// The goal of the current plan.
+    fn goal(&self) -> Option<S::Node>;
+}

@@ -1,0 +1,462 @@
+//! [`Splicing`]: the paper's DA* (DFA* on a space carrying the FA* layer).
+
+use super::marks::Marks;
+use super::relay::{MinF, RelayCandidate, RelayPolicy, turning_points};
+use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
+use crate::{
+    BestFirst, Budget, Cost, DenseSpace, Heuristic, PathSearch, SearchStats, SearchStatus, Target,
+    costs_agree,
+};
+use num_traits::Zero;
+
+/// Where a spliced search from the relay point ends.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, Default)]
+pub enum SpliceTarget {
+    /// At the goal (the paper): the new piece replaces the whole rest of the path.
+    #[default]
+    Goal,
+    /// At any node of the old path after its last invalid node (or the goal): the new piece
+    /// bridges the blockage and the old path's still-valid suffix is kept.
+    Rejoin,
+}
+
+/// Incremental replanning by path splicing (DA*; DFA* when the space carries the FA* layer).
+///
+/// On every [`update`](Replanner::update):
+/// 1. the travelled prefix up to the robot is dropped and `g` re-based at the robot (eq. 3);
+/// 2. the remaining path is validated on the current space: a node is invalid when it is no
+///    longer a valid node, when the edge entering it is gone, or (by default) when that edge
+///    became more expensive;
+/// 3. with nothing invalid the path is kept, re-costed, with zero expansions;
+/// 4. otherwise the relay candidates are the turning points (eq. 2) strictly before the
+///    first invalid node plus the robot's node, and the [`RelayPolicy`] picks one (paper:
+///    [`MinF`], eq. 4);
+/// 5. the inner [`PathSearch`] runs from the relay to the [`SpliceTarget`] and the result is
+///    spliced: old prefix up to the relay, new piece, and for [`SpliceTarget::Rejoin`] the
+///    rest of the old suffix. Loops are cut and every edge is re-costed on the current space.
+///
+/// If the rejoin search fails the goal is tried from the relay (unless the failure already
+/// proves the goal unreachable from there), then a full search from the robot. Every path
+/// this replanner holds is valid on the space of its last call: connected, through valid
+/// nodes, with its cost summed from the space's edge costs. Spliced paths may be suboptimal.
+#[derive(Debug)]
+pub struct Splicing<N, C, P, R, F> {
+    /// The inner search (A* now, the anytime driver for ADFA*).
+    pub search: P,
+    /// The relay policy.
+    pub policy: R,
+    /// Builds the heuristic toward the goal (used for the searches and for eq. 2–4).
+    pub heuristics: F,
+    /// Where spliced searches end.
+    pub target: SpliceTarget,
+    /// Budget of each inner search.
+    pub budget: Budget,
+    /// Whether a node whose entering edge became more expensive counts as invalid (default
+    /// `true`; with `false` such paths are kept and merely re-costed).
+    pub invalidate_on_cost_increase: bool,
+    goal: Option<N>,
+    path: Vec<N>,
+    /// `step[i]`: cost of the edge `path[i-1] → path[i]` when it was last validated; `step[0] = 0`.
+    step: Vec<C>,
+    turning: Vec<bool>,
+    marks: Marks,
+    piece: Vec<N>,
+    joined: Vec<N>,
+    g_buf: Vec<C>,
+    h_buf: Vec<C>,
+    candidates: Vec<RelayCandidate<C>>,
+}
+
+impl<N: Copy + core::fmt::Debug, C: Cost, F> Splicing<N, C, BestFirst<N, C>, MinF, F> {
+    /// DA* as in the paper: A* inside, [`MinF`] relay, splice to the goal.
+    pub fn da(heuristics: F) -> Self {
+        Splicing::new(BestFirst::astar(), MinF, heuristics)
+    }
+}
+
+impl<N, C, P, R, F> Splicing<N, C, P, R, F> {
+    /// A splicing replanner with the given inner search, relay policy and heuristic factory,
+    /// splicing to the goal, without a search budget.
+    pub fn new(search: P, policy: R, heuristics: F) -> Self {
+        Splicing {
+            search,
+            policy,
+            heuristics,
+            target: SpliceTarget::Goal,
+            budget: Budget::unlimited(),
+            invalidate_on_cost_increase: true,
+            goal: None,
+            path: Vec::new(),
+            step: Vec::new(),
+            turning: Vec::new(),
+            marks: Marks::default(),
+            piece: Vec::new(),
+            joined: Vec::new(),
+            g_buf: Vec::new(),
+            h_buf: Vec::new(),
+            candidates: Vec::new(),
+        }
+    }
+
+    /// Replaces the splice target.
+    pub fn with_target(mut self, target: SpliceTarget) -> Self {
+        self.target = target;
+        self
+    }
+
+    /// Replaces the budget of the inner searches.
+    pub fn with_budget(mut self, budget: Budget) -> Self {
+        self.budget = budget;
+        self
+    }
+
+    /// Turning-point marks (eq. 2) of the current path, one per node.
+    pub fn turning_marks(&self) -> &[bool] {
+        &self.turning
+    }
+}
+
+/// Result of validating the remaining path.
+struct Validation {
+    first_invalid: Option<usize>,
+    last_invalid: usize,
+}
+
+impl<N, C, P, R, F> Splicing<N, C, P, R, F>
+where
+    N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
+    C: Cost,
+{
+    fn clear_path(&mut self) {
+        self.path.clear();
+        self.step.clear();
+        self.turning.clear();
+    }
+
+    /// Validates the path on `space`, refreshing the step costs of valid edges.
+    fn validate<S: DenseSpace<Node = N, Cost = C>>(&mut self, space: &S) -> Validation {
+        let mut first_invalid = None;
+        let mut last_invalid = 0;
+        for i in 1..self.path.len() {
+            let ok = if space.is_valid_node(self.path[i]) {
+                match space.edge_cost(self.path[i - 1], self.path[i]) {
+                    Some(c) => {
+                        let worse = self.invalidate_on_cost_increase
+                            && c > self.step[i]
+                            && !costs_agree(c, self.step[i], 1e-12);
+                        if !worse {
+                            self.step[i] = c;
+                        }
+                        !worse
+                    }
+                    None => false,
+                }
+            } else {
+                false
+            };
+            if !ok {
+                first_invalid.get_or_insert(i);
+                last_invalid = i;
+            }
+        }
+        Validation {
+            first_invalid,
+            last_invalid,
+        }
+    }
+
+    /// Installs `nodes` (a connected walk on `space`) as the path: cuts loops, costs every
+    /// edge and marks the turning points. Returns the cost, or `None` if an edge is missing.
+    fn install<S, H>(&mut self, space: &S, heuristic: &H, from_joined: bool) -> Option<C>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        H: Heuristic<N, C>,
+    {
+        let src = if from_joined {
+            core::mem::take(&mut self.joined)
+        } else {
+            core::mem::take(&mut self.piece)
+        };
+        // Loop erasure: a node seen again truncates the walk back to its first visit.
+        self.marks.clear(space.node_bound());
+        self.path.clear();
+        for &n in &src {
+            let i = space.index(n);
+            if let Some(p) = self.marks.get(i) {
+                let p = p as usize;
+                if p < self.path.len() && self.path[p] == n {
+                    self.path.truncate(p + 1);
+                    continue;
+                }
+            }
+            self.marks.set(i, self.path.len() as u32);
+            self.path.push(n);
+        }
+        if from_joined {
+            self.joined = src;
+        } else {
+            self.piece = src;
+        }
+        self.step.clear();
+        self.g_buf.clear();
+        self.h_buf.clear();
+        let mut g = C::zero();
+        for (k, &n) in self.path.iter().enumerate() {
+            let c = if k == 0 {
+                C::zero()
+            } else {
+                space.edge_cost(self.path[k - 1], n)?
+            };
+            g = g.add_saturating(c);
+            self.step.push(c);
+            self.g_buf.push(g);
+            self.h_buf.push(heuristic.estimate(n));
+        }
+        turning_points(&self.g_buf, &self.h_buf, &mut self.turning);
+        Some(g)
+    }
+
+    fn path_cost_now(&self) -> C {
+        self.step
+            .iter()
+            .fold(C::zero(), |g, &c| g.add_saturating(c))
+    }
+}
+
+impl<N, C, P, R, F> Splicing<N, C, P, R, F>
+where
+    N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
+    C: Cost,
+{
+    /// A full search from `from` to the goal; installs the result.
+    #[allow(clippy::too_many_arguments)]
+    fn full<S, H>(
+        &mut self,
+        space: &S,
+        from: N,
+        goal: N,
+        heuristic: &H,
+        mut stats: SearchStats,
+        mut searches: u32,
+    ) -> Result<ReplanOutcome<N, C>, ReplanError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        P: PathSearch<S>,
+        H: Heuristic<N, C>,
+    {
+        if !space.is_valid_node(goal) {
+            self.clear_path();
+            return Ok(ReplanOutcome::empty(
+                SearchStatus::NoPath,
+                ReplanAction::Full,
+            ));
+        }
+        let o = self.search.search_path(
+            space,
+            from,
+            &Target(goal),
+            heuristic,
+            &self.budget,
+            &mut self.piece,
+        )?;
+        stats.accumulate(&o.stats);
+        searches += 1;
+        let mut out = ReplanOutcome::empty(o.status, ReplanAction::Full);
+        out.stats = stats;
+        out.searches = searches;
+        if o.status.is_found() {
+            if let Some(cost) = self.install(space, heuristic, false) {
+                out.cost = Some(cost);
+                out.bound = o.bound;
+                return Ok(out);
+            }
+        }
+        self.clear_path();
+        if o.status.is_found() {
+            // The search reported an edge the space does not confirm: treat as no path.
+            out.status = SearchStatus::NoPath;
+        }
+        Ok(out)
+    }
+}
+
+impl<S, P, R, F> Replanner<S> for Splicing<S::Node, S::Cost, P, R, F>
+where
+    S: DenseSpace,
+    P: PathSearch<S>,
+    R: RelayPolicy<S::Cost>,
+    F: HeuristicFactory<S>,
+{
+    fn plan(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: S::Node,
+    ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
+        if space.index(goal) >= space.node_bound() {
+            return Err(ReplanError::InvalidGoal(format!("{goal:?}")));
+        }
+        if !space.is_valid_node(start) {
+            return Err(ReplanError::InvalidRobot(format!("{start:?}")));
+        }
+        self.goal = Some(goal);
+        self.clear_path();
+        let h = self.heuristics.toward(space, goal);
+        self.full(space, start, goal, &h, SearchStats::default(), 0)
+    }
+
+    fn update(
+        &mut self,
+        space: &S,
+        robot: S::Node,
+        _changed: &[S::Node],
+    ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
+        let goal = self.goal.ok_or(ReplanError::NotPlanned)?;
+        if !space.is_valid_node(robot) {
+            return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
+        }
+        let h = self.heuristics.toward(space, goal);
+        if !space.is_valid_node(goal) {
+            return self.full(space, robot, goal, &h, SearchStats::default(), 0);
+        }
+        // 1. Drop the travelled prefix (re-basing g at the robot, eq. 3).
+        let Some(r) = self.path.iter().position(|&n| n == robot) else {
+            return self.full(space, robot, goal, &h, SearchStats::default(), 0);
+        };
+        self.path.drain(..r);
+        self.step.drain(..r);
+        self.turning.drain(..r);
+        self.step[0] = S::Cost::zero();
+        // 2. Validate on the current map.
+        let v = self.validate(space);
+        let Some(first) = v.first_invalid else {
+            // 3. Untouched: keep it.
+            let mut out = ReplanOutcome::empty(SearchStatus::Found, ReplanAction::Kept);
+            out.cost = Some(self.path_cost_now());
+            return Ok(out);
+        };
+        // 4. Relay candidates: turning points before the first invalid node, plus the robot.
+        self.candidates.clear();
+        let mut g = S::Cost::zero();
+        for i in 0..first {
+            if i > 0 {
+                g = g.add_saturating(self.step[i]);
+            }
+            if i == 0 || self.turning[i] {
+                self.candidates.push(RelayCandidate {
+                    index: i,
+                    g,
+                    h: h.estimate(self.path[i]),
+                });
+            }
+        }
+        let relay_idx = self.policy.choose(&self.candidates, first).min(first - 1);
+        let relay = self.path[relay_idx];
+        let mut stats = SearchStats::default();
+        let mut searches = 0;
+        let mut goal_unreachable_from_relay = false;
+
+        // 5a. Rejoin the valid suffix (which always contains the goal).
+        if self.target == SpliceTarget::Rejoin {
+            let len = self.path.len();
+            self.marks.clear(space.node_bound());
+            for j in v.last_invalid + 1..len {
+                self.marks.set(space.index(self.path[j]), j as u32);
+            }
+            self.marks.set(space.index(goal), (len - 1) as u32);
+            let o = {
+                let marks = &self.marks;
+                let on_suffix = |n: S::Node| marks.get(space.index(n)).is_some();
+                self.search.search_path(
+                    space,
+                    relay,
+                    &on_suffix,
+                    &h,
+                    &self.budget,
+                    &mut self.piece,
+                )?
+            };
+            stats.accumulate(&o.stats);
+            searches += 1;
+            if o.status.is_found() {
+                let join = o
+                    .reached
+                    .and_then(|q| self.marks.get(space.index(q)))
+                    .map(|j| j as usize);
+                if let Some(j) = join {
+                    self.joined.clear();
+                    self.joined.extend_from_slice(&self.path[..relay_idx]);
+                    self.joined.extend_from_slice(&self.piece);
+                    self.joined.extend_from_slice(&self.path[j + 1..]);
+                    if let Some(cost) = self.install(space, &h, true) {
+                        return Ok(ReplanOutcome {
+                            status: SearchStatus::Found,
+                            action: ReplanAction::Spliced {
+                                target: SpliceTarget::Rejoin,
+                            },
+                            cost: Some(cost),
+                            relay: Some(relay),
+                            bound: f64::INFINITY,
+                            stats,
+                            searches,
+                        });
+                    }
+                }
+            } else if o.status == SearchStatus::NoPath {
+                goal_unreachable_from_relay = true;
+            }
+        }
+
+        // 5b. Splice to the goal.
+        if !goal_unreachable_from_relay {
+            let o = self.search.search_path(
+                space,
+                relay,
+                &Target(goal),
+                &h,
+                &self.budget,
+                &mut self.piece,
+            )?;
+            stats.accumulate(&o.stats);
+            searches += 1;
+            if o.status.is_found() {
+                self.joined.clear();
+                self.joined.extend_from_slice(&self.path[..relay_idx]);
+                self.joined.extend_from_slice(&self.piece);
+                if let Some(cost) = self.install(space, &h, true) {
+                    return Ok(ReplanOutcome {
+                        status: SearchStatus::Found,
+                        action: ReplanAction::Spliced {
+                            target: SpliceTarget::Goal,
+                        },
+                        cost: Some(cost),
+                        relay: Some(relay),
+                        bound: f64::INFINITY,
+                        stats,
+                        searches,
+                    });
+                }
+            } else if o.status == SearchStatus::NoPath {
+                goal_unreachable_from_relay = true;
+            }
+        }
+
+        // 6. Fall back to a full search from the robot (pointless if that is what just failed).
+        if relay_idx == 0 && goal_unreachable_from_relay {
+            self.clear_path();
+            let mut out = ReplanOutcome::empty(SearchStatus::NoPath, ReplanAction::Full);
+            out.stats = stats;
+            out.searches = searches;
+            return Ok(out);
+        }
+        self.full(space, robot, goal, &h, stats, searches)
+    }
+
+    fn path(&self) -> &[S::Node] {
+        &self.path
+    }
+
+    fn goal(&self) -> Option<S::Node> {
+        self.goal
+    }
+}
