@@ -4,3 +4,5 @@
 pub use adfa_footprint as footprint;
 pub use adfa_grid_maps as grid;
 pub use adfa_search_core as core;
+
+pub mod replay;

@@ -1,0 +1,349 @@
+//! `adfa replay`: the paper's dynamic experiment as a deterministic, seeded simulation.
+//!
+//! For each query (start, goal) the robot plans, then walks `step` cells per tick along its
+//! current path. Every tick some older obstacle blobs vanish and new ones (small discs or
+//! rectangles) appear within `sensor` cells ahead of the robot, on or next to its remaining
+//! path, never on the robot's cell or the goal; the replanner then updates. After every
+//! update the path is checked (from the robot to the goal, connected, through free cells,
+//! costed correctly on the current map) and its cost compared with a fresh A* from the robot.
+//!
+//! **Same events for every algorithm.** Each algorithm replays its own robot. The events of
+//! tick `t` of query `q` come from a generator seeded by `(seed, q, t)` and consume the same
+//! number of draws whatever happens, so algorithms whose paths agree see exactly the same
+//! map changes, and algorithms whose paths differ see blobs drawn the same way relative to
+//! their own path (the `k`-th node ahead, the same offset and shape). Generating events from
+//! a reference trajectory instead would favour the algorithms that leave it: blobs dropped
+//! on A*'s path would miss DA*'s detours and make DA* look cheaper than it is.
+//!
+//! **Expansion ratio.** `expansion_ratio_vs_astar` is `fresh / own`, where `fresh` counts
+//! the expansions of the A* from scratch run at the same states for the optimality check
+//! (on the algorithm's own space: with the cost layer for DFA*, i.e. FA* from scratch). The
+//! `astar` algorithm therefore has ratio exactly 1.
+//!
+//! ```
+//! use adfa::replay::{self, AlgoName, Query, ReplayConfig};
+//! use adfa::grid::GridMap;
+//! let mut map = GridMap::new(48, 32).unwrap();
+//! for y in 4..28 { map.set_free(24, y, false).unwrap(); }
+//! let queries = [Query { start: (2, 16), goal: (45, 16) }];
+//! let config = ReplayConfig {
+//!     algos: AlgoName::parse_list("astar,da,dstar-lite").unwrap(),
+//!     ..ReplayConfig::default()
+//! };
+//! let report = replay::run(&map, &queries, &config).unwrap();
+//! assert!(report.invalid_paths.values().all(|&n| n == 0));
+//! assert_eq!(report.reached_goal["da"], 1);
+//! let json = serde_json::to_value(&report).unwrap();
+//! assert!(json["expansion_ratio_vs_astar"]["astar"] == 1.0);
+//! println!("{report}");
+//! ```
+
+mod agent;
+pub mod layer;
+mod report;
+pub mod rng;
+mod sim;
+pub mod stand_in_layer;
+mod world;
+
+pub use agent::OctileTo;
+pub use layer::{CostLayer, LayerRef};
+pub use report::{AlgoTotals, QueryRow, ReplayReport};
+pub use stand_in_layer::NearObstacleStandIn;
+
+use adfa_grid_maps::{Connectivity, GridMap};
+use adfa_search_core::replan::RelayRule;
+use adfa_search_core::{ReplanError, SearchError, SpliceTarget};
+use core::fmt;
+use core::str::FromStr;
+use thiserror::Error;
+
+/// The algorithms `adfa replay` can run side by side.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, PartialOrd, Ord)]
+pub enum AlgoName {
+    /// A* from scratch on every update (the reference).
+    Astar,
+    /// DA*: splicing over A* on the grid.
+    Da,
+    /// DFA*: splicing over A* on the grid plus the cost layer.
+    Dfa,
+    /// D* Lite.
+    DstarLite,
+}
+
+impl AlgoName {
+    /// Every algorithm, in the order of the table.
+    pub const ALL: [AlgoName; 4] = [
+        AlgoName::Astar,
+        AlgoName::Da,
+        AlgoName::Dfa,
+        AlgoName::DstarLite,
+    ];
+
+    /// The name on the command line and in the JSON maps.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            AlgoName::Astar => "astar",
+            AlgoName::Da => "da",
+            AlgoName::Dfa => "dfa",
+            AlgoName::DstarLite => "dstar-lite",
+        }
+    }
+
+    /// Parses a comma-separated list (`"astar,da"`), dropping repeats.
+    ///
+    /// # Errors
+    /// [`ReplayError::UnknownAlgorithm`] for a name not in [`AlgoName::ALL`],
+    /// [`ReplayError::NoAlgorithms`] for an empty list.
+    pub fn parse_list(list: &str) -> Result<Vec<AlgoName>, ReplayError> {
+        let mut out = Vec::new();
+        for part in list.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            let a: AlgoName = part.parse()?;
+            if !out.contains(&a) {
+                out.push(a);
+            }
+        }
+        if out.is_empty() {
+            return Err(ReplayError::NoAlgorithms);
+        }
+        Ok(out)
+    }
+}
+
+impl fmt::Display for AlgoName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for AlgoName {
+    type Err = ReplayError;
+    fn from_str(s: &str) -> Result<Self, ReplayError> {
+        AlgoName::ALL
+            .into_iter()
+            .find(|a| a.as_str() == s)
+            .ok_or_else(|| ReplayError::UnknownAlgorithm(s.to_string()))
+    }
+}
+
+/// One start–goal pair, in map coordinates (column, row).
+#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash)]
+pub struct Query {
+    /// Start cell.
+    pub start: (u32, u32),
+    /// Goal cell.
+    pub goal: (u32, u32),
+}
+
+/// Parameters of a replay.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReplayConfig {
+    /// Replay at most this many queries (all when `None`).
+    pub queries: Option<usize>,
+    /// Cells walked per tick (≥ 1).
+    pub step: u32,
+    /// New blobs appear within this many path nodes ahead of the robot (≥ 1).
+    pub sensor: u32,
+    /// Seed of the event generator.
+    pub seed: u64,
+    /// Algorithms, side by side.
+    pub algos: Vec<AlgoName>,
+    /// Blobs appearing per tick.
+    pub blobs_per_tick: u32,
+    /// Largest blob radius in cells (discs of radius 1..=r, rectangles of half-sides 0..=r).
+    pub blob_radius: u32,
+    /// Probability that a blob from an earlier tick vanishes, each tick (in `[0, 1]`).
+    pub vanish: f64,
+    /// Ticks per query before giving up; `None`: `4 × initial path nodes / step + 50`.
+    pub max_ticks: Option<u32>,
+    /// Grid connectivity (8: costs 1 and √2, no corner cutting).
+    pub connectivity: Connectivity,
+    /// Relay policy of DA* and DFA* (default: the paper's minimum-f rule).
+    pub relay: RelayRule,
+    /// Splice target of DA* and DFA* (default: the goal, as in the paper).
+    pub splice: SpliceTarget,
+}
+
+impl Default for ReplayConfig {
+    fn default() -> Self {
+        ReplayConfig {
+            queries: None,
+            step: 2,
+            sensor: 12,
+            seed: 1,
+            algos: AlgoName::ALL.to_vec(),
+            blobs_per_tick: 1,
+            blob_radius: 2,
+            vanish: 0.2,
+            max_ticks: None,
+            connectivity: Connectivity::Eight,
+            relay: RelayRule::MinF,
+            splice: SpliceTarget::Goal,
+        }
+    }
+}
+
+/// Largest accepted blob radius (a blob covers at most `(2r+1)²` cells).
+pub const MAX_BLOB_RADIUS: u32 = 64;
+
+impl ReplayConfig {
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// [`ReplayError::InvalidParameter`] or [`ReplayError::NoAlgorithms`].
+    pub fn validate(&self) -> Result<(), ReplayError> {
+        let bad = |name: &'static str, reason: String| {
+            Err(ReplayError::InvalidParameter { name, reason })
+        };
+        if self.algos.is_empty() {
+            return Err(ReplayError::NoAlgorithms);
+        }
+        if self.queries == Some(0) {
+            return bad("queries", "must be at least 1".into());
+        }
+        if self.step == 0 {
+            return bad("step", "must be at least 1 cell per tick".into());
+        }
+        if self.sensor == 0 {
+            return bad("sensor", "must be at least 1 cell".into());
+        }
+        if self.blob_radius > MAX_BLOB_RADIUS {
+            return bad(
+                "blob_radius",
+                format!("{} is above the limit {MAX_BLOB_RADIUS}", self.blob_radius),
+            );
+        }
+        if !(0.0..=1.0).contains(&self.vanish) {
+            return bad(
+                "vanish",
+                format!("{} is not a probability in [0, 1]", self.vanish),
+            );
+        }
+        if self.max_ticks == Some(0) {
+            return bad("max_ticks", "must be at least 1".into());
+        }
+        if let RelayRule::LastBefore(m) = self.relay {
+            if m == 0 {
+                return bad(
+                    "relay",
+                    "the margin of last-before must be at least 1".into(),
+                );
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What can go wrong in a replay. Everything but [`ReplayError::Replan`] is bad input.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ReplayError {
+    /// No algorithm was asked for.
+    #[error("no algorithm given (choose from astar, da, dfa, dstar-lite)")]
+    NoAlgorithms,
+    /// An algorithm name that does not exist.
+    #[error("unknown algorithm `{0}` (choose from astar, da, dfa, dstar-lite)")]
+    UnknownAlgorithm(String),
+    /// A parameter out of range.
+    #[error("invalid {name}: {reason}")]
+    InvalidParameter {
+        /// The parameter.
+        name: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// The query list is empty.
+    #[error("no queries to replay")]
+    NoQueries,
+    /// A query whose start or goal is outside the map or blocked.
+    #[error("query {index}: {reason}")]
+    InvalidQuery {
+        /// Index of the query.
+        index: usize,
+        /// Why.
+        reason: String,
+    },
+    /// A replanner failed (a bug, not bad input).
+    #[error("{algo} failed: {source}")]
+    Replan {
+        /// The algorithm.
+        algo: AlgoName,
+        /// The failure.
+        source: ReplanError,
+    },
+}
+
+impl ReplayError {
+    fn replan(algo: AlgoName, source: impl Into<ReplanError>) -> Self {
+        ReplayError::Replan {
+            algo,
+            source: source.into(),
+        }
+    }
+}
+
+impl From<(AlgoName, SearchError)> for ReplayError {
+    fn from((algo, e): (AlgoName, SearchError)) -> Self {
+        ReplayError::replan(algo, e)
+    }
+}
+
+/// Replays `queries` on `map` with every algorithm of `config`, DFA* using the
+/// [`NearObstacleStandIn`] layer.
+///
+/// # Errors
+/// [`ReplayError`] for bad parameters or queries; [`ReplayError::Replan`] if a replanner
+/// fails.
+pub fn run(
+    map: &GridMap,
+    queries: &[Query],
+    config: &ReplayConfig,
+) -> Result<ReplayReport, ReplayError> {
+    run_with_layer(map, queries, config, NearObstacleStandIn::new)
+}
+
+/// As [`run`], with DFA*'s cost layer built by `make_layer` (called once per query on the
+/// base map; the replay keeps it up to date through [`CostLayer::refresh`]).
+///
+/// # Errors
+/// As [`run`].
+pub fn run_with_layer<L, M>(
+    map: &GridMap,
+    queries: &[Query],
+    config: &ReplayConfig,
+    make_layer: M,
+) -> Result<ReplayReport, ReplayError>
+where
+    L: CostLayer + 'static,
+    M: Fn(&GridMap) -> L,
+{
+    config.validate()?;
+    if queries.is_empty() {
+        return Err(ReplayError::NoQueries);
+    }
+    let n = config.queries.unwrap_or(queries.len()).min(queries.len());
+    let mut cells = Vec::with_capacity(n);
+    for (index, q) in queries[..n].iter().enumerate() {
+        let cell = |(x, y): (u32, u32), what: &str| {
+            map.free_cell(i64::from(x), i64::from(y))
+                .map_err(|e| ReplayError::InvalidQuery {
+                    index,
+                    reason: format!("{what} ({x}, {y}): {e}"),
+                })
+        };
+        cells.push((cell(q.start, "start")?, cell(q.goal, "goal")?));
+    }
+    let mut totals = Vec::new();
+    let mut rows = Vec::new();
+    for &algo in &config.algos {
+        let mut t = AlgoTotals::default();
+        for (qi, &(start, goal)) in cells.iter().enumerate() {
+            let row = sim::replay_query(map, qi, start, goal, algo, config, &make_layer, &mut t)?;
+            rows.push(row);
+        }
+        totals.push((algo.as_str().to_string(), t));
+    }
+    Ok(ReplayReport::new(totals, rows))
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,262 @@
+//! What a replay reports: per-algorithm totals (the `--json` keys), per-query rows for the
+//! paper's Tables 1–2, and a text table.
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// Totals of one algorithm over a replay (all queries).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct AlgoTotals {
+    /// Update calls (one per tick on which the robot had not reached the goal).
+    pub replans: u64,
+    /// Queries whose robot reached the goal within the tick limit.
+    pub reached_goal: u64,
+    /// Returned paths that were broken (disconnected, through a blocked cell, wrongly
+    /// costed, not from the robot to the goal), or missing although a path existed.
+    pub invalid_paths: u64,
+    /// Expansions over all updates (vertex expansions for D* Lite).
+    pub expansions: u64,
+    /// Expansions a fresh A* from the robot needed at the same states (on the algorithm's own
+    /// space: with the cost layer for DFA*).
+    pub fresh_expansions: u64,
+    /// Expansions of the initial plans.
+    pub plan_expansions: u64,
+    /// Sum, count and maximum of `path cost from the robot / fresh optimum` over updates
+    /// where both exist.
+    pub ratio_sum: f64,
+    /// See `ratio_sum`.
+    pub ratio_count: u64,
+    /// See `ratio_sum`.
+    pub ratio_max: f64,
+    /// Wall-clock seconds spent in update calls.
+    pub seconds: f64,
+    /// Updates that kept the old path.
+    pub kept: u64,
+    /// Updates that spliced a new piece in.
+    pub spliced: u64,
+    /// Of the spliced ones, those that rejoined the old path.
+    pub rejoined: u64,
+    /// Updates that searched from the robot.
+    pub full: u64,
+    /// Incremental repairs (D* Lite).
+    pub repaired: u64,
+    /// Updates with no path (the goal cut off for a while).
+    pub no_path: u64,
+}
+
+impl AlgoTotals {
+    /// Mean cost ratio, when there was at least one comparison.
+    pub fn cost_ratio_mean(&self) -> Option<f64> {
+        (self.ratio_count > 0).then(|| self.ratio_sum / self.ratio_count as f64)
+    }
+
+    /// Maximum cost ratio, when there was at least one comparison.
+    pub fn cost_ratio_max(&self) -> Option<f64> {
+        (self.ratio_count > 0).then_some(self.ratio_max)
+    }
+
+    /// How many times fewer cells this algorithm expanded than A* from scratch at the same
+    /// states (`fresh_expansions / expansions`); `None` without updates, infinite when it
+    /// expanded nothing at all.
+    pub fn expansion_ratio_vs_astar(&self) -> Option<f64> {
+        if self.replans == 0 {
+            return None;
+        }
+        Some(if self.expansions == 0 {
+            f64::INFINITY
+        } else {
+            self.fresh_expansions as f64 / self.expansions as f64
+        })
+    }
+}
+
+/// One query replayed by one algorithm (a row of the paper's Tables 1–2).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct QueryRow {
+    /// Index of the query in the list given.
+    pub query: usize,
+    /// Algorithm name.
+    pub algo: String,
+    /// Whether the robot reached the goal.
+    pub reached: bool,
+    /// Ticks simulated.
+    pub ticks: u32,
+    /// Length walked, in cells (1 straight, √2 diagonal).
+    pub travelled: f64,
+    /// Length of the initial optimal path (on the algorithm's space, in cost units).
+    pub initial_cost: Option<f64>,
+    /// Expansions of the initial plan plus every update (the paper's "traversed grids").
+    pub expansions: u64,
+    /// Expansions a fresh A* needed for the initial plan and at every update.
+    pub fresh_expansions: u64,
+}
+
+/// The result of [`run`](super::run).
+///
+/// Serialises to exactly the keys `replans`, `reached_goal`, `invalid_paths`, `expansions`,
+/// `expansion_ratio_vs_astar`, `cost_ratio_mean`, `cost_ratio_max`, `seconds`, each a map
+/// from algorithm name to value (each algorithm replays its own robot, so counts such as
+/// `replans` differ between algorithms). Ratios without data are `null`; an infinite
+/// expansion ratio (an algorithm that expanded nothing) is written as `null` too.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReplayReport {
+    /// Update calls per algorithm.
+    pub replans: BTreeMap<String, u64>,
+    /// Queries reaching the goal per algorithm.
+    pub reached_goal: BTreeMap<String, u64>,
+    /// Invalid or missing paths per algorithm (should be 0 everywhere).
+    pub invalid_paths: BTreeMap<String, u64>,
+    /// Expansions over all updates per algorithm.
+    pub expansions: BTreeMap<String, u64>,
+    /// `A* from scratch expansions / algorithm expansions` at the same states.
+    pub expansion_ratio_vs_astar: BTreeMap<String, Option<f64>>,
+    /// Mean of `path cost from the robot / fresh optimum`.
+    pub cost_ratio_mean: BTreeMap<String, Option<f64>>,
+    /// Maximum of the same.
+    pub cost_ratio_max: BTreeMap<String, Option<f64>>,
+    /// Seconds spent in update calls.
+    pub seconds: BTreeMap<String, f64>,
+    /// Everything, per algorithm in the order given (not serialised).
+    #[serde(skip)]
+    pub totals: Vec<(String, AlgoTotals)>,
+    /// One row per query and algorithm (not serialised).
+    #[serde(skip)]
+    pub rows: Vec<QueryRow>,
+}
+
+fn finite(v: Option<f64>) -> Option<f64> {
+    v.filter(|x| x.is_finite())
+}
+
+impl ReplayReport {
+    /// Builds the report from per-algorithm totals and rows.
+    pub fn new(totals: Vec<(String, AlgoTotals)>, rows: Vec<QueryRow>) -> Self {
+        let map = |f: &dyn Fn(&AlgoTotals) -> u64| {
+            totals
+                .iter()
+                .map(|(n, t)| (n.clone(), f(t)))
+                .collect::<BTreeMap<_, _>>()
+        };
+        let fmap = |f: &dyn Fn(&AlgoTotals) -> Option<f64>| {
+            totals
+                .iter()
+                .map(|(n, t)| (n.clone(), finite(f(t))))
+                .collect::<BTreeMap<_, _>>()
+        };
+        ReplayReport {
+            replans: map(&|t| t.replans),
+            reached_goal: map(&|t| t.reached_goal),
+            invalid_paths: map(&|t| t.invalid_paths),
+            expansions: map(&|t| t.expansions),
+            expansion_ratio_vs_astar: fmap(&|t| t.expansion_ratio_vs_astar()),
+            cost_ratio_mean: fmap(&|t| t.cost_ratio_mean()),
+            cost_ratio_max: fmap(&|t| t.cost_ratio_max()),
+            seconds: totals.iter().map(|(n, t)| (n.clone(), t.seconds)).collect(),
+            totals,
+            rows,
+        }
+    }
+
+    /// The totals of one algorithm.
+    pub fn totals_of(&self, algo: &str) -> Option<&AlgoTotals> {
+        self.totals.iter().find(|(n, _)| n == algo).map(|(_, t)| t)
+    }
+
+    /// The paper's Tables 1–2 side by side for two algorithms (e.g. `astar` and `da`): per
+    /// query the length walked and the cells expanded (initial plan plus updates) by each,
+    /// and the expansion ratio. `None` when either algorithm was not replayed.
+    pub fn paper_tables(&self, a: &str, b: &str) -> Option<String> {
+        use fmt::Write;
+        let rows_a: Vec<&QueryRow> = self.rows.iter().filter(|r| r.algo == a).collect();
+        let rows_b: Vec<&QueryRow> = self.rows.iter().filter(|r| r.algo == b).collect();
+        if rows_a.is_empty() || rows_b.is_empty() {
+            return None;
+        }
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{:>5} {:>10} {:>10} {:>10} {:>10} {:>8}",
+            "query",
+            format!("len {a}"),
+            format!("len {b}"),
+            format!("grids {a}"),
+            format!("grids {b}"),
+            "ratio"
+        );
+        let (mut la, mut lb, mut ga, mut gb) = (0.0, 0.0, 0u64, 0u64);
+        for (ra, rb) in rows_a.iter().zip(&rows_b) {
+            let ratio = ra.expansions as f64 / rb.expansions.max(1) as f64;
+            let _ = writeln!(
+                s,
+                "{:>5} {:>10.2} {:>10.2} {:>10} {:>10} {:>8.2}",
+                ra.query, ra.travelled, rb.travelled, ra.expansions, rb.expansions, ratio
+            );
+            la += ra.travelled;
+            lb += rb.travelled;
+            ga += ra.expansions;
+            gb += rb.expansions;
+        }
+        let n = rows_a.len().min(rows_b.len()).max(1) as f64;
+        let _ = writeln!(
+            s,
+            "{:>5} {:>10.2} {:>10.2} {:>10.0} {:>10.0} {:>8.2}",
+            "mean",
+            la / n,
+            lb / n,
+            ga as f64 / n,
+            gb as f64 / n,
+            ga as f64 / gb.max(1) as f64
+        );
+        Some(s)
+    }
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:.digits$}"),
+        Some(_) => "inf".into(),
+        None => "-".into(),
+    }
+}
+
+impl fmt::Display for ReplayReport {
+    /// A table: one line per algorithm.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8}  kept/spliced(rejoin)/full/repaired/none",
+            "algo",
+            "replans",
+            "reached",
+            "invalid",
+            "expansions",
+            "vs A*",
+            "cost mean",
+            "cost max",
+            "seconds"
+        )?;
+        for (name, t) in &self.totals {
+            writeln!(
+                f,
+                "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8.3}  {}/{}({})/{}/{}/{}",
+                name,
+                t.replans,
+                t.reached_goal,
+                t.invalid_paths,
+                t.expansions,
+                opt(t.expansion_ratio_vs_astar(), 2),
+                opt(t.cost_ratio_mean(), 4),
+                opt(t.cost_ratio_max(), 4),
+                t.seconds,
+                t.kept,
+                t.spliced,
+                t.rejoined,
+                t.full,
+                t.repaired,
+                t.no_path
+            )?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,329 @@
+use super::rng::SplitMix64;
+use super::world::{BlobParams, World};
+use super::*;
+use adfa_grid_maps::{Cell, GridSpace, Octile};
+use adfa_search_core::astar;
+
+/// A random map with about `density` blocked cells and `n` queries whose start and goal are
+/// connected and at least `min_dist` apart (octile).
+fn random_case(
+    seed: u64,
+    w: u32,
+    h: u32,
+    density: f64,
+    n: usize,
+    min_dist: f64,
+) -> (GridMap, Vec<Query>) {
+    let mut rng = SplitMix64::new(seed);
+    let mut map = GridMap::new(w, h).unwrap();
+    for y in 0..h {
+        for x in 0..w {
+            if rng.chance(density) {
+                map.set_free(i64::from(x), i64::from(y), false).unwrap();
+            }
+        }
+    }
+    let mut queries = Vec::new();
+    let space = GridSpace::eight(&map);
+    while queries.len() < n {
+        let s = (
+            rng.below(u64::from(w)) as u32,
+            rng.below(u64::from(h)) as u32,
+        );
+        let g = (
+            rng.below(u64::from(w)) as u32,
+            rng.below(u64::from(h)) as u32,
+        );
+        let (Some(sc), Some(gc)) = (
+            map.cell(i64::from(s.0), i64::from(s.1)),
+            map.cell(i64::from(g.0), i64::from(g.1)),
+        ) else {
+            continue;
+        };
+        if !map.is_free(sc) || !map.is_free(gc) {
+            continue;
+        }
+        let r = astar(&space, sc, gc, Octile::new(&space, gc)).unwrap();
+        if r.solution().is_some_and(|p| p.cost >= min_dist) {
+            queries.push(Query { start: s, goal: g });
+        }
+    }
+    (map, queries)
+}
+
+fn all_algos() -> ReplayConfig {
+    ReplayConfig {
+        algos: AlgoName::ALL.to_vec(),
+        seed: 42,
+        ..ReplayConfig::default()
+    }
+}
+
+#[test]
+fn every_algorithm_returns_valid_paths_and_dstar_lite_is_optimal() {
+    for seed in [1, 2] {
+        let (map, queries) = random_case(seed, 48, 40, 0.2, 3, 30.0);
+        for splice in [SpliceTarget::Goal, SpliceTarget::Rejoin] {
+            let config = ReplayConfig {
+                splice,
+                blobs_per_tick: 2,
+                ..all_algos()
+            };
+            let report = run(&map, &queries, &config).unwrap();
+            for (name, t) in &report.totals {
+                assert_eq!(t.invalid_paths, 0, "{name}: {report}");
+                assert!(t.replans > 0, "{name}");
+                assert!(t.ratio_count > 0, "{name}");
+                assert!(t.cost_ratio_mean().unwrap() >= 1.0 - 1e-12, "{name}");
+            }
+            let a = report.totals_of("astar").unwrap();
+            assert_eq!(a.cost_ratio_max(), Some(1.0));
+            assert_eq!(a.expansion_ratio_vs_astar(), Some(1.0));
+            assert_eq!(a.expansions, a.fresh_expansions);
+            let d = report.totals_of("dstar-lite").unwrap();
+            assert_eq!(d.cost_ratio_max(), Some(1.0), "{report}");
+            assert_eq!(d.repaired + d.no_path, d.replans);
+            let da = report.totals_of("da").unwrap();
+            assert_eq!(
+                da.kept + da.spliced + da.full + da.no_path,
+                da.replans,
+                "{report}"
+            );
+            assert!(da.kept > 0 && da.spliced > 0, "{report}");
+            if splice == SpliceTarget::Rejoin {
+                assert!(da.rejoined > 0, "{report}");
+            } else {
+                assert_eq!(da.rejoined, 0);
+            }
+        }
+    }
+}
+
+#[test]
+fn replays_are_deterministic() {
+    let (map, queries) = random_case(7, 40, 32, 0.15, 2, 20.0);
+    let config = all_algos();
+    let a = run(&map, &queries, &config).unwrap();
+    let b = run(&map, &queries, &config).unwrap();
+    let strip = |r: &ReplayReport| {
+        let mut r = r.clone();
+        r.seconds.clear();
+        for (_, t) in &mut r.totals {
+            t.seconds = 0.0;
+        }
+        r
+    };
+    assert_eq!(strip(&a), strip(&b));
+    let other = run(
+        &map,
+        &queries,
+        &ReplayConfig {
+            seed: 43,
+            ..config.clone()
+        },
+    )
+    .unwrap();
+    assert_ne!(strip(&a).rows, strip(&other).rows);
+}
+
+#[test]
+fn ticks_draw_the_same_numbers_whatever_the_path() {
+    // Algorithms stay in step: a tick consumes the same draws whether the path is long,
+    // short or missing, and blobs are placed relative to each algorithm's own path.
+    let (map, _) = random_case(11, 30, 30, 0.1, 0, 0.0);
+    let free: Vec<Cell> = map.cells().filter(|&c| map.is_free(c)).collect();
+    let (robot, goal) = (free[0], free[free.len() - 1]);
+    let params = BlobParams {
+        per_tick: 2,
+        max_radius: 2,
+        sensor: 10,
+        vanish: 0.5,
+    };
+    let long: Vec<Cell> = free.iter().copied().take(40).collect();
+    let short: Vec<Cell> = free.iter().copied().take(3).collect();
+    let mut next = Vec::new();
+    for remaining in [&long[..], &short[..], &[][..]] {
+        let mut world = World::new(&map, NoLayerForTests);
+        let mut rng = SplitMix64::for_tick(5, 1, 0);
+        world.tick(&mut rng, 0, robot, goal, remaining, &params);
+        let mut rng2 = SplitMix64::for_tick(5, 1, 1);
+        world.tick(&mut rng2, 1, robot, goal, remaining, &params);
+        next.push((rng.next_u64(), rng2.next_u64()));
+    }
+    assert!(next.windows(2).all(|w| w[0] == w[1]), "{next:?}");
+}
+
+/// A do-nothing layer for world tests.
+struct NoLayerForTests;
+
+impl CostLayer for NoLayerForTests {
+    fn rebuild(&mut self, _grid: &GridMap) {}
+    fn refresh(&mut self, _grid: &GridMap, _changed: &[Cell], _out: &mut Vec<Cell>) {}
+    fn entry_cost(&self, _cell: Cell) -> Option<f64> {
+        Some(0.0)
+    }
+}
+
+#[test]
+fn json_has_exactly_the_documented_keys() {
+    let (map, queries) = random_case(3, 32, 24, 0.1, 1, 15.0);
+    let report = run(&map, &queries, &all_algos()).unwrap();
+    let v = serde_json::to_value(&report).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut want = vec![
+        "replans",
+        "reached_goal",
+        "invalid_paths",
+        "expansions",
+        "expansion_ratio_vs_astar",
+        "cost_ratio_mean",
+        "cost_ratio_max",
+        "seconds",
+    ];
+    want.sort();
+    let mut got = keys.clone();
+    got.sort();
+    assert_eq!(got, want);
+    for k in want {
+        let m = v[k].as_object().unwrap();
+        let mut names: Vec<&str> = m.keys().map(String::as_str).collect();
+        names.sort();
+        assert_eq!(names, vec!["astar", "da", "dfa", "dstar-lite"], "{k}");
+    }
+    let text = report.to_string();
+    assert!(
+        text.lines().count() == 5 && text.contains("dstar-lite"),
+        "{text}"
+    );
+    let tables = report.paper_tables("astar", "da").unwrap();
+    assert!(tables.contains("mean"));
+    assert!(report.paper_tables("astar", "nope").is_none());
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let (map, queries) = random_case(3, 16, 16, 0.0, 1, 5.0);
+    let ok = ReplayConfig::default();
+    let bad = |c: ReplayConfig| run(&map, &queries, &c).unwrap_err();
+    assert!(matches!(
+        bad(ReplayConfig {
+            step: 0,
+            ..ok.clone()
+        }),
+        ReplayError::InvalidParameter { name: "step", .. }
+    ));
+    assert!(matches!(
+        bad(ReplayConfig {
+            sensor: 0,
+            ..ok.clone()
+        }),
+        ReplayError::InvalidParameter { name: "sensor", .. }
+    ));
+    for v in [f64::NAN, -0.1, 1.5, f64::INFINITY] {
+        assert!(matches!(
+            bad(ReplayConfig {
+                vanish: v,
+                ..ok.clone()
+            }),
+            ReplayError::InvalidParameter { name: "vanish", .. }
+        ));
+    }
+    assert!(matches!(
+        bad(ReplayConfig {
+            blob_radius: 10_000,
+            ..ok.clone()
+        }),
+        ReplayError::InvalidParameter { .. }
+    ));
+    assert!(matches!(
+        bad(ReplayConfig {
+            queries: Some(0),
+            ..ok.clone()
+        }),
+        ReplayError::InvalidParameter { .. }
+    ));
+    assert!(matches!(
+        bad(ReplayConfig {
+            algos: vec![],
+            ..ok.clone()
+        }),
+        ReplayError::NoAlgorithms
+    ));
+    assert!(matches!(
+        bad(ReplayConfig {
+            relay: RelayRule::LastBefore(0),
+            ..ok.clone()
+        }),
+        ReplayError::InvalidParameter { .. }
+    ));
+    assert_eq!(run(&map, &[], &ok).unwrap_err(), ReplayError::NoQueries);
+    let out = [Query {
+        start: (0, 0),
+        goal: (99, 0),
+    }];
+    assert!(matches!(
+        run(&map, &out, &ok).unwrap_err(),
+        ReplayError::InvalidQuery { index: 0, .. }
+    ));
+    let mut blocked = map.clone();
+    blocked.set_free(1, 1, false).unwrap();
+    let q = [Query {
+        start: (1, 1),
+        goal: (5, 5),
+    }];
+    assert!(matches!(
+        run(&blocked, &q, &ok).unwrap_err(),
+        ReplayError::InvalidQuery { .. }
+    ));
+    assert_eq!(
+        AlgoName::parse_list("da, astar,da").unwrap(),
+        vec![AlgoName::Da, AlgoName::Astar]
+    );
+    assert!(matches!(
+        AlgoName::parse_list("astar,dstar"),
+        Err(ReplayError::UnknownAlgorithm(s)) if s == "dstar"
+    ));
+    assert_eq!(AlgoName::parse_list(" , "), Err(ReplayError::NoAlgorithms));
+    for a in AlgoName::ALL {
+        assert_eq!(a.as_str().parse::<AlgoName>(), Ok(a));
+    }
+}
+
+#[test]
+fn blobs_spare_the_robot_the_goal_and_the_base_obstacles() {
+    let (map, _) = random_case(5, 30, 30, 0.2, 0, 0.0);
+    let mut world = World::new(&map, NearObstacleStandIn::new(&map));
+    let free: Vec<Cell> = map.cells().filter(|&c| map.is_free(c)).collect();
+    let robot = free[0];
+    let goal = free[free.len() - 1];
+    let remaining: Vec<Cell> = free.iter().copied().step_by(7).collect();
+    let params = BlobParams {
+        per_tick: 3,
+        max_radius: 3,
+        sensor: 20,
+        vanish: 0.3,
+    };
+    let mut any_blocked = false;
+    for tick in 0..60 {
+        let mut rng = SplitMix64::for_tick(9, 0, tick);
+        let before = world.grid.clone();
+        let changed = world.tick(&mut rng, tick, robot, goal, &remaining, &params);
+        assert!(world.grid.is_free(robot) && world.grid.is_free(goal));
+        for c in map.cells() {
+            if !map.is_free(c) {
+                assert!(!world.grid.is_free(c), "a base obstacle was freed");
+            }
+            let flipped = before.is_free(c) != world.grid.is_free(c);
+            if flipped {
+                assert!(changed.contains(&c), "unreported change");
+            }
+            any_blocked |= map.is_free(c) && !world.grid.is_free(c);
+        }
+        // The incrementally refreshed layer equals one rebuilt from scratch.
+        let fresh = NearObstacleStandIn::new(&world.grid);
+        for c in map.cells() {
+            assert_eq!(world.layer.entry_cost(c), fresh.entry_cost(c));
+        }
+    }
+    assert!(any_blocked);
+}
