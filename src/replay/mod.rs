@@ -3,7 +3,8 @@
 //! For each query (start, goal) the robot plans, then walks `step` cells per tick along its
 //! current path. Every tick some older obstacle blobs vanish and new ones (small discs or
 //! rectangles) appear within `sensor` cells ahead of the robot, on or next to its remaining
-//! path, never on the robot's cell or the goal; the replanner then updates. After every
+//! path, never on the robot's cell or the goal, and (by default) never sealing the goal off
+//! (a tick's new blobs are taken back if they would); the replanner then updates. After every
 //! update the path is checked (from the robot to the goal, connected, through free cells,
 //! costed correctly on the current map) and its cost compared with a fresh A* from the robot.
 //!
@@ -162,6 +163,11 @@ pub struct ReplayConfig {
     pub relay: RelayRule,
     /// Splice target of DA* and DFA* (default: the goal, as in the paper).
     pub splice: SpliceTarget,
+    /// Take back a tick's new blobs when they would cut the robot off from the goal
+    /// (default `true`: the paper's scenario keeps the goal reachable; an unreachable goal
+    /// makes every planner search its robot's whole component and says nothing about
+    /// replanning).
+    pub keep_goal_reachable: bool,
 }
 
 impl Default for ReplayConfig {
@@ -179,6 +185,7 @@ impl Default for ReplayConfig {
             connectivity: Connectivity::Eight,
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,
+            keep_goal_reachable: true,
         }
     }
 }

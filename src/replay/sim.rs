@@ -167,7 +167,19 @@ impl Run<'_> {
                 Some(r) => agent.path()[r..].to_vec(),
                 None => Vec::new(),
             };
-            let changed = world.tick(&mut rng, tick, robot, self.goal, &remaining, &params);
+            let mut changed = world.tick(&mut rng, tick, robot, self.goal, &remaining, &params);
+            // The optimum at the new state (for the check below, and to keep the goal
+            // reachable: blobs that would cut it off are taken back).
+            let (mut opt, mut fresh) = agent
+                .fresh(&world, robot, self.goal)
+                .map_err(|e| err(e.into()))?;
+            if opt.is_none() && cfg.keep_goal_reachable {
+                changed.extend(world.undo_appeared(tick));
+                changed = world.dedup(changed);
+                (opt, fresh) = agent
+                    .fresh(&world, robot, self.goal)
+                    .map_err(|e| err(e.into()))?;
+            }
             // Replan, timed.
             let t0 = Instant::now();
             let out = agent.update(&world, robot, &changed).map_err(err)?;
@@ -188,9 +200,6 @@ impl Run<'_> {
                 ReplanAction::Repaired => t.repaired += 1,
             }
             // Check it.
-            let (opt, fresh) = agent
-                .fresh(&world, robot, self.goal)
-                .map_err(|e| err(e.into()))?;
             t.fresh_expansions += fresh;
             row.fresh_expansions += fresh;
             let mut valid = self.path_ok(&world, agent, &out, robot);

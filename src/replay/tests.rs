@@ -72,6 +72,8 @@ fn every_algorithm_returns_valid_paths_and_dstar_lite_is_optimal() {
             let report = run(&map, &queries, &config).unwrap();
             for (name, t) in &report.totals {
                 assert_eq!(t.invalid_paths, 0, "{name}: {report}");
+                assert_eq!(t.no_path, 0, "{name}: the goal stays reachable");
+                assert!(t.reached_goal >= 1, "{name}: {report}");
                 assert!(t.replans > 0, "{name}");
                 assert!(t.ratio_count > 0, "{name}");
                 assert!(t.cost_ratio_mean().unwrap() >= 1.0 - 1e-12, "{name}");
@@ -97,6 +99,23 @@ fn every_algorithm_returns_valid_paths_and_dstar_lite_is_optimal() {
             }
         }
     }
+}
+
+#[test]
+fn paths_stay_valid_when_blobs_may_seal_the_goal_off() {
+    let (map, queries) = random_case(4, 40, 32, 0.25, 3, 25.0);
+    let config = ReplayConfig {
+        keep_goal_reachable: false,
+        blobs_per_tick: 3,
+        blob_radius: 3,
+        max_ticks: Some(60),
+        ..all_algos()
+    };
+    let report = run(&map, &queries, &config).unwrap();
+    for (name, t) in &report.totals {
+        assert_eq!(t.invalid_paths, 0, "{name}: {report}");
+    }
+    assert!(report.totals.iter().any(|(_, t)| t.no_path > 0), "{report}");
 }
 
 #[test]
@@ -326,4 +345,132 @@ fn blobs_spare_the_robot_the_goal_and_the_base_obstacles() {
         }
     }
     assert!(any_blocked);
+}
+
+/// Minimal Moving AI `.map` reader for the measurement below (the real parser lives in
+/// grid-maps): `.`, `G` and `S` are free, everything else blocked.
+fn read_map_minimal(text: &str) -> Option<GridMap> {
+    let mut lines = text.lines();
+    let (mut w, mut h) = (0u32, 0u32);
+    for line in lines.by_ref() {
+        let mut it = line.split_whitespace();
+        match (it.next(), it.next()) {
+            (Some("height"), Some(v)) => h = v.parse().ok()?,
+            (Some("width"), Some(v)) => w = v.parse().ok()?,
+            (Some("map"), None) => break,
+            _ => {}
+        }
+    }
+    let mut map = GridMap::new(w, h).ok()?;
+    for (y, row) in lines.take(h as usize).enumerate() {
+        for (x, ch) in row.bytes().take(w as usize).enumerate() {
+            if !matches!(ch, b'.' | b'G' | b'S') {
+                map.set_free(x as i64, y as i64, false).ok()?;
+            }
+        }
+    }
+    Some(map)
+}
+
+/// Minimal `.scen` (version 1) reader: the queries, longest bucket last.
+fn read_scen_minimal(text: &str) -> Vec<(u32, Query)> {
+    text.lines()
+        .skip(1)
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            (f.len() >= 8).then(|| {
+                let n = |i: usize| f[i].parse::<u32>().unwrap_or(0);
+                (
+                    n(0),
+                    Query {
+                        start: (n(4), n(5)),
+                        goal: (n(6), n(7)),
+                    },
+                )
+            })
+        })
+        .collect()
+}
+
+fn bench_dir() -> std::path::PathBuf {
+    std::env::var_os("ADFA_BENCH_DATA").map_or_else(
+        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai"),
+        Into::into,
+    )
+}
+
+fn print_measurement(label: &str, map: &GridMap, queries: &[Query], config: &ReplayConfig) {
+    let report = run(map, queries, config).unwrap();
+    println!(
+        "== {label}: {} queries, splice {:?}, relay {:?}",
+        queries.len(),
+        config.splice,
+        config.relay
+    );
+    println!("{report}");
+    if let Some(t) = report.paper_tables("astar", "da") {
+        println!("{t}");
+    }
+    println!("{}", serde_json::to_string(&report).unwrap());
+}
+
+/// The measurement behind the paper comparison (run in release):
+/// `cargo test --release -p adfa --lib measure_replay -- --ignored --nocapture`.
+#[test]
+#[ignore = "measurement, run in release with --nocapture"]
+fn measure_replay() {
+    let variants = [
+        (SpliceTarget::Goal, RelayRule::MinF),
+        (SpliceTarget::Rejoin, RelayRule::MinF),
+        (SpliceTarget::Rejoin, RelayRule::LastBefore(3)),
+    ];
+    for density in [0.2, 0.3] {
+        let (map, queries) = random_case(2024, 256, 256, density, 10, 150.0);
+        for (splice, relay) in variants {
+            let config = ReplayConfig {
+                splice,
+                relay,
+                seed: 7,
+                ..ReplayConfig::default()
+            };
+            print_measurement(
+                &format!("random 256x256 density {density}"),
+                &map,
+                &queries,
+                &config,
+            );
+        }
+    }
+    let dir = bench_dir();
+    for name in [
+        "arena2.map",
+        "den011d.map",
+        "random512-30-0.map",
+        "maze512-4-0.map",
+    ] {
+        let (Ok(m), Ok(s)) = (
+            std::fs::read_to_string(dir.join(name)),
+            std::fs::read_to_string(dir.join(format!("{name}.scen"))),
+        ) else {
+            println!("note: {name} not found under {}, skipped", dir.display());
+            continue;
+        };
+        let Some(map) = read_map_minimal(&m) else {
+            println!("note: {name} unreadable, skipped");
+            continue;
+        };
+        let mut qs = read_scen_minimal(&s);
+        // Ten long queries, as in the paper's runs: the highest buckets.
+        qs.sort_by_key(|(b, _)| core::cmp::Reverse(*b));
+        let queries: Vec<Query> = qs.into_iter().take(10).map(|(_, q)| q).collect();
+        for (splice, relay) in &variants[..2] {
+            let config = ReplayConfig {
+                splice: *splice,
+                relay: *relay,
+                seed: 7,
+                ..ReplayConfig::default()
+            };
+            print_measurement(name, &map, &queries, &config);
+        }
+    }
 }

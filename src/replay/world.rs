@@ -144,7 +144,37 @@ impl<L: CostLayer> World<L> {
         changed
     }
 
-    fn dedup(&mut self, cells: Vec<Cell>) -> Vec<Cell> {
+    /// Takes back the blobs that appeared on `tick` (they stay in the list, empty, so later
+    /// draws stay in step) and returns the cells whose passability or layer cost changed.
+    pub fn undo_appeared(&mut self, tick: u32) -> Vec<Cell> {
+        let mut changes = ChangeSet::default();
+        for blob in self.blobs.iter_mut().filter(|b| b.born == tick) {
+            for c in blob.cells.drain(..) {
+                let n = &mut self.cover[c.index()];
+                *n -= 1;
+                if *n == 0 {
+                    let (x, y) = self.grid.xy(c);
+                    changes.free(x, y);
+                }
+            }
+        }
+        let applied = changes.apply(&mut self.grid).unwrap_or_default();
+        let cells: Vec<Cell> = applied
+            .iter()
+            .filter_map(|c| self.grid.cell(i64::from(c.x), i64::from(c.y)))
+            .collect();
+        let mut changed = self.dedup(cells);
+        let mut extra = Vec::new();
+        self.layer.refresh(&self.grid, &changed, &mut extra);
+        if !extra.is_empty() {
+            changed.extend(extra);
+            changed = self.dedup(changed);
+        }
+        changed
+    }
+
+    /// Removes repeated cells, keeping the first occurrence.
+    pub fn dedup(&mut self, cells: Vec<Cell>) -> Vec<Cell> {
         if self.stamp == u32::MAX {
             self.seen.fill(0);
             self.stamp = 0;
