@@ -184,6 +184,11 @@ proptest! {
     }
 
     #[test]
+    fn spliced_paths_stay_valid_rejoin_cheapest(seed in any::<u64>()) {
+        check_sequence(&mut da(RelayRule::MinF, SpliceTarget::RejoinCheapest), seed, true)?;
+    }
+
+    #[test]
     fn spliced_paths_stay_valid_last_before(seed in any::<u64>()) {
         check_sequence(&mut da(RelayRule::LastBefore(3), SpliceTarget::Rejoin), seed, false)?;
         check_sequence(&mut da(RelayRule::Robot, SpliceTarget::Goal), seed, false)?;
@@ -278,6 +283,62 @@ fn rejoin_keeps_the_old_suffix_and_expands_little() {
         "rejoin {} vs fresh {}",
         out.stats.expanded,
         fresh.stats.expanded
+    );
+    // The cost-aware rejoin is at least as good, still local.
+    let mut grid2 = grid.clone();
+    for &c in &wall {
+        grid2.free[c] = true;
+    }
+    let mut cheapest = Splicing::new(BestFirst::astar(), LastBefore { margin: 2 }, octile_to)
+        .with_target(SpliceTarget::RejoinCheapest);
+    cheapest.plan(&grid2, start, goal).unwrap();
+    let out2 = cheapest.update(&grid, robot, &wall).unwrap();
+    let (c2, c1) = (out2.cost.unwrap(), out.cost.unwrap());
+    assert!(
+        c2 <= c1 + 1e-9 && c2 >= opt - 1e-9,
+        "{c2} vs {c1}, optimum {opt}"
+    );
+    assert!(out2.stats.expanded * 3 < fresh.stats.expanded);
+    assert!(path_cost(&grid, cheapest.path()).is_some());
+}
+
+#[test]
+fn rejoin_cheapest_repairs_a_stale_detour() {
+    // Plan around a wall, the wall vanishes, a new wall appears closer: plain rejoin keeps
+    // the stale detour behind it, the cost-aware target finds the straight way.
+    let mut grid = Grid::open(40, 11);
+    let old_wall: Vec<usize> = (2..=8).map(|y| grid.at(30, y)).collect();
+    for &c in &old_wall {
+        grid.free[c] = false;
+    }
+    let (start, goal) = (grid.at(0, 5), grid.at(39, 5));
+    let mut plain = Splicing::new(BestFirst::astar(), LastBefore { margin: 1 }, octile_to)
+        .with_target(SpliceTarget::Rejoin);
+    let mut cheapest = Splicing::new(BestFirst::astar(), LastBefore { margin: 1 }, octile_to)
+        .with_target(SpliceTarget::RejoinCheapest);
+    plain.plan(&grid, start, goal).unwrap();
+    cheapest.plan(&grid, start, goal).unwrap();
+    let mut changed = old_wall.clone();
+    for &c in &old_wall {
+        grid.free[c] = true;
+    }
+    let new_wall: Vec<usize> = (4..=6).map(|y| grid.at(10, y)).collect();
+    for &c in &new_wall {
+        grid.free[c] = false;
+    }
+    changed.extend(&new_wall);
+    let robot = plain.path()[2];
+    assert_eq!(cheapest.path()[2], robot);
+    let a = plain.update(&grid, robot, &changed).unwrap();
+    let b = cheapest.update(&grid, robot, &changed).unwrap();
+    let opt = optimum(&grid, robot, goal).unwrap();
+    assert!(path_cost(&grid, plain.path()).is_some());
+    assert!(path_cost(&grid, cheapest.path()).is_some());
+    assert!(a.cost.unwrap() > opt + 0.5, "plain rejoin keeps the detour");
+    assert!(
+        costs_agree(b.cost.unwrap(), opt, 1e-9),
+        "{:?} vs {opt}",
+        b.cost
     );
 }
 

@@ -59,7 +59,7 @@ mod splice;
 pub use dstar_lite::DStarLite;
 pub use relay::{LastBefore, MinF, RelayCandidate, RelayPolicy, RelayRule, turning_points};
 pub use scratch::FromScratch;
-pub use splice::{SpliceTarget, Splicing};
+pub use splice::{SpliceTarget, Splicing, SuffixShortcut};
 
 use crate::{Heuristic, SearchError, SearchSpace, SearchStats, SearchStatus};
 use thiserror::Error;

@@ -4,8 +4,8 @@ use super::marks::Marks;
 use super::relay::{MinF, RelayCandidate, RelayPolicy, turning_points};
 use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
 use crate::{
-    BestFirst, Budget, Cost, DenseSpace, Heuristic, PathSearch, SearchStats, SearchStatus, Target,
-    costs_agree,
+    BestFirst, Budget, Cost, DenseSpace, Heuristic, PathSearch, SearchSpace, SearchStats,
+    SearchStatus, Target, costs_agree,
 };
 use num_traits::Zero;
 
@@ -16,8 +16,78 @@ pub enum SpliceTarget {
     #[default]
     Goal,
     /// At any node of the old path after its last invalid node (or the goal): the new piece
-    /// bridges the blockage and the old path's still-valid suffix is kept.
+    /// bridges the blockage and the old path's still-valid suffix is kept. The search stops
+    /// at the first suffix node it expands.
     Rejoin,
+    /// At the goal, where every node of the old valid suffix may also finish along the old
+    /// path at its remaining cost (a search over [`SuffixShortcut`]): the cheapest of "rejoin
+    /// somewhere" and "a new way to the goal" within the searched region. Costs a few more
+    /// expansions than [`SpliceTarget::Rejoin`] and repairs stale detours of the old suffix
+    /// when a cheaper way opened.
+    RejoinCheapest,
+}
+
+/// A space with extra edges: from every node of the old path's valid suffix straight to the
+/// goal, costing the rest of the old path. Used by [`SpliceTarget::RejoinCheapest`]; the
+/// shortcut edges are replaced by the old suffix when the path is spliced.
+#[derive(Debug)]
+pub struct SuffixShortcut<'a, S: SearchSpace> {
+    inner: &'a S,
+    marks: &'a Marks,
+    to_go: &'a [S::Cost],
+    goal: S::Node,
+}
+
+impl<S: SearchSpace> SuffixShortcut<'_, S> {
+    fn shortcut(&self, node: S::Node) -> Option<S::Cost>
+    where
+        S: DenseSpace,
+    {
+        let p = self.marks.get(self.inner.index(node))? as usize;
+        self.to_go.get(p).copied()
+    }
+}
+
+impl<S: DenseSpace> SearchSpace for SuffixShortcut<'_, S> {
+    type Node = S::Node;
+    type Cost = S::Cost;
+    #[inline]
+    fn successors(&self, node: S::Node, out: &mut Vec<(S::Node, S::Cost)>) {
+        self.inner.successors(node, out);
+        if let Some(c) = self.shortcut(node) {
+            out.push((self.goal, c));
+        }
+    }
+    fn edge_cost(&self, from: S::Node, to: S::Node) -> Option<S::Cost> {
+        let real = self.inner.edge_cost(from, to);
+        let short = if to == self.goal {
+            self.shortcut(from)
+        } else {
+            None
+        };
+        match (real, short) {
+            (Some(a), Some(b)) => Some(if b < a { b } else { a }),
+            (a, b) => a.or(b),
+        }
+    }
+    fn is_valid_node(&self, node: S::Node) -> bool {
+        self.inner.is_valid_node(node)
+    }
+}
+
+impl<S: DenseSpace> DenseSpace for SuffixShortcut<'_, S> {
+    #[inline(always)]
+    fn node_bound(&self) -> usize {
+        self.inner.node_bound()
+    }
+    #[inline(always)]
+    fn index(&self, node: S::Node) -> usize {
+        self.inner.index(node)
+    }
+    #[inline(always)]
+    fn node(&self, index: usize) -> S::Node {
+        self.inner.node(index)
+    }
 }
 
 /// Incremental replanning by path splicing (DA*; DFA* when the space carries the FA* layer).
@@ -64,6 +134,7 @@ pub struct Splicing<N, C, P, R, F> {
     joined: Vec<N>,
     g_buf: Vec<C>,
     h_buf: Vec<C>,
+    to_go: Vec<C>,
     candidates: Vec<RelayCandidate<C>>,
 }
 
@@ -94,6 +165,7 @@ impl<N, C, P, R, F> Splicing<N, C, P, R, F> {
             joined: Vec::new(),
             g_buf: Vec::new(),
             h_buf: Vec::new(),
+            to_go: Vec::new(),
             candidates: Vec::new(),
         }
     }
@@ -283,7 +355,7 @@ where
 impl<S, P, R, F> Replanner<S> for Splicing<S::Node, S::Cost, P, R, F>
 where
     S: DenseSpace,
-    P: PathSearch<S>,
+    P: PathSearch<S> + for<'a> PathSearch<SuffixShortcut<'a, S>>,
     R: RelayPolicy<S::Cost>,
     F: HeuristicFactory<S>,
 {
@@ -401,6 +473,85 @@ where
                             searches,
                         });
                     }
+                }
+            } else if o.status == SearchStatus::NoPath {
+                goal_unreachable_from_relay = true;
+            }
+        }
+
+        // 5a'. The cheapest of rejoining the valid suffix and a new way to the goal.
+        if self.target == SpliceTarget::RejoinCheapest {
+            let len = self.path.len();
+            self.marks.clear(space.node_bound());
+            self.to_go.clear();
+            self.to_go.resize(len, S::Cost::zero());
+            // to_go[j]: the cost from path[j] to the goal along the old path.
+            let mut acc = S::Cost::zero();
+            for j in (v.last_invalid + 1..len).rev() {
+                self.to_go[j] = acc;
+                acc = acc.add_saturating(self.step[j]);
+            }
+            for j in v.last_invalid + 1..len - 1 {
+                self.marks.set(space.index(self.path[j]), j as u32);
+            }
+            let o = {
+                let via = SuffixShortcut {
+                    inner: space,
+                    marks: &self.marks,
+                    to_go: &self.to_go,
+                    goal,
+                };
+                self.search.search_path(
+                    &via,
+                    relay,
+                    &Target(goal),
+                    &h,
+                    &self.budget,
+                    &mut self.piece,
+                )?
+            };
+            stats.accumulate(&o.stats);
+            searches += 1;
+            if o.status.is_found() {
+                // Replace a final shortcut edge by the old suffix it stands for.
+                let n = self.piece.len();
+                let mut tail_from = None;
+                if n >= 2 {
+                    let q = self.piece[n - 2];
+                    if let Some(j) = self.marks.get(space.index(q)) {
+                        let j = j as usize;
+                        let real = space.edge_cost(q, goal);
+                        if real.is_none_or(|c| c > self.to_go[j]) {
+                            tail_from = Some(j);
+                        }
+                    }
+                }
+                self.joined.clear();
+                self.joined.extend_from_slice(&self.path[..relay_idx]);
+                match tail_from {
+                    Some(j) => {
+                        self.joined.extend_from_slice(&self.piece[..n - 1]);
+                        self.joined.extend_from_slice(&self.path[j + 1..]);
+                    }
+                    None => self.joined.extend_from_slice(&self.piece),
+                }
+                let rejoined = tail_from.is_some();
+                if let Some(cost) = self.install(space, &h, true) {
+                    return Ok(ReplanOutcome {
+                        status: SearchStatus::Found,
+                        action: ReplanAction::Spliced {
+                            target: if rejoined {
+                                SpliceTarget::Rejoin
+                            } else {
+                                SpliceTarget::Goal
+                            },
+                        },
+                        cost: Some(cost),
+                        relay: Some(relay),
+                        bound: f64::INFINITY,
+                        stats,
+                        searches,
+                    });
                 }
             } else if o.status == SearchStatus::NoPath {
                 goal_unreachable_from_relay = true;
