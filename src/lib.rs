@@ -14,3 +14,4 @@ pub mod scenarios;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+pub mod replay;
