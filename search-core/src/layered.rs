@@ -68,12 +68,13 @@ impl<S: SearchSpace, L: NodeCost<S::Node, S::Cost>> SearchSpace for Layered<S, L
 
     fn edge_cost(&self, from: Self::Node, to: Self::Node) -> Option<Self::Cost> {
         let extra = self.layer.entry_cost(to)?;
-        self.layer.entry_cost(from)?;
         Some(self.inner.edge_cost(from, to)?.add_saturating(extra))
     }
 
+    /// The inner space's validity: the layer governs *entering* nodes, so a robot standing on
+    /// a cell its layer makes impassable (an obstacle appeared around it) may still leave.
     fn is_valid_node(&self, node: Self::Node) -> bool {
-        self.inner.is_valid_node(node) && self.layer.entry_cost(node).is_some()
+        self.inner.is_valid_node(node)
     }
 }
 

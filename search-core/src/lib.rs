@@ -72,5 +72,5 @@ pub use replan::{
     DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner,
     SpliceTarget, Splicing,
 };
-pub use search::{BestFirst, PathSearch};
+pub use search::{BestFirst, PathSearch, TimeLimited};
 pub use space::{DenseSpace, Predecessors, SearchSpace};

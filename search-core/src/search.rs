@@ -94,3 +94,60 @@ impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
             .search_into(space, start, goal, heuristic, &params, path, &mut ())
     }
 }
+
+/// A [`PathSearch`] whose every search gets a fresh wall-clock limit (on top of the budget it
+/// is given): replanners run their inner searches through it so each update of a walking
+/// robot has its own time slice.
+///
+/// ```
+/// use adfa_search_core::{BestFirst, Budget, HashIndexed, PathSearch, SearchSpace, Target, TimeLimited};
+/// use std::time::Duration;
+/// struct Line;
+/// impl SearchSpace for Line {
+///     type Node = i64;
+///     type Cost = u32;
+///     fn successors(&self, n: i64, out: &mut Vec<(i64, u32)>) { out.push((n + 1, 1)); }
+/// }
+/// let mut search = TimeLimited::new(BestFirst::astar(), Duration::from_secs(1));
+/// let mut path = Vec::new();
+/// let space = HashIndexed::new(Line);
+/// let o = search.search_path(&space, 0, &Target(5), &|_: i64| 0u32, &Budget::unlimited(), &mut path).unwrap();
+/// assert_eq!(o.cost, Some(5));
+/// ```
+#[derive(Debug)]
+pub struct TimeLimited<P> {
+    /// The wrapped search.
+    pub inner: P,
+    /// Wall-clock limit of each search.
+    pub limit: std::time::Duration,
+}
+
+impl<P> TimeLimited<P> {
+    /// Wraps `inner`, limiting each of its searches to `limit`.
+    pub fn new(inner: P, limit: std::time::Duration) -> Self {
+        TimeLimited { inner, limit }
+    }
+}
+
+impl<S: DenseSpace, P: PathSearch<S>> PathSearch<S> for TimeLimited<P> {
+    fn search_path<G, H>(
+        &mut self,
+        space: &S,
+        start: S::Node,
+        goal: &G,
+        heuristic: &H,
+        budget: &Budget,
+        path: &mut Vec<S::Node>,
+    ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
+    where
+        G: Goal<S::Node> + ?Sized,
+        H: Heuristic<S::Node, S::Cost>,
+    {
+        let mut b = budget.clone().with_time_limit(self.limit);
+        if let (Some(mine), Some(theirs)) = (b.deadline, budget.deadline) {
+            b.deadline = Some(mine.min(theirs));
+        }
+        self.inner
+            .search_path(space, start, goal, heuristic, &b, path)
+    }
+}

@@ -40,17 +40,17 @@
 //! ```
 
 mod agent;
+mod fa_layer;
 pub mod layer;
 mod report;
 pub mod rng;
 mod sim;
-pub mod stand_in_layer;
 mod world;
 
 pub use agent::OctileTo;
+pub use fa_layer::FaLayer;
 pub use layer::{CostLayer, LayerRef};
 pub use report::{AlgoTotals, QueryRow, ReplayReport};
-pub use stand_in_layer::NearObstacleStandIn;
 
 use adfa_grid_maps::{Connectivity, GridMap};
 use adfa_search_core::replan::RelayRule;
@@ -70,15 +70,21 @@ pub enum AlgoName {
     Dfa,
     /// D* Lite.
     DstarLite,
+    /// ARA* from scratch on every update, under the time limit (the anytime baseline).
+    Ara,
+    /// ADFA*: splicing over ARA* on the grid plus the cost layer, under the time limit.
+    Adfa,
 }
 
 impl AlgoName {
     /// Every algorithm, in the order of the table.
-    pub const ALL: [AlgoName; 4] = [
+    pub const ALL: [AlgoName; 6] = [
         AlgoName::Astar,
         AlgoName::Da,
         AlgoName::Dfa,
         AlgoName::DstarLite,
+        AlgoName::Ara,
+        AlgoName::Adfa,
     ];
 
     /// The name on the command line and in the JSON maps.
@@ -88,6 +94,8 @@ impl AlgoName {
             AlgoName::Da => "da",
             AlgoName::Dfa => "dfa",
             AlgoName::DstarLite => "dstar-lite",
+            AlgoName::Ara => "ara",
+            AlgoName::Adfa => "adfa",
         }
     }
 
@@ -168,6 +176,14 @@ pub struct ReplayConfig {
     /// makes every planner search its robot's whole component and says nothing about
     /// replanning).
     pub keep_goal_reachable: bool,
+    /// DFA*/ADFA*'s obstacle level (default: the paper's F0/F1 in unit costs, two rings, no
+    /// dilation: benchmark maps are drawn for a point robot).
+    pub level: adfa_grid_maps::LevelParams,
+    /// Wall-clock limit of each search of `ara` and `adfa` (`None`: no limit).
+    pub time_limit: Option<std::time::Duration>,
+    /// The ε schedule of `ara` and `adfa` (at least one solution is always produced, so the
+    /// robot never stands without a path).
+    pub schedule: adfa_search_core::EpsList,
 }
 
 impl Default for ReplayConfig {
@@ -186,6 +202,9 @@ impl Default for ReplayConfig {
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,
             keep_goal_reachable: true,
+            level: adfa_grid_maps::LevelParams::unit(0.0),
+            time_limit: None,
+            schedule: adfa_search_core::EpsList::paper(),
         }
     }
 }
@@ -294,8 +313,8 @@ impl From<(AlgoName, SearchError)> for ReplayError {
     }
 }
 
-/// Replays `queries` on `map` with every algorithm of `config`, DFA* using the
-/// [`NearObstacleStandIn`] layer.
+/// Replays `queries` on `map` with every algorithm of `config`, DFA* and ADFA* using the
+/// paper's obstacle level ([`FaLayer`] with [`ReplayConfig::level`]).
 ///
 /// # Errors
 /// [`ReplayError`] for bad parameters or queries; [`ReplayError::Replan`] if a replanner
@@ -305,7 +324,11 @@ pub fn run(
     queries: &[Query],
     config: &ReplayConfig,
 ) -> Result<ReplayReport, ReplayError> {
-    run_with_layer(map, queries, config, NearObstacleStandIn::new)
+    FaLayer::check(map, config.level).map_err(|reason| ReplayError::InvalidParameter {
+        name: "level",
+        reason,
+    })?;
+    run_with_layer(map, queries, config, |g| FaLayer::new(g, config.level))
 }
 
 /// As [`run`], with DFA*'s cost layer built by `make_layer` (called once per query on the

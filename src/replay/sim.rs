@@ -8,8 +8,8 @@ use super::world::{BlobParams, World};
 use super::{AlgoName, ReplayConfig, ReplayError};
 use adfa_grid_maps::{Cell, GridMap};
 use adfa_search_core::{
-    BestFirst, DStarLite, FromScratch, ReplanAction, ReplanOutcome, SearchStatus, Splicing,
-    costs_agree,
+    AnytimeConfig, AraStar, BestFirst, DStarLite, FromScratch, ReplanAction, ReplanOutcome,
+    SearchStatus, Splicing, TimeLimited, costs_agree,
 };
 use std::time::Instant;
 
@@ -33,6 +33,14 @@ where
     let splicing =
         || Splicing::new(BestFirst::astar(), config.relay, OctileTo).with_target(config.splice);
     let plain = || World::new(map, NoLayer);
+    // ARA* under the per-search time limit, always producing a first solution.
+    let limit = config
+        .time_limit
+        .unwrap_or(std::time::Duration::from_secs(86_400));
+    let ara = || {
+        let cfg = AnytimeConfig::new(config.schedule.clone()).with_at_least_one_solution(true);
+        TimeLimited::new(AraStar::new(cfg), limit)
+    };
     let run = Run {
         qi,
         start,
@@ -56,6 +64,21 @@ where
             World::new(map, make_layer(map)),
             &mut OnLayer {
                 inner: OnGrid::new(splicing(), conn),
+            },
+            totals,
+        ),
+        AlgoName::Ara => run.simulate(
+            plain(),
+            &mut OnGrid::new(FromScratch::new(ara(), OctileTo), conn),
+            totals,
+        ),
+        AlgoName::Adfa => run.simulate(
+            World::new(map, make_layer(map)),
+            &mut OnLayer {
+                inner: OnGrid::new(
+                    Splicing::new(ara(), config.relay, OctileTo).with_target(config.splice),
+                    conn,
+                ),
             },
             totals,
         ),

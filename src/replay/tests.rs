@@ -211,11 +211,15 @@ fn json_has_exactly_the_documented_keys() {
         let m = v[k].as_object().unwrap();
         let mut names: Vec<&str> = m.keys().map(String::as_str).collect();
         names.sort();
-        assert_eq!(names, vec!["astar", "da", "dfa", "dstar-lite"], "{k}");
+        assert_eq!(
+            names,
+            vec!["adfa", "ara", "astar", "da", "dfa", "dstar-lite"],
+            "{k}"
+        );
     }
     let text = report.to_string();
     assert!(
-        text.lines().count() == 5 && text.contains("dstar-lite"),
+        text.lines().count() == 1 + AlgoName::ALL.len() && text.contains("dstar-lite"),
         "{text}"
     );
     let tables = report.paper_tables("astar", "da").unwrap();
@@ -315,7 +319,7 @@ fn bad_input_is_a_typed_error() {
 #[test]
 fn blobs_spare_the_robot_the_goal_and_the_base_obstacles() {
     let (map, _) = random_case(5, 30, 30, 0.2, 0, 0.0);
-    let mut world = World::new(&map, NearObstacleStandIn::new(&map));
+    let mut world = World::new(&map, FaLayer::paper_point(&map));
     let free: Vec<Cell> = map.cells().filter(|&c| map.is_free(c)).collect();
     let robot = free[0];
     let goal = free[free.len() - 1];
@@ -343,7 +347,7 @@ fn blobs_spare_the_robot_the_goal_and_the_base_obstacles() {
             any_blocked |= map.is_free(c) && !world.grid.is_free(c);
         }
         // The incrementally refreshed layer equals one rebuilt from scratch.
-        let fresh = NearObstacleStandIn::new(&world.grid);
+        let fresh = FaLayer::paper_point(&world.grid);
         for c in map.cells() {
             assert_eq!(world.layer.entry_cost(c), fresh.entry_cost(c));
         }
