@@ -37,3 +37,30 @@ pub fn free_cell(grid: &GridMap, (x, y): (i64, i64), what: &str) -> Result<Cell,
     grid.free_cell(x, y)
         .map_err(|e| CliError::new(format!("{what} {e}")))
 }
+
+/// Parses a duration: a number with `s`, `ms` or `us` (`20ms`, `1.5s`, `0`).
+pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
+    let t = s.trim();
+    let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
+        (n, 1e-3)
+    } else if let Some(n) = t.strip_suffix("us") {
+        (n, 1e-6)
+    } else if let Some(n) = t.strip_suffix('s') {
+        (n, 1.0)
+    } else if t == "0" {
+        ("0", 1.0)
+    } else {
+        return Err(format!("'{s}' is not a duration (use e.g. 20ms, 1.5s, 0)"));
+    };
+    let v: f64 = num.trim().parse().map_err(|_| format!("'{s}' is not a duration"))?;
+    let secs = v * scale;
+    if !secs.is_finite() || secs < 0.0 || secs > 86_400.0 * 365.0 {
+        return Err(format!("duration '{s}' must be between 0 and one year"));
+    }
+    Ok(std::time::Duration::from_secs_f64(secs))
+}
+
+/// Parses an ε schedule: decreasing numbers ≥ 1 ending at 1 (`2.5,1.5,1`).
+pub fn parse_schedule(s: &str) -> Result<adfa_search_core::EpsList, String> {
+    s.parse::<adfa_search_core::EpsList>().map_err(|e| e.to_string())
+}

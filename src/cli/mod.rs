@@ -6,6 +6,7 @@
 mod args;
 mod demo;
 mod plan;
+mod replay;
 mod scen;
 
 use clap::{Parser, Subcommand};
@@ -69,6 +70,8 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Run Moving AI / GPPC scenario files and check every cost against the stored optimum.
     Scen(scen::ScenArgs),
+    /// Replay the paper's dynamic experiment: a robot walks while obstacles appear.
+    Replay(replay::ReplayArgs),
 }
 
 /// Parses `args` (program name first), runs the command and returns the exit code.
@@ -102,6 +105,7 @@ where
         Command::Demo(a) => demo::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Scen(a) => scen::run(a),
+        Command::Replay(a) => replay::run(a),
     };
     match result {
         Ok(code) => code,

@@ -1,0 +1,172 @@
+//! `adfa replay`: the paper's dynamic experiment (a robot walking while obstacles appear),
+//! side by side for several replanners, on the queries of a Moving AI scenario file.
+
+use super::args::{parse_duration, parse_schedule};
+use super::{CliError, CliResult};
+use crate::replay::{self, AlgoName, Query, ReplayConfig};
+use crate::scenarios::{ScenarioFile, load};
+use adfa_grid_maps::{Connectivity, LevelParams};
+use adfa_search_core::SpliceTarget;
+use adfa_search_core::replan::RelayRule;
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+
+/// Where a spliced search ends.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SpliceChoice {
+    /// At the goal (the paper).
+    Goal,
+    /// At the old path's valid suffix.
+    Rejoin,
+    /// At the goal, with the old suffix as shortcuts.
+    RejoinCheapest,
+}
+
+/// How the relay point is chosen.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RelayChoice {
+    /// Minimum f among the turning points before the blockage (the paper, eq. 4).
+    MinF,
+    /// The last turning point at least 3 nodes before the blockage.
+    LastBefore,
+    /// The robot's cell (replan the whole remaining path).
+    Robot,
+}
+
+/// Arguments of `adfa replay`.
+#[derive(Args, Debug)]
+pub struct ReplayArgs {
+    /// A Moving AI version-1 scenario file; its queries are the robot's missions.
+    scen: PathBuf,
+    /// The map (default: the scen's map name next to it).
+    #[arg(long)]
+    map: Option<PathBuf>,
+    /// Number of queries, spread evenly over the longer half of the file (default 10).
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    queries: u64,
+    /// Cells walked per tick.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    step: u32,
+    /// New obstacles appear within this many cells ahead of the robot.
+    #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    sensor: u32,
+    /// Seed of the obstacle events (same seed, same run).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Comma-separated algorithms: astar, da, dfa, dstar-lite, ara, adfa.
+    #[arg(long, default_value = "astar,da,dfa,dstar-lite")]
+    algo: String,
+    /// New obstacle blobs per tick.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    blobs: u32,
+    /// Largest blob radius in cells.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
+    blob_radius: u32,
+    /// Share of earlier blobs that vanish each tick (0..1).
+    #[arg(long, default_value_t = 0.2)]
+    vanish: f64,
+    /// Stop each query after this many ticks.
+    #[arg(long)]
+    max_ticks: Option<u32>,
+    /// Relay-point rule of the splicing replanners.
+    #[arg(long, value_enum, default_value_t = RelayChoice::MinF)]
+    relay: RelayChoice,
+    /// Splice target of the splicing replanners.
+    #[arg(long, value_enum, default_value_t = SpliceChoice::Goal)]
+    splice: SpliceChoice,
+    /// Wall-clock limit of each ARA*/ADFA* search (e.g. 20ms).
+    #[arg(long, value_parser = parse_duration)]
+    time_limit: Option<std::time::Duration>,
+    /// ε schedule of ARA*/ADFA*.
+    #[arg(long, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
+    eps_schedule: adfa_search_core::EpsList,
+    /// Dilation radius (cells) of DFA*/ADFA*'s obstacle level.
+    #[arg(long, default_value_t = 0.0)]
+    radius: f64,
+    /// Print the paper's tables (first algorithm vs this one), e.g. --tables da.
+    #[arg(long)]
+    tables: Option<String>,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: ReplayArgs) -> CliResult {
+    if !(0.0..=1.0).contains(&args.vanish) {
+        return Err(CliError::new(format!("--vanish must be in 0..1, got {}", args.vanish)));
+    }
+    if !args.radius.is_finite() || args.radius < 0.0 {
+        return Err(CliError::new(format!("--radius must be a number >= 0, got {}", args.radius)));
+    }
+    let loaded = load(&args.scen, args.map.as_deref()).map_err(|e| CliError::new(e.0))?;
+    let ScenarioFile::V1 { queries, maps } = loaded else {
+        return Err(CliError::new(format!(
+            "{}: replay needs a version-1 scenario file",
+            args.scen.display()
+        )));
+    };
+    let Some(first) = queries.first() else {
+        return Err(CliError::new(format!("{}: no queries", args.scen.display())));
+    };
+    let grid = &maps[first.map_base_name()];
+    let mut pool: Vec<_> =
+        queries.iter().filter(|q| q.map_base_name() == first.map_base_name()).collect();
+    pool.sort_by(|a, b| a.optimal.total_cmp(&b.optimal));
+    let longer = &pool[pool.len() / 2..];
+    let n = (args.queries as usize).min(longer.len());
+    let picked: Vec<Query> = (0..n)
+        .map(|i| longer[i * longer.len() / n])
+        .map(|q| Query { start: q.start, goal: q.goal })
+        .collect();
+    let algos = AlgoName::parse_list(&args.algo).map_err(|e| CliError::new(e.to_string()))?;
+    let config = ReplayConfig {
+        queries: None,
+        step: args.step,
+        sensor: args.sensor,
+        seed: args.seed,
+        algos: algos.clone(),
+        blobs_per_tick: args.blobs,
+        blob_radius: args.blob_radius,
+        vanish: args.vanish,
+        max_ticks: args.max_ticks,
+        connectivity: Connectivity::Eight,
+        relay: match args.relay {
+            RelayChoice::MinF => RelayRule::MinF,
+            RelayChoice::LastBefore => RelayRule::LastBefore(3),
+            RelayChoice::Robot => RelayRule::Robot,
+        },
+        splice: match args.splice {
+            SpliceChoice::Goal => SpliceTarget::Goal,
+            SpliceChoice::Rejoin => SpliceTarget::Rejoin,
+            SpliceChoice::RejoinCheapest => SpliceTarget::RejoinCheapest,
+        },
+        keep_goal_reachable: true,
+        level: LevelParams::unit(args.radius),
+        time_limit: args.time_limit,
+        schedule: args.eps_schedule.clone(),
+    };
+    let report = replay::run(grid, &picked, &config).map_err(|e| CliError::new(e.to_string()))?;
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        println!(
+            "replay: {} queries of {}, step {}, sensor {}, seed {}",
+            picked.len(),
+            args.scen.display(),
+            args.step,
+            args.sensor,
+            args.seed
+        );
+        println!("{report}");
+        if let Some(other) = &args.tables {
+            let base = algos[0].as_str();
+            match report.paper_tables(base, other) {
+                Some(t) => println!("{t}"),
+                None => {
+                    return Err(CliError::new(format!("--tables {other}: not among --algo")));
+                }
+            }
+        }
+    }
+    Ok(if report.invalid_paths.values().all(|&n| n == 0) { 0 } else { 1 })
+}
