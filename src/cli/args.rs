@@ -52,7 +52,10 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     } else {
         return Err(format!("'{s}' is not a duration (use e.g. 20ms, 1.5s, 0)"));
     };
-    let v: f64 = num.trim().parse().map_err(|_| format!("'{s}' is not a duration"))?;
+    let v: f64 = num
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a duration"))?;
     let secs = v * scale;
     if !secs.is_finite() || secs < 0.0 || secs > 86_400.0 * 365.0 {
         return Err(format!("duration '{s}' must be between 0 and one year"));
@@ -62,5 +65,6 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
 
 /// Parses an ε schedule: decreasing numbers ≥ 1 ending at 1 (`2.5,1.5,1`).
 pub fn parse_schedule(s: &str) -> Result<adfa_search_core::EpsList, String> {
-    s.parse::<adfa_search_core::EpsList>().map_err(|e| e.to_string())
+    s.parse::<adfa_search_core::EpsList>()
+        .map_err(|e| e.to_string())
 }

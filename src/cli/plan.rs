@@ -1,7 +1,7 @@
 //! `adfa plan`: one query on a Moving AI map (point robot, FA* layers, rectangular footprint,
 //! (x, y, θ) lattice) or on a JSON graph.
 
-use super::args::{free_cell, parse_eps, parse_xy};
+use super::args::{free_cell, parse_duration, parse_eps, parse_schedule, parse_xy};
 use super::{CliError, CliResult};
 use crate::graph_file;
 use adfa_footprint::{
@@ -15,14 +15,28 @@ use adfa_grid_maps::{
     Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
 };
 use adfa_search_core::{
-    DenseSpace, Engine, Goal, Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, Target,
-    ZeroHeuristic,
+    AnytimeConfig, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace, Engine, Goal,
+    Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, SearchStatus, Target, ZeroHeuristic,
 };
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
 
-pub use crate::scenarios::Algo;
+/// The search algorithm of `adfa plan`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Algo {
+    /// A* (octile heuristic on 8-connected grids, Manhattan on 4-connected ones).
+    Astar,
+    /// Dijkstra's algorithm.
+    Dijkstra,
+    /// Weighted A*: f = g + ε·h, cost ≤ ε·optimal.
+    Wastar,
+    /// ARA*: anytime, ε falling along --eps-schedule, reusing work between steps.
+    Ara,
+    /// ADFA* for one plan: ARA* over the FA* obstacle level (with --footprint, its layer;
+    /// without, the paper's F0/F1 around a point robot).
+    Adfa,
+}
 
 /// The cost layer of a footprint plan.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
@@ -74,6 +88,15 @@ pub struct PlanArgs {
     /// Heuristic weight ε for `wastar` (≥ 1).
     #[arg(long, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
+    /// ε schedule of `ara` and `adfa`: decreasing numbers ending at 1.
+    #[arg(long, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
+    eps_schedule: adfa_search_core::EpsList,
+    /// Wall-clock limit of the search (e.g. 20ms; 0 is valid: no time at all).
+    #[arg(long, value_parser = parse_duration)]
+    time_limit: Option<std::time::Duration>,
+    /// With --time-limit on `ara`/`adfa`: produce a first solution even after the deadline.
+    #[arg(long)]
+    at_least_one: bool,
     /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3); needs --resolution.
     #[arg(long, requires = "resolution")]
     footprint: Option<String>,
@@ -164,12 +187,42 @@ pub struct PlanReport {
     /// Smallest distance in metres from a path cell centre to an obstacle cell.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub min_clearance: Option<f64>,
+    /// Every improved solution of `ara` / `adfa`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub improvements: Option<Vec<ImprovementReport>>,
+    /// How the search ended: `found`, `no_path`, `deadline`, `expansions`, `cancelled`.
+    pub status: String,
+}
+
+/// One improvement of an anytime plan.
+#[derive(Serialize, Debug, Clone)]
+pub struct ImprovementReport {
+    /// ε of the iteration.
+    pub eps: f64,
+    /// Path cost.
+    pub cost: f64,
+    /// Proven bound: cost ≤ bound × optimal.
+    pub bound: f64,
+    /// Seconds since the search started.
+    pub seconds: f64,
+    /// Expansions since the search started.
+    pub expansions: u64,
 }
 
 /// A finished search: its outcome and path.
 struct Planned<N> {
     outcome: SearchOutcome<N, f64>,
     path: Vec<N>,
+    improvements: Option<Vec<ImprovementReport>>,
+}
+
+/// What `search` runs.
+struct Method<'a> {
+    algo: Algo,
+    eps: f64,
+    schedule: &'a adfa_search_core::EpsList,
+    budget: Budget,
+    at_least_one: bool,
 }
 
 /// Runs the selected algorithm on any dense space with `f64` costs.
@@ -178,8 +231,7 @@ fn search<S, G, H>(
     (start, start_label): (S::Node, &str),
     goal: &G,
     heuristic: &H,
-    algo: Algo,
-    eps: f64,
+    m: &Method<'_>,
 ) -> Result<Planned<S::Node>, CliError>
 where
     S: DenseSpace<Cost = f64>,
@@ -193,30 +245,60 @@ where
     }
     let mut engine = Engine::new();
     let mut path = Vec::new();
-    let outcome = match algo {
+    let mut improvements = None;
+    let outcome = match m.algo {
         Algo::Dijkstra => engine.search_into(
             space,
             start,
             goal,
             &ZeroHeuristic,
-            &SearchParams::astar(),
+            &SearchParams::astar().with_budget(m.budget.clone()),
             &mut path,
             &mut (),
         )?,
         Algo::Astar | Algo::Wastar => {
-            let w = if algo == Algo::Wastar { eps } else { 1.0 };
+            let w = if m.algo == Algo::Wastar { m.eps } else { 1.0 };
             engine.search_into(
                 space,
                 start,
                 goal,
                 heuristic,
-                &SearchParams::weighted(w),
+                &SearchParams::weighted(w).with_budget(m.budget.clone()),
                 &mut path,
                 &mut (),
             )?
         }
+        Algo::Ara | Algo::Adfa => {
+            let cfg =
+                AnytimeConfig::new(m.schedule.clone()).with_at_least_one_solution(m.at_least_one);
+            let mut ara = AraStar::new(cfg);
+            let mut list = Vec::new();
+            let o = ara.search_anytime(
+                space,
+                start,
+                goal,
+                heuristic,
+                &m.budget,
+                &mut path,
+                |imp, _| {
+                    list.push(ImprovementReport {
+                        eps: imp.eps,
+                        cost: imp.cost,
+                        bound: imp.bound,
+                        seconds: imp.seconds,
+                        expansions: imp.expansions,
+                    })
+                },
+            )?;
+            improvements = Some(list);
+            o.into()
+        }
     };
-    Ok(Planned { outcome, path })
+    Ok(Planned {
+        outcome,
+        path,
+        improvements,
+    })
 }
 
 fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
@@ -234,6 +316,15 @@ fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
         seconds: p.outcome.stats.elapsed.as_secs_f64(),
         bound: found.then_some(p.outcome.bound),
         algo: format!("{algo:?}").to_lowercase(),
+        improvements: p.improvements.clone(),
+        status: match p.outcome.status {
+            SearchStatus::Found => "found",
+            SearchStatus::NoPath => "no_path",
+            SearchStatus::BudgetExhausted(BudgetLimit::Deadline) => "deadline",
+            SearchStatus::BudgetExhausted(BudgetLimit::Expansions) => "expansions",
+            SearchStatus::BudgetExhausted(BudgetLimit::Cancelled) => "cancelled",
+        }
+        .to_string(),
         ..PlanReport::default()
     }
 }
@@ -311,6 +402,20 @@ fn length_m(grid: &GridMap, cells: &[Cell], resolution: f64) -> f64 {
         * resolution
 }
 
+fn method(args: &PlanArgs) -> Method<'_> {
+    let mut budget = Budget::unlimited();
+    if let Some(limit) = args.time_limit {
+        budget = budget.with_time_limit(limit);
+    }
+    Method {
+        algo: args.algo,
+        eps: args.eps,
+        schedule: &args.eps_schedule,
+        budget,
+        at_least_one: args.at_least_one,
+    }
+}
+
 pub fn run(args: PlanArgs) -> CliResult {
     let report = match &args.graph {
         Some(file) => plan_graph(file, &args)?,
@@ -335,14 +440,8 @@ fn plan_graph(file: &std::path::Path, args: &PlanArgs) -> Result<PlanReport, Cli
         node(args.start_node, "start")?,
         node(args.goal_node, "goal")?,
     );
-    let p = search(
-        &g,
-        (s, "node"),
-        &Target(t),
-        &g.heuristic(t),
-        args.algo,
-        args.eps,
-    )?;
+    let method = method(args);
+    let p = search(&g, (s, "node"), &Target(t), &g.heuristic(t), &method)?;
     let mut report = base_report(&p, args.algo);
     if report.found {
         report.path_ids = Some(p.path.iter().filter_map(|&n| g.id(n)).collect());
@@ -366,6 +465,7 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
         .ok_or_else(|| CliError::new("--goal is required"))?;
     let start = free_cell(&grid, start_xy, "start")?;
     let label = format!("({},{})", start_xy.0, start_xy.1);
+    let method = method(args);
     let goal = free_cell(&grid, goal_xy, "goal")?;
     let Some(fp_text) = &args.footprint else {
         if args.lattice {
@@ -377,14 +477,41 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
             Connectivity::Eight
         };
         let space = GridSpace::new(&grid, conn, MoveCosts::unit());
-        let p = if conn == Connectivity::Eight {
+        let p = if args.algo == Algo::Adfa {
+            // ADFA* around a point robot: the paper's F0/F1 rings without dilation.
+            let level = ObstacleLevel::new(
+                &grid,
+                LevelParams {
+                    f0: args.f0 / 10.0,
+                    f1: args.f1 / 10.0,
+                    rings: args.rings,
+                    ..LevelParams::unit(0.0)
+                },
+            )
+            .map_err(|e| CliError::new(e.to_string()))?;
+            let layered = Layered::new(space, &level);
+            let h = Octile::new(
+                &GridSpace::new(&grid, Connectivity::Eight, MoveCosts::unit()),
+                goal,
+            );
+            if conn == Connectivity::Four {
+                search(
+                    &layered,
+                    (start, &label),
+                    &Target(goal),
+                    &Manhattan::new(&space, goal),
+                    &method,
+                )?
+            } else {
+                search(&layered, (start, &label), &Target(goal), &h, &method)?
+            }
+        } else if conn == Connectivity::Eight {
             search(
                 &space,
                 (start, &label),
                 &Target(goal),
                 &Octile::new(&space, goal),
-                args.algo,
-                args.eps,
+                &method,
             )?
         } else {
             search(
@@ -392,8 +519,7 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
                 (start, &label),
                 &Target(goal),
                 &Manhattan::new(&space, goal),
-                args.algo,
-                args.eps,
+                &method,
             )?
         };
         let mut report = base_report(&p, args.algo);
@@ -439,8 +565,7 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
             (s, &label),
             &CellGoal(goal),
             &lattice.euclidean(goal),
-            args.algo,
-            args.eps,
+            &method,
         )?;
         let report = base_report(&p, args.algo);
         let mut cells: Vec<Cell> = p.path.iter().map(|q| q.cell).collect();
@@ -470,8 +595,7 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
             (start, &label),
             &Target(goal),
             &Octile::new(&inner, goal),
-            args.algo,
-            args.eps,
+            &method,
         )?;
         (p.path.clone(), base_report(&p, args.algo), None)
     } else {
@@ -484,8 +608,7 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
             (start, &label),
             &Target(goal),
             &fgrid.octile(goal),
-            args.algo,
-            args.eps,
+            &method,
         )?;
         (p.path.clone(), base_report(&p, args.algo), None)
     };

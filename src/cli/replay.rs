@@ -93,10 +93,16 @@ pub struct ReplayArgs {
 
 pub fn run(args: ReplayArgs) -> CliResult {
     if !(0.0..=1.0).contains(&args.vanish) {
-        return Err(CliError::new(format!("--vanish must be in 0..1, got {}", args.vanish)));
+        return Err(CliError::new(format!(
+            "--vanish must be in 0..1, got {}",
+            args.vanish
+        )));
     }
     if !args.radius.is_finite() || args.radius < 0.0 {
-        return Err(CliError::new(format!("--radius must be a number >= 0, got {}", args.radius)));
+        return Err(CliError::new(format!(
+            "--radius must be a number >= 0, got {}",
+            args.radius
+        )));
     }
     let loaded = load(&args.scen, args.map.as_deref()).map_err(|e| CliError::new(e.0))?;
     let ScenarioFile::V1 { queries, maps } = loaded else {
@@ -106,17 +112,25 @@ pub fn run(args: ReplayArgs) -> CliResult {
         )));
     };
     let Some(first) = queries.first() else {
-        return Err(CliError::new(format!("{}: no queries", args.scen.display())));
+        return Err(CliError::new(format!(
+            "{}: no queries",
+            args.scen.display()
+        )));
     };
     let grid = &maps[first.map_base_name()];
-    let mut pool: Vec<_> =
-        queries.iter().filter(|q| q.map_base_name() == first.map_base_name()).collect();
+    let mut pool: Vec<_> = queries
+        .iter()
+        .filter(|q| q.map_base_name() == first.map_base_name())
+        .collect();
     pool.sort_by(|a, b| a.optimal.total_cmp(&b.optimal));
     let longer = &pool[pool.len() / 2..];
     let n = (args.queries as usize).min(longer.len());
     let picked: Vec<Query> = (0..n)
         .map(|i| longer[i * longer.len() / n])
-        .map(|q| Query { start: q.start, goal: q.goal })
+        .map(|q| Query {
+            start: q.start,
+            goal: q.goal,
+        })
         .collect();
     let algos = AlgoName::parse_list(&args.algo).map_err(|e| CliError::new(e.to_string()))?;
     let config = ReplayConfig {
@@ -168,5 +182,9 @@ pub fn run(args: ReplayArgs) -> CliResult {
             }
         }
     }
-    Ok(if report.invalid_paths.values().all(|&n| n == 0) { 0 } else { 1 })
+    Ok(if report.invalid_paths.values().all(|&n| n == 0) {
+        0
+    } else {
+        1
+    })
 }
