@@ -57,7 +57,7 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
         .parse()
         .map_err(|_| format!("'{s}' is not a duration"))?;
     let secs = v * scale;
-    if !secs.is_finite() || secs < 0.0 || secs > 86_400.0 * 365.0 {
+    if !secs.is_finite() || !(0.0..=86_400.0 * 365.0).contains(&secs) {
         return Err(format!("duration '{s}' must be between 0 and one year"));
     }
     Ok(std::time::Duration::from_secs_f64(secs))
