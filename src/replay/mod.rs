@@ -127,6 +127,48 @@ impl FromStr for AlgoName {
     }
 }
 
+/// Parses a splice target for the command line: `goal` (the paper), `rejoin` or
+/// `rejoin-cheapest`.
+///
+/// # Errors
+/// [`ReplayError::InvalidParameter`] for anything else.
+pub fn parse_splice(s: &str) -> Result<SpliceTarget, ReplayError> {
+    match s.trim() {
+        "goal" => Ok(SpliceTarget::Goal),
+        "rejoin" => Ok(SpliceTarget::Rejoin),
+        "rejoin-cheapest" => Ok(SpliceTarget::RejoinCheapest),
+        other => Err(ReplayError::InvalidParameter {
+            name: "splice",
+            reason: format!("`{other}` (choose goal, rejoin or rejoin-cheapest)"),
+        }),
+    }
+}
+
+/// Parses a relay policy for the command line: `min-f` (the paper), `robot` or
+/// `last-before:N` (N ≥ 1 nodes before the first invalid node).
+///
+/// # Errors
+/// [`ReplayError::InvalidParameter`] for anything else.
+pub fn parse_relay(s: &str) -> Result<RelayRule, ReplayError> {
+    let bad = |why: String| ReplayError::InvalidParameter {
+        name: "relay",
+        reason: why,
+    };
+    match s.trim() {
+        "min-f" => Ok(RelayRule::MinF),
+        "robot" => Ok(RelayRule::Robot),
+        other => {
+            let n = other
+                .strip_prefix("last-before:")
+                .ok_or_else(|| bad(format!("`{other}` (choose min-f, robot or last-before:N)")))?;
+            match n.parse::<usize>() {
+                Ok(m) if m >= 1 => Ok(RelayRule::LastBefore(m)),
+                _ => Err(bad(format!("`{n}` is not a margin >= 1"))),
+            }
+        }
+    }
+}
+
 /// One start–goal pair, in map coordinates (column, row).
 #[derive(Copy, Clone, PartialEq, Eq, Debug, Hash)]
 pub struct Query {

@@ -43,6 +43,10 @@ pub struct AlgoTotals {
     pub repaired: u64,
     /// Updates with no path (the goal cut off for a while).
     pub no_path: u64,
+    /// Queries replayed.
+    pub queries: u64,
+    /// Length walked by the robot over all queries, in cells (1 straight, √2 diagonal).
+    pub travelled: f64,
 }
 
 impl AlgoTotals {
@@ -221,11 +225,11 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 }
 
 impl fmt::Display for ReplayReport {
-    /// A table: one line per algorithm.
+    /// A table: one line per algorithm (`walked`: mean length walked per query).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8}  kept/spliced(rejoin)/full/repaired/none",
+            "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8} {:>8}  kept/spliced(rejoin)/full/repaired/none",
             "algo",
             "replans",
             "reached",
@@ -234,12 +238,13 @@ impl fmt::Display for ReplayReport {
             "vs A*",
             "cost mean",
             "cost max",
+            "walked",
             "seconds"
         )?;
         for (name, t) in &self.totals {
             writeln!(
                 f,
-                "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8.3}  {}/{}({})/{}/{}/{}",
+                "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8.1} {:>8.3}  {}/{}({})/{}/{}/{}",
                 name,
                 t.replans,
                 t.reached_goal,
@@ -248,6 +253,7 @@ impl fmt::Display for ReplayReport {
                 opt(t.expansion_ratio_vs_astar(), 2),
                 opt(t.cost_ratio_mean(), 4),
                 opt(t.cost_ratio_max(), 4),
+                t.travelled / t.queries.max(1) as f64,
                 t.seconds,
                 t.kept,
                 t.spliced,

@@ -224,6 +224,8 @@ impl Run<'_> {
             }
         }
         row.reached = robot == self.goal;
+        t.queries += 1;
+        t.travelled += row.travelled;
         if row.reached {
             t.reached_goal += 1;
         }

@@ -310,6 +310,25 @@ fn bad_input_is_a_typed_error() {
     for a in AlgoName::ALL {
         assert_eq!(a.as_str().parse::<AlgoName>(), Ok(a));
     }
+    assert_eq!(parse_splice("rejoin"), Ok(SpliceTarget::Rejoin));
+    assert_eq!(parse_splice("goal"), Ok(SpliceTarget::Goal));
+    assert_eq!(
+        parse_splice("rejoin-cheapest"),
+        Ok(SpliceTarget::RejoinCheapest)
+    );
+    assert!(parse_splice("nope").is_err());
+    assert_eq!(parse_relay("min-f"), Ok(RelayRule::MinF));
+    assert_eq!(parse_relay("robot"), Ok(RelayRule::Robot));
+    assert_eq!(parse_relay("last-before:4"), Ok(RelayRule::LastBefore(4)));
+    for bad in [
+        "last-before:0",
+        "last-before:x",
+        "last-before:-1",
+        "minf",
+        "",
+    ] {
+        assert!(parse_relay(bad).is_err(), "{bad}");
+    }
 }
 
 #[test]
