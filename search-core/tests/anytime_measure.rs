@@ -193,8 +193,8 @@ fn deadline_lateness() {
     let mut all_ara = Vec::new();
     let mut all_rst = Vec::new();
     println!(
-        "{:<16} {:>6} {:>10} {:>10} {:>10}   (lateness in µs, deadline-stopped runs)",
-        "map", "runs", "median", "p99", "worst"
+        "{:<16} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8}   (lateness in µs, deadline-stopped runs)",
+        "map", "runs", "median", "p90", "p99", "worst", "≤100µs"
     );
     for name in maps() {
         let Some(grid) = load_map(&dir, &name) else {
@@ -259,221 +259,34 @@ fn deadline_lateness() {
             }
         }
         all_ara.extend_from_slice(&late);
-        let n = late.len();
-        let worst = late.iter().copied().fold(0.0, f64::max);
-        let med = median(&mut late);
-        let p99 = if n > 0 {
-            late[(n * 99 / 100).min(n - 1)]
+        summary(&name, &mut late);
+    }
+    summary("ARA* all", &mut all_ara);
+    summary("restart all", &mut all_rst);
+}
+
+/// Prints count, median, p90, p99, worst and the share at most 100 µs of lateness samples.
+fn summary(label: &str, v: &mut [f64]) {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let q = |p: usize| {
+        if n > 0 {
+            v[(n * p / 100).min(n - 1)]
         } else {
             f64::NAN
-        };
-        println!(
-            "{:<16} {:>6} {:>10.1} {:>10.1} {:>10.1}",
-            name, n, med, p99, worst
-        );
-    }
-    for (label, v) in [("ARA* all", &mut all_ara), ("restart all", &mut all_rst)] {
-        let n = v.len();
-        let worst = v.iter().copied().fold(0.0, f64::max);
-        let med = median(v);
-        let p99 = if n > 0 {
-            v[(n * 99 / 100).min(n - 1)]
-        } else {
-            f64::NAN
-        };
-        println!(
-            "{:<16} {:>6} {:>10.1} {:>10.1} {:>10.1}",
-            label, n, med, p99, worst
-        );
-    }
-}
-
-#[test]
-#[ignore = "measurement; run with --release --ignored --nocapture"]
-fn per_iteration() {
-    if std::env::var_os("ADFA_MEASURE_INT").is_some() {
-        return per_iteration_int();
-    }
-    let Some(dir) = data_dir() else { return };
-    let nq = env_usize("ADFA_MEASURE_QUERIES", 5);
-    let mut astar = BestFirst::<Cell, f64>::astar();
-    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
-    for name in maps() {
-        let Some(grid) = load_map(&dir, &name) else {
-            continue;
-        };
-        let space = GridSpace::eight(&grid);
-        for q in longest(&load_scen(&dir, &name), nq) {
-            let s = grid.cell(q.start.0, q.start.1).unwrap();
-            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
-            let h = Octile::new(&space, g);
-            let b = Budget::unlimited();
-            let mut path = Vec::new();
-            let oa = astar
-                .search_path(&space, s, &Target(g), &h, &b, &mut path)
-                .unwrap();
-            let o = ara
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                .unwrap();
-            let mut imps: Vec<String> = ara
-                .improvements()
-                .iter()
-                .map(|i| {
-                    format!(
-                        "eps {} cost {:.1} bound {:.3} exp {} t {:.1}ms",
-                        i.eps,
-                        i.cost,
-                        i.bound,
-                        i.expansions,
-                        i.seconds * 1e3
-                    )
-                })
-                .collect();
-            let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
-            let orst = restart
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                .unwrap();
-            imps.push(format!(
-                "restart: {:?} total exp {} {:.1}ms",
-                restart
-                    .improvements()
-                    .iter()
-                    .map(|i| (i.eps, i.expansions))
-                    .collect::<Vec<_>>(),
-                orst.stats.expanded,
-                orst.stats.elapsed.as_secs_f64() * 1e3
-            ));
-            println!(
-                "{name} opt {:.1} A* exp {} {:.1}ms | ARA* exp {} reopened {} {:.1}ms\n   {}",
-                oa.cost.unwrap(),
-                oa.stats.expanded,
-                oa.stats.elapsed.as_secs_f64() * 1e3,
-                o.stats.expanded,
-                o.stats.reopened,
-                o.stats.elapsed.as_secs_f64() * 1e3,
-                imps.join("\n   ")
-            );
         }
-    }
-}
-
-fn per_iteration_int() {
-    let Some(dir) = data_dir() else { return };
-    let nq = env_usize("ADFA_MEASURE_QUERIES", 5);
-    let mut astar = BestFirst::<Cell, u32>::astar();
-    let mut ara = AraStar::<Cell, u32>::new(AnytimeConfig::default());
-    for name in maps() {
-        let Some(grid) = load_map(&dir, &name) else {
-            continue;
-        };
-        let space = GridSpace::new(
-            &grid,
-            adfa_grid_maps::Connectivity::Eight,
-            adfa_grid_maps::MoveCosts::paper(),
-        );
-        for q in longest(&load_scen(&dir, &name), nq) {
-            let s = grid.cell(q.start.0, q.start.1).unwrap();
-            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
-            let h = Octile::new(&space, g);
-            let b = Budget::unlimited();
-            let mut path = Vec::new();
-            let oa = astar
-                .search_path(&space, s, &Target(g), &h, &b, &mut path)
-                .unwrap();
-            let o = ara
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                .unwrap();
-            let imps: Vec<String> = ara
-                .improvements()
-                .iter()
-                .map(|i| {
-                    format!(
-                        "eps {} cost {:.1} bound {:.3} exp {} t {:.1}ms",
-                        i.eps,
-                        i.cost as f64,
-                        i.bound,
-                        i.expansions,
-                        i.seconds * 1e3
-                    )
-                })
-                .collect();
-            println!(
-                "{name} opt {:.1} A* exp {} {:.1}ms | ARA* exp {} reopened {} {:.1}ms\n   {}",
-                oa.cost.unwrap() as f64,
-                oa.stats.expanded,
-                oa.stats.elapsed.as_secs_f64() * 1e3,
-                o.stats.expanded,
-                o.stats.reopened,
-                o.stats.elapsed.as_secs_f64() * 1e3,
-                imps.join("\n   ")
-            );
-        }
-    }
-}
-
-/// Why later iterations cost what they cost: per re-expansion, how much g improved.
-#[test]
-#[ignore = "measurement; run with --release --ignored --nocapture"]
-fn reexpansion_census() {
-    #[derive(Default)]
-    struct Census {
-        last: std::collections::HashMap<Cell, f64>,
-        goal: Option<Cell>,
-        deltas: Vec<f64>,
-        same: usize,
-    }
-    impl adfa_search_core::Observer<Cell, f64> for Census {
-        fn on_expand(&mut self, node: Cell, g: f64) {
-            if Some(node) == self.goal {
-                return;
-            }
-            if let Some(prev) = self.last.insert(node, g) {
-                if g >= prev {
-                    self.same += 1;
-                } else {
-                    self.deltas.push(prev - g);
-                }
-            }
-        }
-    }
-    let Some(dir) = data_dir() else { return };
-    for name in maps() {
-        let Some(grid) = load_map(&dir, &name) else {
-            continue;
-        };
-        let space = GridSpace::eight(&grid);
-        let q = longest(&load_scen(&dir, &name), 1)[0];
-        let s = grid.cell(q.start.0, q.start.1).unwrap();
-        let g = grid.cell(q.goal.0, q.goal.1).unwrap();
-        let h = Octile::new(&space, g);
-        let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
-        let mut c = Census {
-            goal: Some(g),
-            ..Default::default()
-        };
-        let o = ara
-            .search_observed(
-                &space,
-                s,
-                &Target(g),
-                &h,
-                &Budget::unlimited(),
-                &mut Vec::new(),
-                |_, _| {},
-                &mut c,
-            )
-            .unwrap();
-        let n = c.deltas.len();
-        let mut d = c.deltas.clone();
-        let med = median(&mut d);
-        let small = c.deltas.iter().filter(|&&x| x < 1.0).count();
-        println!(
-            "{name}: {} expansions, {} distinct nodes, {n} re-expansions (median g drop {med:.3}, {small} below 1 cell), {} without improvement",
-            o.stats.expanded,
-            c.last.len(),
-            c.same
-        );
-    }
+    };
+    let under = v.iter().filter(|&&x| x <= 100.0).count() as f64 / n.max(1) as f64;
+    println!(
+        "{:<16} {:>6} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>7.1}%",
+        label,
+        n,
+        q(50),
+        q(90),
+        q(99),
+        v.last().copied().unwrap_or(f64::NAN),
+        100.0 * under
+    );
 }
 
 /// One query, for profilers (`valgrind --tool=callgrind`, `perf`): ADFA_PROFILE =
