@@ -289,6 +289,194 @@ fn summary(label: &str, v: &mut [f64]) {
     );
 }
 
+#[test]
+#[ignore = "measurement; run with --release --ignored --nocapture"]
+fn per_iteration() {
+    if std::env::var_os("ADFA_MEASURE_INT").is_some() {
+        return per_iteration_int();
+    }
+    let Some(dir) = data_dir() else { return };
+    let nq = env_usize("ADFA_MEASURE_QUERIES", 5);
+    let mut astar = BestFirst::<Cell, f64>::astar();
+    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        for q in longest(&load_scen(&dir, &name), nq) {
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+            let h = Octile::new(&space, g);
+            let b = Budget::unlimited();
+            let mut path = Vec::new();
+            let oa = astar
+                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .unwrap();
+            let o = ara
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap();
+            let mut imps: Vec<String> = ara
+                .improvements()
+                .iter()
+                .map(|i| {
+                    format!(
+                        "eps {} cost {:.1} bound {:.3} exp {} t {:.1}ms",
+                        i.eps,
+                        i.cost,
+                        i.bound,
+                        i.expansions,
+                        i.seconds * 1e3
+                    )
+                })
+                .collect();
+            let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
+            let orst = restart
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap();
+            imps.push(format!(
+                "restart: {:?} total exp {} {:.1}ms",
+                restart
+                    .improvements()
+                    .iter()
+                    .map(|i| (i.eps, i.expansions))
+                    .collect::<Vec<_>>(),
+                orst.stats.expanded,
+                orst.stats.elapsed.as_secs_f64() * 1e3
+            ));
+            println!(
+                "{name} opt {:.1} A* exp {} {:.1}ms | ARA* exp {} reopened {} {:.1}ms\n   {}",
+                oa.cost.unwrap(),
+                oa.stats.expanded,
+                oa.stats.elapsed.as_secs_f64() * 1e3,
+                o.stats.expanded,
+                o.stats.reopened,
+                o.stats.elapsed.as_secs_f64() * 1e3,
+                imps.join("\n   ")
+            );
+        }
+    }
+}
+
+fn per_iteration_int() {
+    let Some(dir) = data_dir() else { return };
+    let nq = env_usize("ADFA_MEASURE_QUERIES", 5);
+    let mut astar = BestFirst::<Cell, u32>::astar();
+    let mut ara = AraStar::<Cell, u32>::new(AnytimeConfig::default());
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::new(
+            &grid,
+            adfa_grid_maps::Connectivity::Eight,
+            adfa_grid_maps::MoveCosts::paper(),
+        );
+        for q in longest(&load_scen(&dir, &name), nq) {
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+            let h = Octile::new(&space, g);
+            let b = Budget::unlimited();
+            let mut path = Vec::new();
+            let oa = astar
+                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .unwrap();
+            let o = ara
+                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .unwrap();
+            let imps: Vec<String> = ara
+                .improvements()
+                .iter()
+                .map(|i| {
+                    format!(
+                        "eps {} cost {:.1} bound {:.3} exp {} t {:.1}ms",
+                        i.eps,
+                        i.cost as f64,
+                        i.bound,
+                        i.expansions,
+                        i.seconds * 1e3
+                    )
+                })
+                .collect();
+            println!(
+                "{name} opt {:.1} A* exp {} {:.1}ms | ARA* exp {} reopened {} {:.1}ms\n   {}",
+                oa.cost.unwrap() as f64,
+                oa.stats.expanded,
+                oa.stats.elapsed.as_secs_f64() * 1e3,
+                o.stats.expanded,
+                o.stats.reopened,
+                o.stats.elapsed.as_secs_f64() * 1e3,
+                imps.join("\n   ")
+            );
+        }
+    }
+}
+
+/// Why later iterations cost what they cost: per re-expansion, how much g improved.
+#[test]
+#[ignore = "measurement; run with --release --ignored --nocapture"]
+fn reexpansion_census() {
+    #[derive(Default)]
+    struct Census {
+        last: std::collections::HashMap<Cell, f64>,
+        goal: Option<Cell>,
+        deltas: Vec<f64>,
+        same: usize,
+    }
+    impl adfa_search_core::Observer<Cell, f64> for Census {
+        fn on_expand(&mut self, node: Cell, g: f64) {
+            if Some(node) == self.goal {
+                return;
+            }
+            if let Some(prev) = self.last.insert(node, g) {
+                if g >= prev {
+                    self.same += 1;
+                } else {
+                    self.deltas.push(prev - g);
+                }
+            }
+        }
+    }
+    let Some(dir) = data_dir() else { return };
+    for name in maps() {
+        let Some(grid) = load_map(&dir, &name) else {
+            continue;
+        };
+        let space = GridSpace::eight(&grid);
+        let q = longest(&load_scen(&dir, &name), 1)[0];
+        let s = grid.cell(q.start.0, q.start.1).unwrap();
+        let g = grid.cell(q.goal.0, q.goal.1).unwrap();
+        let h = Octile::new(&space, g);
+        let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
+        let mut c = Census {
+            goal: Some(g),
+            ..Default::default()
+        };
+        let o = ara
+            .search_observed(
+                &space,
+                s,
+                &Target(g),
+                &h,
+                &Budget::unlimited(),
+                &mut Vec::new(),
+                |_, _| {},
+                &mut c,
+            )
+            .unwrap();
+        let n = c.deltas.len();
+        let mut d = c.deltas.clone();
+        let med = median(&mut d);
+        let small = c.deltas.iter().filter(|&&x| x < 1.0).count();
+        println!(
+            "{name}: {} expansions, {} distinct nodes, {n} re-expansions (median g drop {med:.3}, {small} below 1 cell), {} without improvement",
+            o.stats.expanded,
+            c.last.len(),
+            c.same
+        );
+    }
+}
+
 /// One query, for profilers (`valgrind --tool=callgrind`, `perf`): ADFA_PROFILE =
 /// `astar` | `ara` | `restart`, on the longest query of the first ADFA_MEASURE_MAPS map.
 #[test]
