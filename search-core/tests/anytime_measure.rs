@@ -6,8 +6,12 @@
 //!   restarting weighted A* over the same schedule; medians of the per-query ratios.
 //! - `deadline_lateness`: how late the result comes after the deadline, over many runs with
 //!   deadlines spread over the searches' running time.
+//! - `per_iteration`, `reexpansion_census`: where ARA*'s later iterations spend their work.
+//! - `profile_one`: one query for a profiler (ADFA_PROFILE = astar | ara | restart).
 //!
-//! Knobs: ADFA_MEASURE_MAPS (comma list), ADFA_MEASURE_QUERIES (per map), ADFA_MEASURE_REPS.
+//! Knobs: ADFA_MEASURE_MAPS (comma list), ADFA_MEASURE_QUERIES (per map), ADFA_MEASURE_REPS,
+//! ADFA_MEASURE_SCHEDULE (`2.5,1.5,1` or `dec:0.1`), ADFA_MEASURE_INT (10/14 costs in
+//! `per_iteration`). Timings are wall-clock: on a loaded machine, read the expansion ratios.
 
 mod anytime_common;
 
