@@ -6,8 +6,12 @@
 //!   restarting weighted A* over the same schedule; medians of the per-query ratios.
 //! - `deadline_lateness`: how late the result comes after the deadline, over many runs with
 //!   deadlines spread over the searches' running time.
+//! - `per_iteration`, `reexpansion_census`: where ARA*'s later iterations spend their work.
+//! - `profile_one`: one query for a profiler (ADFA_PROFILE = astar | ara | restart).
 //!
-//! Knobs: ADFA_MEASURE_MAPS (comma list), ADFA_MEASURE_QUERIES (per map), ADFA_MEASURE_REPS.
+//! Knobs: ADFA_MEASURE_MAPS (comma list), ADFA_MEASURE_QUERIES (per map), ADFA_MEASURE_REPS,
+//! ADFA_MEASURE_SCHEDULE (`2.5,1.5,1` or `dec:0.1`), ADFA_MEASURE_INT (10/14 costs in
+//! `per_iteration`). Timings are wall-clock: on a loaded machine, read the expansion ratios.
 
 mod anytime_common;
 
@@ -193,8 +197,8 @@ fn deadline_lateness() {
     let mut all_ara = Vec::new();
     let mut all_rst = Vec::new();
     println!(
-        "{:<16} {:>6} {:>10} {:>10} {:>10}   (lateness in µs, deadline-stopped runs)",
-        "map", "runs", "median", "p99", "worst"
+        "{:<16} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8}   (lateness in µs, deadline-stopped runs)",
+        "map", "runs", "median", "p90", "p99", "worst", "≤100µs"
     );
     for name in maps() {
         let Some(grid) = load_map(&dir, &name) else {
@@ -259,33 +263,34 @@ fn deadline_lateness() {
             }
         }
         all_ara.extend_from_slice(&late);
-        let n = late.len();
-        let worst = late.iter().copied().fold(0.0, f64::max);
-        let med = median(&mut late);
-        let p99 = if n > 0 {
-            late[(n * 99 / 100).min(n - 1)]
+        summary(&name, &mut late);
+    }
+    summary("ARA* all", &mut all_ara);
+    summary("restart all", &mut all_rst);
+}
+
+/// Prints count, median, p90, p99, worst and the share at most 100 µs of lateness samples.
+fn summary(label: &str, v: &mut [f64]) {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let q = |p: usize| {
+        if n > 0 {
+            v[(n * p / 100).min(n - 1)]
         } else {
             f64::NAN
-        };
-        println!(
-            "{:<16} {:>6} {:>10.1} {:>10.1} {:>10.1}",
-            name, n, med, p99, worst
-        );
-    }
-    for (label, v) in [("ARA* all", &mut all_ara), ("restart all", &mut all_rst)] {
-        let n = v.len();
-        let worst = v.iter().copied().fold(0.0, f64::max);
-        let med = median(v);
-        let p99 = if n > 0 {
-            v[(n * 99 / 100).min(n - 1)]
-        } else {
-            f64::NAN
-        };
-        println!(
-            "{:<16} {:>6} {:>10.1} {:>10.1} {:>10.1}",
-            label, n, med, p99, worst
-        );
-    }
+        }
+    };
+    let under = v.iter().filter(|&&x| x <= 100.0).count() as f64 / n.max(1) as f64;
+    println!(
+        "{:<16} {:>6} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>7.1}%",
+        label,
+        n,
+        q(50),
+        q(90),
+        q(99),
+        v.last().copied().unwrap_or(f64::NAN),
+        100.0 * under
+    );
 }
 
 #[test]
