@@ -1,6 +1,6 @@
 //! The reusable best-first engine behind A*, weighted A*, Dijkstra and the anytime drivers.
 //!
-//! State per node is one 16-byte [`Slot`] (for `f64` costs): `g`, the parent's slot and a
+//! State per node is one 16-byte `Slot` (for `f64` costs): `g`, the parent's slot and a
 //! generation stamp. Stamps make "forget the last query" an increment instead of a clear, so
 //! a warm engine answers a query without touching memory it does not visit and without
 //! allocating.
