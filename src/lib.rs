@@ -6,6 +6,7 @@ pub use adfa_grid_maps as grid;
 pub use adfa_search_core as core;
 
 pub mod cli;
+pub mod demo;
 pub mod demo_map;
 pub mod graph_file;
 pub mod scenarios;

@@ -1,115 +1,85 @@
-//! `adfa demo`: plan on the embedded demo map and show the result in the terminal.
+//! `adfa demo`: the paper's experiment on the embedded demo map, with tables and pictures.
 
-use super::CliResult;
+use super::{CliError, CliResult};
+use crate::demo::{self, DemoConfig, DemoReport};
 use crate::demo_map;
-use adfa_grid_maps::{Cell, GridSpace, Octile};
-use adfa_search_core::{Engine, SearchParams, Target, ZeroHeuristic};
+use adfa_grid_maps::GridMap;
 use clap::Args;
-use serde::Serialize;
+use std::path::PathBuf;
 
 /// Arguments of `adfa demo`.
 #[derive(Args, Debug)]
 pub struct DemoArgs {
-    /// Print one JSON object instead of the picture and tables.
+    /// Directory for the SVG pictures and index.html.
+    #[arg(long, default_value = "adfa-demo")]
+    out: PathBuf,
+    /// Seed of the dynamic experiment (where obstacles appear).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Runs of the dynamic experiment (different event streams).
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u64).range(1..=100))]
+    runs: u64,
+    /// Print one JSON object (the report) instead of the map and tables.
     #[arg(long)]
     json: bool,
 }
 
-#[derive(Serialize)]
-struct DemoRow {
-    algo: &'static str,
-    cost: Option<f64>,
-    steps: usize,
-    expansions: u64,
-    seconds: f64,
-}
-
 pub fn run(args: DemoArgs) -> CliResult {
-    let grid = demo_map::grid();
-    let space = GridSpace::eight(&grid);
-    let (sx, sy) = demo_map::START;
-    let (gx, gy) = demo_map::GOAL;
-    let start = grid.free_cell(sx, sy)?;
-    let goal = grid.free_cell(gx, gy)?;
-    let mut engine = Engine::new();
-    let mut rows = Vec::new();
-    let mut astar_path: Vec<Cell> = Vec::new();
-    for (algo, weight, zero_h) in [
-        ("dijkstra", 1.0, true),
-        ("astar", 1.0, false),
-        ("wastar-2.5", 2.5, false),
-    ] {
-        let mut path = Vec::new();
-        let params = SearchParams::weighted(weight);
-        let o = if zero_h {
-            engine.search_into(
-                &space,
-                start,
-                &Target(goal),
-                &ZeroHeuristic,
-                &params,
-                &mut path,
-                &mut (),
-            )?
-        } else {
-            engine.search_into(
-                &space,
-                start,
-                &Target(goal),
-                &Octile::new(&space, goal),
-                &params,
-                &mut path,
-                &mut (),
-            )?
-        };
-        rows.push(DemoRow {
-            algo,
-            cost: o.status.is_found().then(|| o.cost.unwrap_or(0.0)),
-            steps: path.len().saturating_sub(1),
-            expansions: o.stats.expanded,
-            seconds: o.stats.elapsed.as_secs_f64(),
-        });
-        if algo == "astar" {
-            astar_path = path;
-        }
-    }
+    let config = DemoConfig {
+        seed: args.seed,
+        runs: args.runs as usize,
+        ..DemoConfig::default()
+    };
+    let report = demo::run(&config, &args.out).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
-        println!("{}", serde_json::to_string(&rows)?);
-        return Ok(0);
-    }
-    println!(
-        "adfa demo: {}x{} map ({} m cells), start ({sx},{sy}) 'S', goal ({gx},{gy}) 'G', A* path '*'\n",
-        grid.width(),
-        grid.height(),
-        demo_map::RESOLUTION
-    );
-    print_map(&grid, &astar_path, (sx, sy), (gx, gy));
-    println!(
-        "\n{:<12} {:>10} {:>7} {:>11} {:>10}",
-        "algorithm", "cost", "steps", "expansions", "time ms"
-    );
-    for r in &rows {
-        println!(
-            "{:<12} {:>10} {:>7} {:>11} {:>10.3}",
-            r.algo,
-            r.cost.map_or("-".to_string(), |c| format!("{c:.3}")),
-            r.steps,
-            r.expansions,
-            r.seconds * 1e3
-        );
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print!("{}", text(&report, &demo_map::grid(), &args.out));
     }
     Ok(0)
 }
 
-/// Prints `grid` downsampled to one character per 4 × 8 cells.
-fn print_map(grid: &adfa_grid_maps::GridMap, path: &[Cell], start: (i64, i64), goal: (i64, i64)) {
-    let on_path: std::collections::HashSet<(u32, u32)> = path
-        .iter()
-        .map(|&c| {
-            let (x, y) = grid.xy(c);
-            (x / 4, y / 8)
-        })
-        .collect();
+/// The terminal output: map view, tables, walk summary and the files written.
+pub fn text(report: &DemoReport, grid: &GridMap, out: &std::path::Path) -> String {
+    let mut s = format!(
+        "adfa demo: {}x{} map ({} m cells), body {} m x {} m, start {:?} 'S', goal {:?} 'G', walked trajectory '*'\n\n",
+        report.map.width,
+        report.map.height,
+        report.map.resolution,
+        report.map.body.0,
+        report.map.body.1,
+        report.map.start,
+        report.map.goal
+    );
+    s.push_str(&map_view(grid, &report.walk.trajectory, report.map.start, report.map.goal));
+    s.push_str("\nStatic plans (one query, no changes):\n");
+    s.push_str(&report.static_table());
+    s.push_str("\nADFA* improvements (anytime, no time limit):\n");
+    s.push_str(&report.improvements_table());
+    s.push_str(&format!(
+        "\nDynamic experiment: {} runs from seed {}, {} cells per tick, splice {} (the paper splices to the goal), ARA*/ADFA* limited to {} ms per search, all on the map dilated for the body:\n",
+        report.dynamic.runs,
+        report.dynamic.seed,
+        report.dynamic.step,
+        report.dynamic.splice,
+        report.dynamic.time_limit_ms
+    ));
+    s.push_str(&report.dynamic_table());
+    s.push('\n');
+    s.push_str(&report.walk_line());
+    s.push_str(&format!(
+        "\n\nwrote {} pictures and index.html to {}\n",
+        report.files.len(),
+        out.display()
+    ));
+    s
+}
+
+/// `grid` downsampled to one character per 4 × 8 cells.
+fn map_view(grid: &GridMap, path: &[(u32, u32)], start: (i64, i64), goal: (i64, i64)) -> String {
+    let on_path: std::collections::HashSet<(u32, u32)> =
+        path.iter().map(|&(x, y)| (x / 4, y / 8)).collect();
+    let mut out = String::new();
     for by in 0..grid.height().div_ceil(8) {
         let line: String = (0..grid.width().div_ceil(4))
             .map(|bx| {
@@ -130,6 +100,9 @@ fn print_map(grid: &adfa_grid_maps::GridMap, path: &[Cell], start: (i64, i64), g
                 if blocked >= 8 { '#' } else { '.' }
             })
             .collect();
-        println!("  {line}");
+        out.push_str("  ");
+        out.push_str(&line);
+        out.push('\n');
     }
+    out
 }

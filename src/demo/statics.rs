@@ -1,0 +1,289 @@
+//! The static part of the demo: one query, no changes; A*, FA*, footprint-exact A* and
+//! ADFA* (ARA* over the FA* level), with the pictures of Fig. 2/9 and Fig. 6.
+
+use super::DemoError;
+use crate::demo_map;
+use adfa_footprint::{Footprint, FootprintGrid, PoseChecker};
+use adfa_grid_maps::render::Marker;
+use adfa_grid_maps::{
+    Cell, GridMap, GridSpace, LevelParams, MoveCosts, ObstacleLevel, Octile, SvgMap,
+    min_clearance,
+};
+use adfa_search_core::{
+    AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, Engine, EpsList, Goal, Heuristic,
+    Layered, SearchOutcome, SearchSpace, SearchParams, Target,
+};
+use serde::Serialize;
+use std::path::Path;
+
+/// The body, its FA* level and the map dilated by its inscribed radius.
+pub(crate) struct FaSetup {
+    pub footprint: Footprint,
+    pub level: ObstacleLevel<f64>,
+    pub dilated: GridMap,
+    pub inscribed: f64,
+    pub start: Cell,
+    pub goal: Cell,
+}
+
+impl FaSetup {
+    pub fn new(grid: &GridMap) -> Result<Self, DemoError> {
+        let (l, w) = demo_map::BODY;
+        let footprint = Footprint::new(l, w, demo_map::RESOLUTION)
+            .map_err(|e| DemoError::Setup(e.to_string()))?;
+        let inscribed = footprint.inscribed_cells();
+        let level = ObstacleLevel::new(grid, LevelParams::unit(inscribed))
+            .map_err(|e| DemoError::Setup(e.to_string()))?;
+        let dilated = level.dilated_map(grid);
+        let (sx, sy) = demo_map::START;
+        let (gx, gy) = demo_map::GOAL;
+        let start = dilated.free_cell(sx, sy)?;
+        let goal = dilated.free_cell(gx, gy)?;
+        Ok(FaSetup {
+            footprint,
+            level,
+            dilated,
+            inscribed,
+            start,
+            goal,
+        })
+    }
+}
+
+/// One static plan (a row of the static table).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct StaticRow {
+    /// Algorithm and body model.
+    pub algo: String,
+    /// Path length through the cell centres in metres.
+    pub length_m: Option<f64>,
+    /// Path cost on the algorithm's own space (moves 1 / √2 plus level costs).
+    pub cost: Option<f64>,
+    /// Moves.
+    pub steps: usize,
+    /// Expansions.
+    pub expansions: u64,
+    /// Search time in seconds.
+    pub seconds: f64,
+    /// Proven bound `cost ≤ bound × optimal` on its space.
+    pub bound: Option<f64>,
+    /// Smallest distance from a path cell centre to an obstacle, in metres.
+    pub min_clearance_m: Option<f64>,
+}
+
+/// One improvement of ADFA* on the static query.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct StepReport {
+    /// ε of the iteration.
+    pub eps: f64,
+    /// Path cost.
+    pub cost: f64,
+    /// Proven bound.
+    pub bound: f64,
+    /// Seconds since the search started.
+    pub seconds: f64,
+    /// Expansions since the search started.
+    pub expansions: u64,
+    /// Path length in metres.
+    pub length_m: f64,
+    /// The path (cells), for the pictures.
+    #[serde(skip)]
+    pub path: Vec<(u32, u32)>,
+}
+
+/// The static results with their paths.
+pub(crate) struct Statics {
+    pub rows: Vec<StaticRow>,
+    pub steps: Vec<StepReport>,
+    pub astar_path: Vec<Cell>,
+    pub fa_path: Vec<Cell>,
+    pub exact_path: Vec<Cell>,
+    /// Weighted FA* at ε = 2.5, 1.5 and FA* (ε = 1): row and path.
+    pub eps_paths: Vec<(f64, StaticRow, Vec<Cell>)>,
+}
+
+/// Euclidean length through the cell centres, in metres.
+pub(crate) fn length_m(grid: &GridMap, cells: &[Cell]) -> f64 {
+    cells
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (grid.xy(w[0]), grid.xy(w[1]));
+            (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
+        })
+        .sum::<f64>()
+        * demo_map::RESOLUTION
+}
+
+fn row(grid: &GridMap, algo: &str, o: &SearchOutcome<Cell, f64>, path: &[Cell]) -> StaticRow {
+    let found = o.status.is_found();
+    StaticRow {
+        algo: algo.into(),
+        length_m: found.then(|| length_m(grid, path)),
+        cost: if found { o.cost } else { None },
+        steps: if found { path.len().saturating_sub(1) } else { 0 },
+        expansions: o.stats.expanded,
+        seconds: o.stats.elapsed.as_secs_f64(),
+        bound: found.then_some(o.bound),
+        min_clearance_m: found.then(|| min_clearance(grid, path, demo_map::RESOLUTION)),
+    }
+}
+
+fn astar<S, G, H>(
+    space: &S,
+    start: Cell,
+    goal: &G,
+    h: &H,
+) -> Result<(SearchOutcome<Cell, f64>, Vec<Cell>), DemoError>
+where
+    S: DenseSpace<Node = Cell, Cost = f64>,
+    G: Goal<Cell>,
+    H: Heuristic<Cell, f64>,
+{
+    let mut engine = Engine::new();
+    let mut path = Vec::new();
+    let o = engine.search_into(
+        space,
+        start,
+        goal,
+        h,
+        &SearchParams::astar(),
+        &mut path,
+        &mut (),
+    )?;
+    Ok((o, path))
+}
+
+pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
+    let (start, goal) = (fa.start, fa.goal);
+    let mut rows = Vec::new();
+    // A*: a point robot on the raw map.
+    let raw = GridSpace::eight(grid);
+    let (o, astar_path) = astar(&raw, start, &Target(goal), &Octile::new(&raw, goal))?;
+    rows.push(row(grid, "A* (point robot)", &o, &astar_path));
+    // FA*: the map dilated by the inscribed radius, plus the paper's level.
+    let inner = GridSpace::eight(&fa.dilated);
+    let fa_space = Layered::new(inner, &fa.level);
+    let h = Octile::new(&inner, goal);
+    let (o, fa_path) = astar(&fa_space, start, &Target(goal), &h)?;
+    rows.push(row(grid, "FA* (dilated + level)", &o, &fa_path));
+    // Weighted FA* at the paper's ε values (Fig. 6): each a separate search.
+    let mut eps_paths = Vec::new();
+    for eps in [2.5, 1.5] {
+        let mut engine = Engine::new();
+        let mut path = Vec::new();
+        let o = engine.search_into(
+            &fa_space,
+            start,
+            &Target(goal),
+            &h,
+            &SearchParams::weighted(eps),
+            &mut path,
+            &mut (),
+        )?;
+        let r = row(grid, &format!("FA* eps={eps} (weighted)"), &o, &path);
+        eps_paths.push((eps, r.clone(), path));
+        rows.push(r);
+    }
+    eps_paths.push((1.0, rows[1].clone(), fa_path.clone()));
+    // Footprint-exact A*: the rectangle checked at every move's heading, plus the level.
+    let checker =
+        PoseChecker::new(grid, &fa.footprint).map_err(|e| DemoError::Setup(e.to_string()))?;
+    let fgrid = FootprintGrid::new(grid, &checker, MoveCosts::unit())
+        .map_err(|e| DemoError::Setup(e.to_string()))?;
+    let exact_space = Layered::new(fgrid, &fa.level);
+    let (o, exact_path) = if exact_space.is_valid_node(start) {
+        astar(&exact_space, start, &Target(goal), &fgrid.octile(goal))?
+    } else {
+        return Err(DemoError::Setup(
+            "the body collides at the demo start".into(),
+        ));
+    };
+    rows.push(row(grid, "A* (exact footprint)", &o, &exact_path));
+    // ADFA* on one query: ARA* over the FA* space, ε = 2.5, 1.5, 1.
+    let mut ara = AraStar::new(AnytimeConfig::new(EpsList::paper()));
+    let mut path = Vec::new();
+    let mut steps = Vec::new();
+    let o = ara.search_anytime(
+        &fa_space,
+        start,
+        &Target(goal),
+        &h,
+        &Budget::unlimited(),
+        &mut path,
+        |imp, p| {
+            steps.push(StepReport {
+                eps: imp.eps,
+                cost: imp.cost,
+                bound: imp.bound,
+                seconds: imp.seconds,
+                expansions: imp.expansions,
+                length_m: length_m(grid, p),
+                path: p.iter().map(|&c| grid.xy(c)).collect(),
+            })
+        },
+    )?;
+    let o: SearchOutcome<Cell, f64> = o.into();
+    rows.push(row(grid, "ADFA* (ARA* 2.5,1.5,1)", &o, &path));
+    Ok(Statics {
+        rows,
+        steps,
+        astar_path,
+        fa_path,
+        exact_path,
+        eps_paths,
+    })
+}
+
+pub(crate) fn save(svg: SvgMap, dir: &Path, name: &str) -> Result<String, DemoError> {
+    let file = dir.join(name);
+    svg.save(&file).map_err(|source| DemoError::Io {
+        path: file.clone(),
+        source,
+    })?;
+    Ok(name.to_string())
+}
+
+pub(crate) fn endpoints(svg: SvgMap) -> SvgMap {
+    let (sx, sy) = demo_map::START;
+    let (gx, gy) = demo_map::GOAL;
+    svg.marker(sx as u32, sy as u32, Marker::Start, "start")
+        .marker(gx as u32, gy as u32, Marker::Goal, "goal")
+}
+
+/// Writes `levels.svg` (Fig. 2/9) and `anytime_paths.svg` (Fig. 6).
+pub(crate) fn pictures(
+    grid: &GridMap,
+    fa: &FaSetup,
+    st: &Statics,
+    dir: &Path,
+) -> Result<Vec<String>, DemoError> {
+    let px = 3.0;
+    let levels = SvgMap::new(grid)
+        .cell_size(px)
+        .title("FA* obstacle levels (dilated by the body's inscribed radius, F0/F1 rings) and paths")
+        .level(grid, &fa.level)
+        .path(grid, &st.astar_path, "#7f7f7f", "A* (point robot)")
+        .path(grid, &st.fa_path, "#1f77b4", "FA*")
+        .path(grid, &st.exact_path, "#9467bd", "A* (exact footprint)");
+    let mut files = vec![save(endpoints(levels), dir, "levels.svg")?];
+    let colours = ["#d62728", "#ff7f0e", "#1f77b4"];
+    let mut any = SvgMap::new(grid)
+        .cell_size(px)
+        .title("FA* paths at ε = 2.5, 1.5, 1 (weighted A* over the FA* level)")
+        .level(grid, &fa.level);
+    for (i, (eps, r, path)) in st.eps_paths.iter().enumerate() {
+        any = any.path(
+            grid,
+            path,
+            colours[i % colours.len()],
+            &format!(
+                "ε = {eps}: cost {}, {} m, {} expansions",
+                super::opt(r.cost, 2),
+                super::opt(r.length_m, 2),
+                r.expansions
+            ),
+        );
+    }
+    files.push(save(endpoints(any), dir, "anytime_paths.svg")?);
+    Ok(files)
+}
