@@ -43,11 +43,11 @@ pub(crate) fn write(report: &DemoReport, dir: &Path) -> Result<(), DemoError> {
     body.push_str("</p>\n<h2>Pictures</h2>\n");
     for f in &report.files {
         body.push_str(&format!(
-            "<figure><img src=\"{f}\" alt=\"{f}\" style=\"max-width:100%\"><figcaption>{f}</figcaption></figure>\n"
+            "<figure><img src=\"{f}\" alt=\"{f}\" style=\"max-width:100%\"/><figcaption>{f}</figcaption></figure>\n"
         ));
     }
     let html = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>adfa demo</title></head>\n<body style=\"font-family:sans-serif\">\n{body}</body>\n</html>\n"
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"/><title>adfa demo</title></head>\n<body style=\"font-family:sans-serif\">\n{body}</body>\n</html>\n"
     );
     let file = dir.join("index.html");
     std::fs::write(&file, html).map_err(|source| DemoError::Io { path: file, source })
