@@ -9,7 +9,10 @@ fn temp_dir(tag: &str) -> PathBuf {
         .duration_since(std::time::UNIX_EPOCH)
         .map(|d| d.as_nanos())
         .unwrap_or(0);
-    std::env::temp_dir().join(format!("adfa-demo-test-{tag}-{}-{nanos}", std::process::id()))
+    std::env::temp_dir().join(format!(
+        "adfa-demo-test-{tag}-{}-{nanos}",
+        std::process::id()
+    ))
 }
 
 /// A small XML well-formedness check: every tag closed in order, attributes quoted, `&` only
@@ -68,17 +71,16 @@ fn check_xml(text: &str) -> Result<String, String> {
             } else {
                 let self_closing = inner.ends_with('/');
                 let body = inner.trim_end_matches('/');
-                let name: String = body
-                    .chars()
-                    .take_while(|c| !c.is_whitespace())
-                    .collect();
+                let name: String = body.chars().take_while(|c| !c.is_whitespace()).collect();
                 if name.is_empty() {
                     return Err(format!("empty tag name at {i}"));
                 }
                 // Attributes: name="value" pairs.
                 let mut attrs = body[name.len()..].trim();
                 while !attrs.is_empty() {
-                    let eq = attrs.find('=').ok_or_else(|| format!("attribute without value in <{name}>"))?;
+                    let eq = attrs
+                        .find('=')
+                        .ok_or_else(|| format!("attribute without value in <{name}>"))?;
                     let q = attrs[eq + 1..].chars().next().ok_or("no value")?;
                     if q != '"' && q != '\'' {
                         return Err(format!("unquoted attribute in <{name}>"));
@@ -140,13 +142,24 @@ fn demo_writes_parsable_pictures_and_tables_match_json() {
         "trajectory.svg",
         "cost_time.svg",
     ] {
-        assert!(report.files.iter().any(|f| f == name), "{name} not reported");
+        assert!(
+            report.files.iter().any(|f| f == name),
+            "{name} not reported"
+        );
     }
     let html = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
-    assert_eq!(check_xml(&html).as_deref(), Ok("html"), "index.html is not well-formed");
+    assert_eq!(
+        check_xml(&html).as_deref(),
+        Ok("html"),
+        "index.html is not well-formed"
+    );
     for f in &report.files {
         let text = std::fs::read_to_string(dir.join(f)).expect("svg written");
-        assert_eq!(check_xml(&text).as_deref(), Ok("svg"), "{f} is not well-formed");
+        assert_eq!(
+            check_xml(&text).as_deref(),
+            Ok("svg"),
+            "{f} is not well-formed"
+        );
         assert!(
             html.contains(&format!("<img src=\"{f}\"")),
             "index.html does not show {f}"
@@ -184,8 +197,16 @@ fn demo_writes_parsable_pictures_and_tables_match_json() {
             .unwrap_or_else(|| panic!("{algo} missing from the dynamic table"));
         let exp = r["expansions"].as_u64().expect("expansions");
         assert!(line.contains(&format!(" {exp} ")), "{line} lacks {exp}");
-        assert_eq!(r["invalid_paths"].as_u64(), Some(0), "{algo} returned a broken path");
-        assert_eq!(r["reached"].as_u64(), Some(1), "{algo} did not reach the goal");
+        assert_eq!(
+            r["invalid_paths"].as_u64(),
+            Some(0),
+            "{algo} returned a broken path"
+        );
+        assert_eq!(
+            r["reached"].as_u64(),
+            Some(1),
+            "{algo} did not reach the goal"
+        );
     }
     // The improvements end at the optimum of the FA* space: FA*'s own cost.
     let imps = json["improvements"].as_array().expect("improvements");
@@ -195,6 +216,12 @@ fn demo_writes_parsable_pictures_and_tables_match_json() {
     let fa_cost = rows[1]["cost"].as_f64().expect("FA* cost");
     assert!((last - fa_cost).abs() < 1e-6, "{last} vs {fa_cost}");
     assert!(json["walk"]["reached"].as_bool().expect("reached"));
-    assert!(json["walk"]["trajectory"].as_array().expect("trajectory").len() > 100);
+    assert!(
+        json["walk"]["trajectory"]
+            .as_array()
+            .expect("trajectory")
+            .len()
+            > 100
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

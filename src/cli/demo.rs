@@ -51,7 +51,12 @@ pub fn text(report: &DemoReport, grid: &GridMap, out: &std::path::Path) -> Strin
         report.map.start,
         report.map.goal
     );
-    s.push_str(&map_view(grid, &report.walk.trajectory, report.map.start, report.map.goal));
+    s.push_str(&map_view(
+        grid,
+        &report.walk.trajectory,
+        report.map.start,
+        report.map.goal,
+    ));
     s.push_str("\nStatic plans (one query, no changes):\n");
     s.push_str(&report.static_table());
     s.push_str("\nADFA* improvements (anytime, no time limit):\n");

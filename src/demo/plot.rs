@@ -24,10 +24,18 @@ pub(crate) fn cost_time(steps: &[StepReport], dir: &Path) -> Result<String, Demo
 }
 
 fn document(steps: &[StepReport]) -> Document {
-    let t_max = steps.iter().map(|s| s.seconds * 1e3).fold(0.0, f64::max).max(1e-3) * 1.1;
+    let t_max = steps
+        .iter()
+        .map(|s| s.seconds * 1e3)
+        .fold(0.0, f64::max)
+        .max(1e-3)
+        * 1.1;
     let c_max = steps.iter().map(|s| s.cost).fold(0.0, f64::max).max(1e-9);
     let c_min = steps.iter().map(|s| s.cost).fold(c_max, f64::min);
-    let (lo, hi) = (c_min - 0.1 * (c_max - c_min + 1.0), c_max + 0.1 * (c_max - c_min + 1.0));
+    let (lo, hi) = (
+        c_min - 0.1 * (c_max - c_min + 1.0),
+        c_max + 0.1 * (c_max - c_min + 1.0),
+    );
     let x = |ms: f64| LEFT + ms / t_max * (W - LEFT - RIGHT);
     let y = |c: f64| TOP + (hi - c) / (hi - lo) * (H - TOP - BOTTOM);
     let mut doc = Document::new()
@@ -35,7 +43,12 @@ fn document(steps: &[StepReport]) -> Document {
         .set("height", H)
         .set("viewBox", (0.0, 0.0, W, H))
         .set("font-family", "sans-serif")
-        .add(Rectangle::new().set("width", W).set("height", H).set("fill", "#fafafa"))
+        .add(
+            Rectangle::new()
+                .set("width", W)
+                .set("height", H)
+                .set("fill", "#fafafa"),
+        )
         .add(
             Text::new("ADFA* on the demo query: path cost against time (ε = 2.5, 1.5, 1)")
                 .set("x", 10)

@@ -6,12 +6,11 @@ use crate::demo_map;
 use adfa_footprint::{Footprint, FootprintGrid, PoseChecker};
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
-    Cell, GridMap, GridSpace, LevelParams, MoveCosts, ObstacleLevel, Octile, SvgMap,
-    min_clearance,
+    Cell, GridMap, GridSpace, LevelParams, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, Engine, EpsList, Goal, Heuristic,
-    Layered, SearchOutcome, SearchSpace, SearchParams, Target,
+    Layered, SearchOutcome, SearchParams, SearchSpace, Target,
 };
 use serde::Serialize;
 use std::path::Path;
@@ -120,7 +119,11 @@ fn row(grid: &GridMap, algo: &str, o: &SearchOutcome<Cell, f64>, path: &[Cell]) 
         algo: algo.into(),
         length_m: found.then(|| length_m(grid, path)),
         cost: if found { o.cost } else { None },
-        steps: if found { path.len().saturating_sub(1) } else { 0 },
+        steps: if found {
+            path.len().saturating_sub(1)
+        } else {
+            0
+        },
         expansions: o.stats.expanded,
         seconds: o.stats.elapsed.as_secs_f64(),
         bound: found.then_some(o.bound),
@@ -260,7 +263,9 @@ pub(crate) fn pictures(
     let px = 3.0;
     let levels = SvgMap::new(grid)
         .cell_size(px)
-        .title("FA* obstacle levels (dilated by the body's inscribed radius, F0/F1 rings) and paths")
+        .title(
+            "FA* obstacle levels (dilated by the body's inscribed radius, F0/F1 rings) and paths",
+        )
         .level(grid, &fa.level)
         .path(grid, &st.astar_path, "#7f7f7f", "A* (point robot)")
         .path(grid, &st.fa_path, "#1f77b4", "FA*")

@@ -263,7 +263,12 @@ pub(crate) fn pictures(
             w.report.walked_m
         ))
         .level(grid, &fa.level)
-        .cells(w.blob_cells.iter().copied(), "#d62728", 0.9, "appeared obstacle")
+        .cells(
+            w.blob_cells.iter().copied(),
+            "#d62728",
+            0.9,
+            "appeared obstacle",
+        )
         .path_cells(&w.report.trajectory, "#1f77b4", "walked trajectory");
     for r in &w.report.replans {
         t = t.marker(r.robot.0, r.robot.1, Marker::Point, "");
