@@ -33,14 +33,26 @@
 //! assert_eq!(plan.cost, Some(10.0));
 //! ```
 
+use adfa_grid_maps::Limits;
 use adfa_search_core::{
     Budget, DenseSpace, Engine, Heuristic, Predecessors, SearchError, SearchParams, SearchSpace,
     SearchStats, SearchStatus, Target,
 };
 use serde::Deserialize;
+use serde::de::{self, DeserializeSeed, MapAccess, SeqAccess, Visitor};
+use std::cell::Cell;
 use std::collections::HashMap;
+use std::fmt;
 use std::path::Path;
 use thiserror::Error;
+
+/// How many grid cells of [`Limits::max_cells`] one node or edge of a graph counts as: a
+/// loaded node takes about 100 bytes (id, index, position, adjacency offsets, engine state,
+/// the parsed record), an edge about 80, against 32 bytes budgeted per grid cell.
+pub const CELLS_PER_GRAPH_ITEM: u64 = 4;
+
+/// Bytes of JSON text accepted per allowed node or edge (with generous room for whitespace).
+const JSON_BYTES_PER_ITEM: u64 = 256;
 
 /// What can go wrong loading a graph file or searching it by ids.
 #[derive(Debug, Error)]
@@ -100,6 +112,15 @@ pub enum GraphFileError {
     /// More nodes or edges than 32-bit indices address.
     #[error("graph too large: at most 2^32 - 2 nodes and edges")]
     TooLarge,
+    /// More nodes plus edges than the size limit allows (refused while parsing, before the
+    /// lists are built), or a file too long to hold a graph within it.
+    #[error(
+        "graph too large: more than {max_items} nodes and edges, the most the size limit allows"
+    )]
+    OverLimit {
+        /// The largest number of nodes plus edges accepted.
+        max_items: u64,
+    },
     /// A start or goal id that is not a node.
     #[error("{role} node id {id} is not in the graph")]
     UnknownQueryNode {
@@ -113,14 +134,107 @@ pub enum GraphFileError {
     Search(#[from] SearchError),
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The parsed file. Deserialised through [`GraphSeed`], which counts nodes and edges as they
+/// arrive and stops at the limit.
 struct RawGraph {
-    #[serde(default)]
     directed: bool,
     nodes: Vec<RawNode>,
-    #[serde(default)]
     edges: Vec<RawEdge>,
+}
+
+/// Deserialises a [`RawGraph`] (the shape `{"directed"?, "nodes", "edges"?}`, no other keys)
+/// with at most `max_items` nodes plus edges; `tripped` records that the limit stopped it.
+struct GraphSeed<'a> {
+    max_items: u64,
+    tripped: &'a Cell<bool>,
+}
+
+/// A list that counts its elements against the shared budget.
+struct LimitedList<'a, T> {
+    left: &'a Cell<u64>,
+    tripped: &'a Cell<bool>,
+    _element: std::marker::PhantomData<T>,
+}
+
+impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for LimitedList<'_, T> {
+    type Value = Vec<T>;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<Vec<T>, D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de, T: Deserialize<'de>> Visitor<'de> for LimitedList<'_, T> {
+    type Value = Vec<T>;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a list")
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+        let mut out = Vec::new();
+        loop {
+            if self.left.get() == 0 {
+                // One more element would be over the limit: stop if there is one.
+                if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    self.tripped.set(true);
+                    return Err(de::Error::custom("over the size limit"));
+                }
+                return Ok(out);
+            }
+            match seq.next_element()? {
+                Some(v) => {
+                    out.push(v);
+                    self.left.set(self.left.get() - 1);
+                }
+                None => return Ok(out),
+            }
+        }
+    }
+}
+
+impl<'de> DeserializeSeed<'de> for GraphSeed<'_> {
+    type Value = RawGraph;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<RawGraph, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de> Visitor<'de> for GraphSeed<'_> {
+    type Value = RawGraph;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a graph object with `nodes` and optional `edges` and `directed`")
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawGraph, A::Error> {
+        const FIELDS: &[&str] = &["directed", "nodes", "edges"];
+        let left = Cell::new(self.max_items);
+        let (mut directed, mut nodes, mut edges) = (None, None, None);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "directed" if directed.is_none() => directed = Some(map.next_value()?),
+                "nodes" if nodes.is_none() => {
+                    nodes = Some(map.next_value_seed(LimitedList {
+                        left: &left,
+                        tripped: self.tripped,
+                        _element: std::marker::PhantomData,
+                    })?);
+                }
+                "edges" if edges.is_none() => {
+                    edges = Some(map.next_value_seed(LimitedList {
+                        left: &left,
+                        tripped: self.tripped,
+                        _element: std::marker::PhantomData,
+                    })?);
+                }
+                "directed" | "nodes" | "edges" => {
+                    return Err(de::Error::custom(format_args!("duplicate field `{key}`")));
+                }
+                other => return Err(de::Error::unknown_field(other, FIELDS)),
+            }
+        }
+        Ok(RawGraph {
+            directed: directed.unwrap_or(false),
+            nodes: nodes.ok_or_else(|| de::Error::missing_field("nodes"))?,
+            edges: edges.unwrap_or_default(),
+        })
+    }
 }
 
 #[derive(Deserialize)]
@@ -214,28 +328,89 @@ pub struct GraphPlan {
     pub stats: SearchStats,
 }
 
-/// Reads and validates a graph file.
+/// Reads and validates a graph file within [`Limits::default`].
 ///
 /// # Errors
 /// [`GraphFileError::Io`] and every validation error of [`JsonGraph::from_json_str`].
 pub fn load(path: impl AsRef<Path>) -> Result<JsonGraph, GraphFileError> {
+    load_with(path, &Limits::default())
+}
+
+/// Reads and validates a graph file of at most `limits.max_cells / CELLS_PER_GRAPH_ITEM`
+/// nodes plus edges (see [`JsonGraph::from_json_str_with`]); a file longer than 256 bytes per
+/// allowed item is refused unread.
+///
+/// # Errors
+/// As [`load`], plus [`GraphFileError::OverLimit`].
+pub fn load_with(path: impl AsRef<Path>, limits: &Limits) -> Result<JsonGraph, GraphFileError> {
+    use std::io::Read as _;
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| GraphFileError::Io {
+    let io = |source| GraphFileError::Io {
         path: path.display().to_string(),
         source,
-    })?;
-    JsonGraph::from_json_str(&text)
+    };
+    let max_items = max_items(limits);
+    let max_bytes = max_items
+        .saturating_mul(JSON_BYTES_PER_ITEM)
+        .saturating_add(1 << 20);
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(max_bytes.saturating_add(1))
+        .read_to_string(&mut text)
+        .map_err(io)?;
+    if text.len() as u64 > max_bytes {
+        return Err(GraphFileError::OverLimit { max_items });
+    }
+    JsonGraph::from_json_str_with(&text, limits)
+}
+
+fn max_items(limits: &Limits) -> u64 {
+    limits.max_cells / CELLS_PER_GRAPH_ITEM
 }
 
 impl JsonGraph {
-    /// Parses and validates a graph from JSON text.
+    /// Parses and validates a graph from JSON text, within [`Limits::default`].
     ///
     /// # Errors
     /// See [`GraphFileError`].
     pub fn from_json_str(text: &str) -> Result<Self, GraphFileError> {
-        let raw: RawGraph =
-            serde_json::from_str(text).map_err(|e| GraphFileError::Json(e.to_string()))?;
-        Self::from_raw(raw)
+        Self::from_json_str_with(text, &Limits::default())
+    }
+
+    /// As [`JsonGraph::from_json_str`], refusing graphs of more than
+    /// `limits.max_cells / CELLS_PER_GRAPH_ITEM` nodes plus edges while parsing
+    /// ([`GraphFileError::OverLimit`]), before the adjacency arrays are built.
+    ///
+    /// Memory: about 100 bytes per node and 80 per edge while loading, then 36 per node
+    /// (plus 16 per node of engine state when searched) and 16 per edge direction.
+    ///
+    /// ```
+    /// use adfa::graph_file::{GraphFileError, JsonGraph};
+    /// use adfa::grid::Limits;
+    /// let text = r#"{"nodes": [{"id": 0}, {"id": 1}], "edges": [{"from": 0, "to": 1, "cost": 1}]}"#;
+    /// assert!(JsonGraph::from_json_str_with(text, &Limits::new(12)).is_ok()); // 3 items × 4
+    /// let err = JsonGraph::from_json_str_with(text, &Limits::new(11)).unwrap_err();
+    /// assert!(matches!(err, GraphFileError::OverLimit { max_items: 2 }));
+    /// ```
+    ///
+    /// # Errors
+    /// See [`GraphFileError`].
+    pub fn from_json_str_with(text: &str, limits: &Limits) -> Result<Self, GraphFileError> {
+        let max_items = max_items(limits);
+        let tripped = Cell::new(false);
+        let mut de = serde_json::Deserializer::from_str(text);
+        let raw = GraphSeed {
+            max_items,
+            tripped: &tripped,
+        }
+        .deserialize(&mut de)
+        .and_then(|raw| de.end().map(|()| raw));
+        match raw {
+            Ok(raw) => Self::from_raw(raw),
+            Err(_) if tripped.get() => Err(GraphFileError::OverLimit { max_items }),
+            Err(e) => Err(GraphFileError::Json(e.to_string())),
+        }
     }
 
     fn from_raw(raw: RawGraph) -> Result<Self, GraphFileError> {

@@ -5,14 +5,23 @@
 //! length, plus an allowance of 1e-9 per diagonal move for the √2 constant that generated the
 //! 8-decimal files (see [`SQRT2_ALLOWANCE_PER_DIAGONAL`]). Stored length −1 (v2), or 0 with
 //! start ≠ goal (v1), means "no path".
+//!
+//! [`run_files`] runs many files on a pool of worker threads (one engine per thread), in
+//! parallel over files and over the queries of each file: v1 queries in chunks of
+//! [`CHUNK`], dynamic (v2) queries in chunks within each run of queries between two pastes
+//! (the pastes themselves are applied in file order). Partial reports are merged in query
+//! order, so every report is identical to a sequential run's except the timing fields
+//! (`search_seconds`).
 
 use adfa_grid_maps::movingai::{
-    DynamicCommand, ScenKind, detect_scen_kind, parse_dynamic_scen, parse_scen, read_map,
-    read_patches,
+    DynamicCommand, ScenKind, ScenQuery, detect_scen_kind, parse_dynamic_scen_with, parse_scen,
+    read_map_with, read_patches_with,
 };
-use adfa_grid_maps::{Cell, GridMap, GridSpace, Octile};
+use adfa_grid_maps::{Cell, GridMap, GridSpace, Limits, Octile};
 use adfa_search_core::{Engine, SearchParams, Target, ZeroHeuristic};
+use rayon::prelude::*;
 use serde::Serialize;
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -164,13 +173,37 @@ fn find_map(dir: &Path, map_name: &str, base: &str) -> PathBuf {
         .clone()
 }
 
-/// Reads a scenario file (v1 or v2, detected from its first line) and what it refers to.
+/// Reads a scenario file (v1 or v2, detected from its first line) and what it refers to,
+/// within [`Limits::default`].
 ///
 /// # Errors
 /// Unreadable or malformed files, missing maps, size mismatches: one line naming file and line.
 pub fn load(path: &Path, map_override: Option<&Path>) -> Result<ScenarioFile, ScenarioError> {
-    let bytes = std::fs::read(path)
+    load_with(path, map_override, &Limits::default())
+}
+
+/// As [`load`], refusing maps, dynamic-scenario maps and patches over `limits` (and files
+/// longer than [`Limits::max_text_bytes`]) before allocating them.
+///
+/// # Errors
+/// As [`load`].
+pub fn load_with(
+    path: &Path,
+    map_override: Option<&Path>,
+    limits: &Limits,
+) -> Result<ScenarioFile, ScenarioError> {
+    use std::io::Read as _;
+    let mut bytes = Vec::new();
+    let max_bytes = limits.max_text_bytes();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(max_bytes.saturating_add(1)).read_to_end(&mut bytes))
         .map_err(|e| ScenarioError::new(format!("{}: cannot read: {e}", path.display())))?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(ScenarioError::new(format!(
+            "{}: file is larger than {max_bytes} bytes, the most the size limit allows",
+            path.display()
+        )));
+    }
     let text = std::str::from_utf8(&bytes)
         .map_err(|_| ScenarioError::new(format!("{}: not valid UTF-8 text", path.display())))?;
     let dir = path.parent().unwrap_or(Path::new("."));
@@ -198,7 +231,8 @@ pub fn load(path: &Path, map_override: Option<&Path>) -> Result<ScenarioFile, Sc
                 }
                 maps.insert(
                     name,
-                    read_map(&map_path).map_err(|e| ScenarioError::new(e.to_string()))?,
+                    read_map_with(&map_path, limits)
+                        .map_err(|e| ScenarioError::new(e.to_string()))?,
                 );
             }
             for q in &scen.queries {
@@ -222,8 +256,8 @@ pub fn load(path: &Path, map_override: Option<&Path>) -> Result<ScenarioFile, Sc
             })
         }
         ScenKind::Dynamic => {
-            let scen = parse_dynamic_scen(text).map_err(|e| e.with_file(path))?;
-            let patches = read_patches(&dir.join(&scen.patch_file))
+            let scen = parse_dynamic_scen_with(text, limits).map_err(|e| e.with_file(path))?;
+            let patches = read_patches_with(&dir.join(&scen.patch_file), limits)
                 .map_err(|e| ScenarioError::new(e.to_string()))?;
             Ok(ScenarioFile::Dynamic { scen, patches })
         }
@@ -383,6 +417,141 @@ fn cell_of(
         .map_err(|e| ScenarioError::new(format!("{}:{line}: {what} {e}", file.display())))
 }
 
+/// Queries per parallel work item (v1 files, and dynamic runs between pastes).
+pub const CHUNK: usize = 16;
+
+/// Largest `jobs` accepted by [`run_files`].
+pub const MAX_JOBS: usize = 1024;
+
+impl FileReport {
+    /// Adds the counts of `part` (a later stretch of the same file's queries) to `self`.
+    fn absorb(&mut self, part: FileReport) {
+        self.checked += part.checked;
+        self.mismatches += part.mismatches;
+        self.no_path += part.no_path;
+        self.expansions += part.expansions;
+        self.search_seconds += part.search_seconds;
+        self.max_abs_error = self.max_abs_error.max(part.max_abs_error);
+        let room = 20usize.saturating_sub(self.mismatch_examples.len());
+        self.mismatch_examples
+            .extend(part.mismatch_examples.into_iter().take(room));
+    }
+}
+
+/// Runs and checks v1 queries, stopping at the first bad one.
+fn run_v1_queries(
+    runner: &mut Runner,
+    file: &Path,
+    maps: &HashMap<String, GridMap>,
+    queries: &[&ScenQuery],
+    report: &mut FileReport,
+    progress: &mut dyn FnMut(),
+) -> Result<(), ScenarioError> {
+    for q in queries {
+        let grid = maps.get(q.map_base_name()).ok_or_else(|| {
+            ScenarioError::new(format!(
+                "{}:{}: map '{}' is not loaded",
+                file.display(),
+                q.line,
+                q.map_name
+            ))
+        })?;
+        let expected = (!q.expects_no_path()).then_some((q.optimal, q.tolerance));
+        let start = cell_of(grid, file, q.line, q.start, "start")?;
+        let goal = cell_of(grid, file, q.line, q.goal, "goal")?;
+        let found = runner.run_query(grid, start, goal, report)?;
+        check(report, q.line, q.start, q.goal, expected, found);
+        progress();
+    }
+    Ok(())
+}
+
+/// A dynamic query: line, start, goal, stored optimum, tolerance.
+type DynQuery = (usize, (u32, u32), (u32, u32), f64, f64);
+
+/// Runs and checks dynamic queries on the map as it is, stopping at the first bad one.
+fn run_dynamic_queries(
+    runner: &mut Runner,
+    file: &Path,
+    grid: &GridMap,
+    queries: &[DynQuery],
+    report: &mut FileReport,
+    progress: &mut dyn FnMut(),
+) -> Result<(), ScenarioError> {
+    for &(line, start, goal, optimal, tolerance) in queries {
+        let expected = (optimal >= 0.0).then_some((optimal, tolerance));
+        let s = cell_of(grid, file, line, start, "start")?;
+        let g = cell_of(grid, file, line, goal, "goal")?;
+        let found = runner.run_query(grid, s, g, report)?;
+        check(report, line, start, goal, expected, found);
+        progress();
+    }
+    Ok(())
+}
+
+/// How queries of one file are run: sequentially on one runner, or in chunks on the current
+/// rayon pool with one runner per worker thread.
+enum Exec<'a> {
+    Sequential(&'a mut Runner, &'a mut dyn FnMut()),
+    Parallel(Algo, f64, &'a (dyn Fn() + Sync)),
+}
+
+thread_local! {
+    /// The runner of a worker thread (its engine stays warm across chunks and files).
+    static WORKER: RefCell<Option<Runner>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` with this thread's runner, set to `algo` and `eps`.
+fn with_worker<R>(algo: Algo, eps: f64, f: impl FnOnce(&mut Runner) -> R) -> R {
+    WORKER.with(|w| {
+        let mut w = w.borrow_mut();
+        let runner = w.get_or_insert_with(|| Runner::new(algo, eps));
+        runner.algo = algo;
+        runner.eps = eps;
+        f(runner)
+    })
+}
+
+impl Exec<'_> {
+    /// Runs `items` with `run` (sequentially, or in chunks of [`CHUNK`] in parallel) and adds
+    /// the results to `report` in item order; the first error in item order wins.
+    fn run<T: Sync>(
+        &mut self,
+        items: &[T],
+        report: &mut FileReport,
+        run: &(
+             dyn Fn(
+            &mut Runner,
+            &[T],
+            &mut FileReport,
+            &mut dyn FnMut(),
+        ) -> Result<(), ScenarioError>
+                 + Sync
+         ),
+    ) -> Result<(), ScenarioError> {
+        match self {
+            Exec::Sequential(runner, progress) => run(runner, items, report, *progress),
+            Exec::Parallel(algo, eps, progress) => {
+                let (algo, eps, progress) = (*algo, *eps, *progress);
+                let parts: Vec<Result<FileReport, ScenarioError>> = items
+                    .par_chunks(CHUNK)
+                    .map(|chunk| {
+                        with_worker(algo, eps, |runner| {
+                            let mut part = FileReport::default();
+                            run(runner, chunk, &mut part, &mut || progress())?;
+                            Ok(part)
+                        })
+                    })
+                    .collect();
+                for part in parts {
+                    report.absorb(part?);
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
 /// Runs every `every`-th query of a loaded file and checks it; `progress` is called once per
 /// checked query.
 ///
@@ -395,6 +564,15 @@ pub fn run_file(
     runner: &mut Runner,
     progress: &mut dyn FnMut(),
 ) -> Result<FileReport, ScenarioError> {
+    run_file_with(file, &loaded, every, Exec::Sequential(runner, progress))
+}
+
+fn run_file_with(
+    file: &Path,
+    loaded: &ScenarioFile,
+    every: u64,
+    mut exec: Exec<'_>,
+) -> Result<FileReport, ScenarioError> {
     let mut report = FileReport {
         file: file.display().to_string(),
         ..FileReport::default()
@@ -404,30 +582,36 @@ pub fn run_file(
     match loaded {
         ScenarioFile::V1 { queries, maps } => {
             report.kind = "v1".into();
-            for (i, q) in queries.iter().enumerate() {
-                if i as u64 % every != 0 {
-                    continue;
-                }
-                let grid = &maps[q.map_base_name()];
-                let expected = (!q.expects_no_path()).then_some((q.optimal, q.tolerance));
-                let start = cell_of(grid, file, q.line, q.start, "start")?;
-                let goal = cell_of(grid, file, q.line, q.goal, "goal")?;
-                let found = runner.run_query(grid, start, goal, &mut report)?;
-                check(&mut report, q.line, q.start, q.goal, expected, found);
-                progress();
-            }
+            let selected: Vec<&ScenQuery> = queries
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i as u64 % every == 0)
+                .map(|(_, q)| q)
+                .collect();
+            exec.run(&selected, &mut report, &|runner, qs, rep, progress| {
+                run_v1_queries(runner, file, maps, qs, rep, progress)
+            })?;
         }
         ScenarioFile::Dynamic { scen, patches } => {
             report.kind = "dynamic".into();
+            // The size was checked against the caller's limits when the file was loaded.
             let mut grid = scen
-                .initial_grid()
+                .initial_grid_with(&Limits::unlimited())
                 .map_err(|e| ScenarioError::new(format!("{}: {e}", file.display())))?;
             let mut query_index = 0u64;
+            let mut pending: Vec<DynQuery> = Vec::new();
             for c in &scen.commands {
                 match *c {
                     DynamicCommand::Paste {
                         patch, x, y, line, ..
                     } => {
+                        if !pending.is_empty() {
+                            let g = &grid;
+                            exec.run(&pending, &mut report, &|runner, qs, rep, progress| {
+                                run_dynamic_queries(runner, file, g, qs, rep, progress)
+                            })?;
+                            pending.clear();
+                        }
                         patches.paste(patch, x, y, &mut grid).map_err(|e| {
                             ScenarioError::new(format!("{}:{line}: {e}", file.display()))
                         })?;
@@ -441,19 +625,78 @@ pub fn run_file(
                         ..
                     } => {
                         query_index += 1;
-                        if (query_index - 1) % every != 0 {
-                            continue;
+                        if (query_index - 1) % every == 0 {
+                            pending.push((line, start, goal, optimal, tolerance));
                         }
-                        let expected = (optimal >= 0.0).then_some((optimal, tolerance));
-                        let s = cell_of(&grid, file, line, start, "start")?;
-                        let g = cell_of(&grid, file, line, goal, "goal")?;
-                        let found = runner.run_query(&grid, s, g, &mut report)?;
-                        check(&mut report, line, start, goal, expected, found);
-                        progress();
                     }
                 }
             }
+            let g = &grid;
+            exec.run(&pending, &mut report, &|runner, qs, rep, progress| {
+                run_dynamic_queries(runner, file, g, qs, rep, progress)
+            })?;
         }
     }
     Ok(report)
+}
+
+/// Options of [`run_files`].
+#[derive(Copy, Clone, Debug)]
+pub struct RunOptions {
+    /// The search algorithm.
+    pub algo: Algo,
+    /// Weight ε of weighted A*.
+    pub eps: f64,
+    /// Run every `every`-th query of each file (≥ 1).
+    pub every: u64,
+    /// Worker threads, 1 to [`MAX_JOBS`]; 0 means one per core.
+    pub jobs: usize,
+}
+
+/// Runs loaded files on `opts.jobs` worker threads, in parallel over files and queries, and
+/// returns the file reports in input order, each identical (but for `search_seconds`) to what
+/// [`run_file`] gives. `progress` is called once per checked query, from any thread.
+///
+/// When a file fails, the reports of the files before it come back with its error (the first
+/// failing file in input order, and its first failing query or paste): `(reports, Some(e))`.
+///
+/// # Errors
+/// [`ScenarioError`] when `opts.jobs` exceeds [`MAX_JOBS`] or the thread pool cannot start.
+#[allow(clippy::type_complexity)]
+pub fn run_files(
+    files: &[(PathBuf, ScenarioFile)],
+    opts: &RunOptions,
+    progress: &(dyn Fn() + Sync),
+) -> Result<(Vec<FileReport>, Option<ScenarioError>), ScenarioError> {
+    if opts.jobs > MAX_JOBS {
+        return Err(ScenarioError::new(format!(
+            "--jobs must be at most {MAX_JOBS}, got {}",
+            opts.jobs
+        )));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs)
+        .build()
+        .map_err(|e| ScenarioError::new(format!("cannot start worker threads: {e}")))?;
+    let results: Vec<Result<FileReport, ScenarioError>> = pool.install(|| {
+        files
+            .par_iter()
+            .map(|(path, loaded)| {
+                run_file_with(
+                    path,
+                    loaded,
+                    opts.every,
+                    Exec::Parallel(opts.algo, opts.eps, progress),
+                )
+            })
+            .collect()
+    });
+    let mut reports = Vec::with_capacity(results.len());
+    for r in results {
+        match r {
+            Ok(r) => reports.push(r),
+            Err(e) => return Ok((reports, Some(e))),
+        }
+    }
+    Ok((reports, None))
 }

@@ -8,6 +8,7 @@ pub mod error;
 pub mod grid;
 pub mod heuristic;
 pub mod layers;
+pub mod limits;
 pub mod movingai;
 pub mod render;
 pub mod space;
@@ -20,6 +21,7 @@ pub use layers::{
     Boundary, CellLayer, CellRect, Dilation, DistanceField, Inflation, InflationParams, LayerError,
     LayerUpdate, LevelKind, LevelParams, ObstacleLevel, RingDecay, min_clearance,
 };
+pub use limits::Limits;
 pub use movingai::{
     DynamicCommand, DynamicScenario, ParseError, ParseErrorKind, Patch, PatchSet, ScenKind,
     ScenQuery, Scenario,

@@ -59,6 +59,19 @@ pub type CliResult = Result<i32, CliError>;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Largest map (padded cells, `(width+2)·(height+2)`) any command loads; graphs count 4
+    /// cells per node or edge, lattice plans 16 per map cell. Larger inputs are refused before
+    /// allocation. Default: a quarter of physical memory at 32 bytes per cell.
+    #[arg(long, global = true, value_parser = parse_max_cells)]
+    max_cells: Option<u64>,
+}
+
+/// Parses `--max-cells`: a whole number ≥ 1 (clamped to the 2^32 cells a grid can have).
+fn parse_max_cells(s: &str) -> Result<u64, String> {
+    match s.trim().parse::<u64>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("expected a whole number of cells >= 1, got '{s}'")),
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -98,10 +111,13 @@ where
             return 2;
         }
     };
+    let limits = cli
+        .max_cells
+        .map_or_else(adfa_grid_maps::Limits::default, adfa_grid_maps::Limits::new);
     let result = match cli.command {
         Command::Demo(a) => demo::run(a),
-        Command::Plan(a) => plan::run(a),
-        Command::Scen(a) => scen::run(a),
+        Command::Plan(a) => plan::run(a, &limits),
+        Command::Scen(a) => scen::run(a, &limits),
     };
     match result {
         Ok(code) => code,

@@ -8,11 +8,11 @@ use adfa_footprint::{
     CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, OnCell,
     PoseChecker,
 };
-use adfa_grid_maps::movingai::read_map;
+use adfa_grid_maps::movingai::read_map_with;
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
     Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
-    Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
+    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
 };
 use adfa_search_core::{
     DenseSpace, Engine, Goal, Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, Target,
@@ -311,10 +311,10 @@ fn length_m(grid: &GridMap, cells: &[Cell], resolution: f64) -> f64 {
         * resolution
 }
 
-pub fn run(args: PlanArgs) -> CliResult {
+pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
     let report = match &args.graph {
-        Some(file) => plan_graph(file, &args)?,
-        None => plan_grid(&args)?,
+        Some(file) => plan_graph(file, &args, limits)?,
+        None => plan_grid(&args, limits)?,
     };
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
@@ -324,8 +324,13 @@ pub fn run(args: PlanArgs) -> CliResult {
     Ok(0)
 }
 
-fn plan_graph(file: &std::path::Path, args: &PlanArgs) -> Result<PlanReport, CliError> {
-    let g = graph_file::load(file).map_err(|e| CliError::new(e.to_string()))?;
+fn plan_graph(
+    file: &std::path::Path,
+    args: &PlanArgs,
+    limits: &Limits,
+) -> Result<PlanReport, CliError> {
+    let g = graph_file::load_with(file, limits)
+        .map_err(|e| CliError::new(format!("{}: {e}", file.display())))?;
     let node = |id: Option<u64>, role: &str| {
         let id = id.ok_or_else(|| CliError::new(format!("--graph needs --{role}-node")))?;
         g.node_of(id)
@@ -352,12 +357,12 @@ fn plan_graph(file: &std::path::Path, args: &PlanArgs) -> Result<PlanReport, Cli
     Ok(report)
 }
 
-fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
+fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
     let map = args
         .map
         .as_ref()
         .ok_or_else(|| CliError::new("--map is required"))?;
-    let grid = read_map(map)?;
+    let grid = read_map_with(map, limits)?;
     let start_xy = args
         .start
         .ok_or_else(|| CliError::new("--start is required"))?;
@@ -420,6 +425,15 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
         .map_err(|e| CliError::new(e.to_string()))?;
     let layer = build_layer(&grid, &fp, args)?;
     let (p_cells, mut report, headings) = if args.lattice {
+        let poses = grid.padded_len() as u64 * adfa_footprint::HEADINGS as u64;
+        if poses > limits.max_cells {
+            return Err(CliError::new(format!(
+                "a lattice plan on this {}x{} map needs {poses} poses (16 per cell), over the limit of {} (--max-cells)",
+                grid.width(),
+                grid.height(),
+                limits.max_cells
+            )));
+        }
         let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
         let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
             .map_err(|e| CliError::new(e.to_string()))?;

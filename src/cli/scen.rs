@@ -3,7 +3,8 @@
 use super::args::parse_eps;
 use super::{CliError, CliResult};
 use crate::scenarios::Algo;
-use crate::scenarios::{FileReport, Runner, ScenReport, load, run_file};
+use crate::scenarios::{FileReport, MAX_JOBS, RunOptions, ScenReport, load_with, run_files};
+use adfa_grid_maps::Limits;
 use clap::Args;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -26,16 +27,30 @@ pub struct ScenArgs {
     /// Run only every K-th query of each file (K ≥ 1).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     every: u64,
+    /// Worker threads (default: one per core). Files and the queries within them run in
+    /// parallel; the report is the same as with `--jobs 1` but for the timings.
+    #[arg(long, value_parser = parse_jobs)]
+    jobs: Option<usize>,
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
 }
 
-pub fn run(args: ScenArgs) -> CliResult {
+/// Parses a worker count: 1 to [`MAX_JOBS`].
+fn parse_jobs(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_JOBS).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "expected a whole number of threads from 1 to {MAX_JOBS}, got '{s}'"
+        )),
+    }
+}
+
+pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     let mut loaded = Vec::with_capacity(args.files.len());
     let mut total = 0;
     for f in &args.files {
-        let l = load(f, args.map.as_deref()).map_err(|e| CliError::new(e.0))?;
+        let l = load_with(f, args.map.as_deref(), limits).map_err(|e| CliError::new(e.0))?;
         total += l.query_count().div_ceil(args.every);
         loaded.push((f.clone(), l));
     }
@@ -44,14 +59,20 @@ pub fn run(args: ScenArgs) -> CliResult {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let mut runner = Runner::new(args.algo, args.eps);
+    let opts = RunOptions {
+        algo: args.algo,
+        eps: args.eps,
+        every: args.every,
+        jobs: args.jobs.unwrap_or(0),
+    };
+    let (reports, failure) =
+        run_files(&loaded, &opts, &|| progress.inc(1)).map_err(|e| CliError::new(e.0))?;
+    drop(loaded);
     let mut report = ScenReport {
         algo: format!("{:?}", args.algo).to_lowercase(),
         ..ScenReport::default()
     };
-    for (file, l) in loaded {
-        let r = run_file(&file, l, args.every, &mut runner, &mut || progress.inc(1))
-            .map_err(|e| CliError::new(e.0))?;
+    for r in reports {
         if !args.json {
             progress.suspend(|| print_file(&r));
         }
@@ -64,6 +85,10 @@ pub fn run(args: ScenArgs) -> CliResult {
         report.search_seconds += r.search_seconds;
         report.max_abs_error = report.max_abs_error.max(r.max_abs_error);
         report.per_file.push(r);
+    }
+    if let Some(e) = failure {
+        progress.finish_and_clear();
+        return Err(CliError::new(e.0));
     }
     progress.finish_and_clear();
     if args.json {

@@ -21,9 +21,9 @@ use std::path::{Path, PathBuf};
 use super::scen::{parse_length, version_is};
 use super::{
     LineReader, ParseError, ParseErrorKind, is_free_byte, parse_num, read_dims, read_rows,
-    read_text, snippet,
+    read_text, read_text_limited, snippet,
 };
-use crate::{CellChange, ChangeSet, GridError, GridMap};
+use crate::{CellChange, ChangeSet, GridError, GridMap, Limits};
 
 /// Which kind of scenario a `.scen` file holds.
 #[derive(Copy, Clone, PartialEq, Eq, Debug, Hash)]
@@ -113,15 +113,32 @@ pub struct DynamicScenario {
 }
 
 impl DynamicScenario {
-    /// The starting map: `width × height`, all passable.
+    /// The starting map: `width × height`, all passable, within [`Limits::default`].
     ///
-    /// This allocates about one byte per cell. The parser only checks that the size is
-    /// representable (up to ~4·10⁹ cells), so with untrusted input check `width × height`
-    /// against your own limit first.
+    /// This allocates one byte per padded cell. The size comes from a two-line header, so
+    /// it is checked against the limit first: see [`DynamicScenario::initial_grid_with`].
     ///
     /// # Errors
-    /// As [`GridMap::new`] (impossible for a parsed scenario, whose size was checked).
+    /// As [`DynamicScenario::initial_grid_with`].
     pub fn initial_grid(&self) -> Result<GridMap, GridError> {
+        self.initial_grid_with(&Limits::default())
+    }
+
+    /// The starting map, refused with [`GridError::TooLarge`] before allocating when it has
+    /// more than `limits.max_cells` padded cells.
+    ///
+    /// ```
+    /// use adfa_grid_maps::{GridError, Limits, movingai::parse_dynamic_scen_with};
+    /// let text = "version 2\nheight 60000\nwidth 60000\ncost 1 octile\npatch p\ncommands\n";
+    /// let scen = parse_dynamic_scen_with(text, &Limits::unlimited()).unwrap();
+    /// let err = scen.initial_grid_with(&Limits::new(1 << 20)).unwrap_err();
+    /// assert!(matches!(err, GridError::TooLarge { max_cells: 1048576, .. }));
+    /// ```
+    ///
+    /// # Errors
+    /// [`GridError::EmptyGrid`] or [`GridError::TooLarge`].
+    pub fn initial_grid_with(&self, limits: &Limits) -> Result<GridMap, GridError> {
+        limits.check_grid(self.width, self.height)?;
         GridMap::new(self.width, self.height)
     }
 
@@ -161,6 +178,7 @@ impl DynamicScenario {
 /// [`ParseErrorKind::BadHeader`], [`ParseErrorKind::DuplicateHeader`],
 /// [`ParseErrorKind::BadNumber`], [`ParseErrorKind::Grid`] (bad map size),
 /// [`ParseErrorKind::UnknownCommand`] or [`ParseErrorKind::WrongFieldCount`], with the line.
+/// The map size is checked against [`Limits::default`] (see [`parse_dynamic_scen_with`]).
 ///
 /// ```
 /// use adfa_grid_maps::movingai::{parse_dynamic_scen, DynamicCommand};
@@ -171,6 +189,15 @@ impl DynamicScenario {
 /// assert_eq!(scen.commands[0], DynamicCommand::Paste { bucket: 0, patch: 0, x: 1, y: 1, line: 7 });
 /// ```
 pub fn parse_dynamic_scen(text: &str) -> Result<DynamicScenario, ParseError> {
+    parse_dynamic_scen_with(text, &Limits::default())
+}
+
+/// As [`parse_dynamic_scen`], refusing a map size over `limits.max_cells` padded cells
+/// ([`ParseErrorKind::Grid`]) at the `height`/`width` header.
+///
+/// # Errors
+/// As [`parse_dynamic_scen`].
+pub fn parse_dynamic_scen_with(text: &str, limits: &Limits) -> Result<DynamicScenario, ParseError> {
     let mut lines = LineReader::new(text);
     let Some((n, first)) = lines.next_nonblank() else {
         return Err(ParseError::new(
@@ -284,7 +311,8 @@ pub fn parse_dynamic_scen(text: &str) -> Result<DynamicScenario, ParseError> {
     let (width, width_line) = width.ok_or_else(|| missing("width"))?;
     let cost_model = cost.ok_or_else(|| missing("cost"))?;
     let patch_file = patch.ok_or_else(|| missing("patch"))?;
-    GridMap::check_size(width, height)
+    limits
+        .check_grid(width, height)
         .map_err(|e| ParseError::new(height_line.max(width_line), e.into()))?;
 
     let mut commands = Vec::new();
@@ -357,8 +385,16 @@ pub fn parse_dynamic_scen(text: &str) -> Result<DynamicScenario, ParseError> {
 /// As [`parse_dynamic_scen`], plus [`ParseErrorKind::Io`] and [`ParseErrorKind::NotUtf8`];
 /// every error carries `path`.
 pub fn read_dynamic_scen(path: &Path) -> Result<DynamicScenario, ParseError> {
+    read_dynamic_scen_with(path, &Limits::default())
+}
+
+/// As [`read_dynamic_scen`] with the map size checked against `limits`.
+///
+/// # Errors
+/// As [`read_dynamic_scen`].
+pub fn read_dynamic_scen_with(path: &Path, limits: &Limits) -> Result<DynamicScenario, ParseError> {
     let text = read_text(path)?;
-    parse_dynamic_scen(&text).map_err(|e| e.with_file(path))
+    parse_dynamic_scen_with(&text, limits).map_err(|e| e.with_file(path))
 }
 
 /// One patch: a rectangle of free and blocked cells.
@@ -508,7 +544,19 @@ impl PatchSet {
 /// sequence; [`ParseErrorKind::WrongPatchCount`] when the file ends early,
 /// [`ParseErrorKind::WrongRowCount`] when it ends inside a block;
 /// [`ParseErrorKind::UnexpectedLine`] for text after the last block.
+///
+/// Each patch's size is checked against [`Limits::default`] (see [`parse_patches_with`]).
 pub fn parse_patches(text: &str) -> Result<PatchSet, ParseError> {
+    parse_patches_with(text, &Limits::default())
+}
+
+/// As [`parse_patches`], refusing a patch of more than `limits.max_cells` padded cells
+/// ([`ParseErrorKind::Grid`]) at its header. A patch takes one byte per cell, and only as
+/// many cells as the input holds are ever reserved.
+///
+/// # Errors
+/// As [`parse_patches`].
+pub fn parse_patches_with(text: &str, limits: &Limits) -> Result<PatchSet, ParseError> {
     let mut lines = LineReader::new(text);
     let mut ty = false;
     let mut count: Option<usize> = None;
@@ -609,7 +657,7 @@ pub fn parse_patches(text: &str) -> Result<PatchSet, ParseError> {
                 },
             ));
         }
-        let (width, height) = read_dims(&mut lines, false)?;
+        let (width, height) = read_dims(&mut lines, false, limits)?;
         let cells = width as usize * height as usize; // fits: `read_dims` checked the size
         let mut free = Vec::new();
         if lines.remaining_len() >= cells {
@@ -641,8 +689,17 @@ pub fn parse_patches(text: &str) -> Result<PatchSet, ParseError> {
 /// As [`parse_patches`], plus [`ParseErrorKind::Io`] and [`ParseErrorKind::NotUtf8`]; every
 /// error carries `path`.
 pub fn read_patches(path: &Path) -> Result<PatchSet, ParseError> {
-    let text = read_text(path)?;
-    parse_patches(&text).map_err(|e| e.with_file(path))
+    read_patches_with(path, &Limits::default())
+}
+
+/// As [`read_patches`] under `limits`: files longer than [`Limits::max_text_bytes`] are
+/// refused ([`ParseErrorKind::FileTooLarge`]), larger patches as in [`parse_patches_with`].
+///
+/// # Errors
+/// As [`read_patches`], plus [`ParseErrorKind::FileTooLarge`].
+pub fn read_patches_with(path: &Path, limits: &Limits) -> Result<PatchSet, ParseError> {
+    let text = read_text_limited(path, limits.max_text_bytes())?;
+    parse_patches_with(&text, limits).map_err(|e| e.with_file(path))
 }
 
 #[cfg(test)]

@@ -216,6 +216,12 @@ pub enum ParseErrorKind {
         /// The I/O error's message.
         message: String,
     },
+    /// A file longer than the reader accepts under its [`Limits`](crate::Limits).
+    #[error("file is larger than {max_bytes} bytes, the most the size limit allows")]
+    FileTooLarge {
+        /// The largest size accepted.
+        max_bytes: u64,
+    },
     /// The file is not valid UTF-8 ([`ParseError::line`] is the line of the first bad byte).
     #[error("file is not valid UTF-8")]
     NotUtf8,

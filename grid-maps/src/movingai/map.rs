@@ -14,9 +14,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::{
-    LineReader, ParseError, ParseErrorKind, is_free_byte, read_dims, read_rows, read_text,
+    LineReader, ParseError, ParseErrorKind, is_free_byte, read_dims, read_rows, read_text_limited,
 };
-use crate::GridMap;
+use crate::{GridMap, Limits};
 
 /// Parses a `.map` file.
 ///
@@ -31,6 +31,9 @@ use crate::GridMap;
 /// [`ParseErrorKind::UnknownCell`], [`ParseErrorKind::WrongRowLength`] or
 /// [`ParseErrorKind::WrongRowCount`] (too few rows, or non-blank lines after the last row).
 ///
+/// The size is checked against [`Limits::default`] before anything is allocated; see
+/// [`parse_map_with`] for another limit.
+///
 /// ```
 /// use adfa_grid_maps::movingai::{parse_map, ParseErrorKind};
 /// let grid = parse_map("type octile\r\nwidth 2\r\nheight 1\r\nmap\r\nG@\r\n").unwrap();
@@ -41,8 +44,26 @@ use crate::GridMap;
 /// assert_eq!(err.kind, ParseErrorKind::UnknownCell { ch: 'x', column: 1 });
 /// ```
 pub fn parse_map(text: &str) -> Result<GridMap, ParseError> {
+    parse_map_with(text, &Limits::default())
+}
+
+/// As [`parse_map`], refusing maps of more than `limits.max_cells` padded cells
+/// ([`ParseErrorKind::Grid`] with [`GridError::TooLarge`](crate::GridError::TooLarge)) before
+/// allocating. The grid takes one byte per padded cell.
+///
+/// ```
+/// use adfa_grid_maps::{Limits, movingai::parse_map_with};
+/// let text = "type octile\nheight 2\nwidth 3\nmap\n...\n...\n";
+/// assert!(parse_map_with(text, &Limits::new(20)).is_ok()); // 5 × 4 padded cells
+/// let err = parse_map_with(text, &Limits::new(19)).unwrap_err();
+/// assert_eq!(err.to_string(), "line 3: grid size 3x2 exceeds the limit of 19 cells");
+/// ```
+///
+/// # Errors
+/// As [`parse_map`].
+pub fn parse_map_with(text: &str, limits: &Limits) -> Result<GridMap, ParseError> {
     let mut lines = LineReader::new(text);
-    let (width, height) = read_dims(&mut lines, true)?;
+    let (width, height) = read_dims(&mut lines, true, limits)?;
 
     // A valid body holds at least `width * height` bytes. When the input is shorter the rows
     // are certainly malformed: find the error without allocating a grid the input cannot fill.
@@ -94,8 +115,18 @@ pub fn parse_map(text: &str) -> Result<GridMap, ParseError> {
 /// As [`parse_map`], plus [`ParseErrorKind::Io`] and [`ParseErrorKind::NotUtf8`]; every error
 /// carries `path`.
 pub fn read_map(path: &Path) -> Result<GridMap, ParseError> {
-    let text = read_text(path)?;
-    parse_map(&text).map_err(|e| e.with_file(path))
+    read_map_with(path, &Limits::default())
+}
+
+/// As [`read_map`] under `limits`: files longer than [`Limits::max_text_bytes`] are refused
+/// ([`ParseErrorKind::FileTooLarge`]) without being read whole, larger maps as in
+/// [`parse_map_with`].
+///
+/// # Errors
+/// As [`read_map`], plus [`ParseErrorKind::FileTooLarge`].
+pub fn read_map_with(path: &Path, limits: &Limits) -> Result<GridMap, ParseError> {
+    let text = read_text_limited(path, limits.max_text_bytes())?;
+    parse_map_with(&text, limits).map_err(|e| e.with_file(path))
 }
 
 /// Writes `grid` in the `.map` format (`.` free, `@` blocked, `\n` line ends), so that
@@ -228,7 +259,11 @@ mod tests {
         ));
         assert_eq!(e.line, 3);
         // Representable (just under 2^32 padded cells) but far more than the input holds.
-        let e = parse_map("type octile\nheight 65000\nwidth 65000\nmap\n....\n").unwrap_err();
+        let e = parse_map_with(
+            "type octile\nheight 65000\nwidth 65000\nmap\n....\n",
+            &Limits::unlimited(),
+        )
+        .unwrap_err();
         assert_eq!(
             e.kind,
             ParseErrorKind::WrongRowLength {

@@ -4,7 +4,9 @@
 //! All parsers work on `&str` and report a [`ParseError`] carrying the 1-based line number and a
 //! typed [`ParseErrorKind`]; the `read_*` functions read a file first (rejecting non-UTF-8 input)
 //! and attach its path to any error. They never panic, and header values are validated before
-//! anything is allocated, so arbitrary input is safe to feed them.
+//! anything is allocated, so arbitrary input is safe to feed them. Map and patch sizes are
+//! checked against [`Limits::default`](crate::Limits) (a fraction of physical memory); the
+//! `*_with` variants take other [`Limits`](crate::Limits).
 //!
 //! Common conventions of every format:
 //! - lines end in `\n` or `\r\n`; a leading UTF-8 byte-order mark is ignored;
@@ -30,16 +32,17 @@ pub mod scen;
 
 pub use dynamic::{
     DynamicCommand, DynamicScenario, Patch, PatchSet, ScenKind, detect_scen_kind,
-    parse_dynamic_scen, parse_patches, read_dynamic_scen, read_patches,
+    parse_dynamic_scen, parse_dynamic_scen_with, parse_patches, parse_patches_with,
+    read_dynamic_scen, read_dynamic_scen_with, read_patches, read_patches_with,
 };
 pub use error::{ParseError, ParseErrorKind};
-pub use map::{parse_map, read_map, write_map};
+pub use map::{parse_map, parse_map_with, read_map, read_map_with, write_map};
 pub use scen::{ScenQuery, Scenario, parse_scen, printed_tolerance, read_scen};
 
 use std::path::Path;
 use std::str::FromStr;
 
-use crate::GridMap;
+use crate::Limits;
 
 /// Lines of a text with their 1-based numbers, without the `\n` / `\r\n` terminator.
 #[derive(Clone, Debug)]
@@ -131,7 +134,14 @@ pub(crate) fn parse_num<T: FromStr>(
 
 /// Reads a file as UTF-8 text; errors carry the path.
 pub(crate) fn read_text(path: &Path) -> Result<String, ParseError> {
-    let bytes = std::fs::read(path).map_err(|e| {
+    read_text_limited(path, u64::MAX)
+}
+
+/// Reads a file of at most `max_bytes` bytes as UTF-8 text (a longer file is refused with
+/// [`ParseErrorKind::FileTooLarge`] after reading `max_bytes + 1` bytes); errors carry the path.
+pub(crate) fn read_text_limited(path: &Path, max_bytes: u64) -> Result<String, ParseError> {
+    use std::io::Read as _;
+    let io = |e: std::io::Error| {
         ParseError::new(
             0,
             ParseErrorKind::Io {
@@ -140,7 +150,15 @@ pub(crate) fn read_text(path: &Path) -> Result<String, ParseError> {
             },
         )
         .with_file(path)
-    })?;
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(max_bytes.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(ParseError::new(0, ParseErrorKind::FileTooLarge { max_bytes }).with_file(path));
+    }
     String::from_utf8(bytes).map_err(|e| {
         let valid = e.utf8_error().valid_up_to();
         let bytes = e.as_bytes();
@@ -237,10 +255,11 @@ pub(crate) fn read_rows(
 
 /// Reads the dimension header of a map (`want_type`: `type octile` required) or of a patch block:
 /// `height`/`width` lines in either order, ended by `map`. Returns `(width, height)`, checked
-/// with [`GridMap::check_size`].
+/// with [`Limits::check_grid`].
 pub(crate) fn read_dims(
     lines: &mut LineReader<'_>,
     want_type: bool,
+    limits: &Limits,
 ) -> Result<(u32, u32), ParseError> {
     let mut ty: Option<usize> = None;
     let mut height: Option<(u32, usize)> = None;
@@ -330,7 +349,8 @@ pub(crate) fn read_dims(
             ParseErrorKind::MissingHeader { expected: "width" },
         ));
     };
-    GridMap::check_size(width, height)
+    limits
+        .check_grid(width, height)
         .map_err(|e| ParseError::new(height_line.max(width_line), e.into()))?;
     Ok((width, height))
 }
