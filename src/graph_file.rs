@@ -51,6 +51,11 @@ use thiserror::Error;
 /// the parsed record), an edge about 80, against 32 bytes budgeted per grid cell.
 pub const CELLS_PER_GRAPH_ITEM: u64 = 4;
 
+/// Largest coordinate magnitude, total of all edge costs and heuristic value accepted: far
+/// beyond any real graph, small enough that `g + ε·h` never overflows to infinity (which
+/// would make reachable nodes look unreachable).
+pub const MAX_MAGNITUDE: f64 = 1e290;
+
 /// Bytes of JSON text accepted per allowed node or edge (with generous room for whitespace).
 const JSON_BYTES_PER_ITEM: u64 = 256;
 
@@ -109,6 +114,9 @@ pub enum GraphFileError {
         /// Head id.
         to: u64,
     },
+    /// Edge costs whose sum exceeds [`MAX_MAGNITUDE`]: path costs could overflow.
+    #[error("edge costs are too large: they sum to more than {MAX_MAGNITUDE:e}")]
+    CostOverflow,
     /// More nodes or edges than 32-bit indices address.
     #[error("graph too large: at most 2^32 - 2 nodes and edges")]
     TooLarge,
@@ -435,6 +443,12 @@ impl JsonGraph {
                             reason: "x and y must be finite numbers",
                         });
                     }
+                    if x.abs().max(y.abs()) > MAX_MAGNITUDE {
+                        return Err(GraphFileError::InvalidCoordinates {
+                            id: node.id,
+                            reason: "x and y must be at most 1e290 in magnitude",
+                        });
+                    }
                     positions.push(Some([x, y]));
                 }
                 (None, None) => {
@@ -451,6 +465,7 @@ impl JsonGraph {
         }
         let mut edges: Vec<(u32, u32, f64)> = Vec::with_capacity(raw.edges.len());
         let mut scale = f64::INFINITY;
+        let mut total = 0.0f64;
         for (k, e) in raw.edges.iter().enumerate() {
             let lookup = |id: u64| {
                 index
@@ -482,15 +497,27 @@ impl JsonGraph {
                     cost,
                 });
             }
+            total += cost;
+            if total > MAX_MAGNITUDE {
+                return Err(GraphFileError::CostOverflow);
+            }
             if let Some(l) = length.filter(|&l| l > 0.0 && l.is_finite()) {
                 scale = scale.min(cost / l);
             }
             edges.push((a, b, cost));
         }
+
         let heuristic_scale = if all_positioned && n > 0 {
             // No edge with a length: any scale is admissible; keep 1. Shave an ulp-sized
             // margin so rounding cannot make the heuristic inconsistent.
-            let s = if scale.is_finite() { scale } else { 1.0 };
+            let mut s = if scale.is_finite() { scale } else { 1.0 };
+            // Every straight-line distance is at most the bounding box's diagonal: cap the
+            // scale so that no heuristic value exceeds MAX_MAGNITUDE (a smaller scale stays
+            // admissible and consistent).
+            let diagonal = bounding_diagonal(&positions);
+            if diagonal > 0.0 {
+                s = s.min(MAX_MAGNITUDE / diagonal);
+            }
             s * (1.0 - 1e-12)
         } else {
             0.0
@@ -614,6 +641,22 @@ impl JsonGraph {
             stats: r.stats,
         })
     }
+}
+
+/// Diagonal of the bounding box of the known positions (0 without any).
+fn bounding_diagonal(positions: &[Option<[f64; 2]>]) -> f64 {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in positions.iter().flatten() {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    if lo[0] > hi[0] {
+        return 0.0;
+    }
+    (hi[0] - lo[0]).hypot(hi[1] - lo[1])
 }
 
 /// Compressed adjacency of `edges` (`(from, to, cost)`), both ways when `both`, reversed when

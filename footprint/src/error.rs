@@ -31,7 +31,7 @@ pub enum FootprintError {
     #[error("footprint {0:?} is not of the form LxW in metres (e.g. 0.6x0.3)")]
     Parse(String),
     /// The body spans more cells than supported (4096 across).
-    #[error("footprint spans {cells:.0} cells across at this resolution (at most 4096)")]
+    #[error("footprint spans {cells:.3e} cells across at this resolution (at most 4096)")]
     TooManyCells {
         /// Cells across the circumscribed circle.
         cells: f64,

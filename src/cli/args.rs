@@ -20,14 +20,20 @@ pub fn parse_xy(s: &str) -> Result<(i64, i64), String> {
     Ok((x, y))
 }
 
-/// Parses a heuristic weight: a finite number ≥ 1.
+/// Largest heuristic weight accepted: far beyond any useful one, small enough that
+/// `ε·h` stays finite on every representable map.
+pub const MAX_EPS: f64 = 1e9;
+
+/// Parses a heuristic weight: a number from 1 to [`MAX_EPS`].
 pub fn parse_eps(s: &str) -> Result<f64, String> {
     let v: f64 = s
         .trim()
         .parse()
         .map_err(|_| format!("'{s}' is not a number"))?;
-    if !v.is_finite() || v < 1.0 {
-        return Err(format!("epsilon must be a finite number >= 1, got '{s}'"));
+    if !(1.0..=MAX_EPS).contains(&v) {
+        return Err(format!(
+            "epsilon must be a number from 1 to {MAX_EPS:e}, got '{s}'"
+        ));
     }
     Ok(v)
 }

@@ -62,7 +62,7 @@ struct Cli {
     /// Largest map (padded cells, `(width+2)·(height+2)`) any command loads; graphs count 4
     /// cells per node or edge, lattice plans 16 per map cell. Larger inputs are refused before
     /// allocation. Default: a quarter of physical memory at 32 bytes per cell.
-    #[arg(long, global = true, value_parser = parse_max_cells)]
+    #[arg(long, global = true, allow_hyphen_values = true, value_parser = parse_max_cells)]
     max_cells: Option<u64>,
 }
 
@@ -84,6 +84,23 @@ enum Command {
     Scen(scen::ScenArgs),
 }
 
+/// A clap error as one line: its message lines up to the usage, joined, without tips.
+fn one_line(text: &str) -> String {
+    let parts: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.is_empty() && !l.starts_with("tip:"))
+        .collect();
+    let line = parts.join(" ");
+    let line = line.trim_start_matches("error: ");
+    if line.is_empty() {
+        "invalid arguments".to_string()
+    } else {
+        line.to_string()
+    }
+}
+
 /// Parses `args` (program name first), runs the command and returns the exit code.
 pub fn main_with_args<I, T>(args: I) -> i32
 where
@@ -102,12 +119,7 @@ where
                 eprint!("{e}");
                 return 2;
             }
-            let text = e.to_string();
-            let line = text
-                .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("invalid arguments");
-            eprintln!("adfa: {}", line.trim_start_matches("error: "));
+            eprintln!("adfa: {}", one_line(&e.to_string()));
             return 2;
         }
     };

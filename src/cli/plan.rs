@@ -51,46 +51,46 @@ pub struct PlanArgs {
     #[arg(long, required_unless_present = "graph", conflicts_with = "graph")]
     map: Option<PathBuf>,
     /// Start cell as X,Y (column, row; 0,0 is top-left).
-    #[arg(long, value_parser = parse_xy, required_unless_present = "graph")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present = "graph")]
     start: Option<(i64, i64)>,
     /// Goal cell as X,Y.
-    #[arg(long, value_parser = parse_xy, required_unless_present = "graph")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present = "graph")]
     goal: Option<(i64, i64)>,
     /// JSON graph file (see the README) instead of a map.
     #[arg(long, requires_all = ["start_node", "goal_node"])]
     graph: Option<PathBuf>,
     /// Start node id of `--graph`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     start_node: Option<u64>,
     /// Goal node id of `--graph`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     goal_node: Option<u64>,
     /// 4 or 8 neighbours (8: no corner cutting, diagonals cost √2).
-    #[arg(long, default_value_t = 8, value_parser = parse_connectivity)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 8, value_parser = parse_connectivity)]
     connectivity: u8,
     /// Search algorithm.
     #[arg(long, value_enum, default_value_t = Algo::Astar)]
     algo: Algo,
     /// Heuristic weight ε for `wastar` (≥ 1).
-    #[arg(long, value_parser = parse_eps, default_value = "2.0")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
     /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3); needs --resolution.
-    #[arg(long, requires = "resolution")]
+    #[arg(long, allow_hyphen_values = true, requires = "resolution")]
     footprint: Option<String>,
     /// Cell size in metres.
-    #[arg(long, value_parser = parse_positive)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_positive)]
     resolution: Option<f64>,
     /// Cost layer around obstacles (with --footprint).
     #[arg(long, value_enum, default_value_t = LayerChoice::Paper)]
     layer: LayerChoice,
     /// F0, the edge-cell level, in the paper's units (a straight move costs 10).
-    #[arg(long, value_parser = parse_non_negative, default_value = "15")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_non_negative, default_value = "15")]
     f0: f64,
     /// F1, the corner-cell level, in the paper's units.
-    #[arg(long, value_parser = parse_non_negative, default_value = "5")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_non_negative, default_value = "5")]
     f1: f64,
     /// Rings of cells beyond the dilation that carry a level (≤ 64).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
     rings: u32,
     /// Plan over (x, y, θ) with 16 headings and turns in place (with --footprint).
     #[arg(long, requires = "footprint")]
@@ -123,11 +123,17 @@ pub fn parse_positive(s: &str) -> Result<f64, String> {
     }
 }
 
-/// Parses a finite number ≥ 0.
+/// Largest layer level (`--f0`, `--f1`) accepted, in the paper's units: path costs summed
+/// over every cell of the largest map stay far from overflowing.
+pub const MAX_LEVEL: f64 = 1e12;
+
+/// Parses a layer level: a number from 0 to [`MAX_LEVEL`].
 pub fn parse_non_negative(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(format!("expected a finite number >= 0, got '{s}'")),
+        Ok(v) if (0.0..=MAX_LEVEL).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number from 0 to {MAX_LEVEL:e}, got '{s}'"
+        )),
     }
 }
 

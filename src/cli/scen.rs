@@ -22,14 +22,14 @@ pub struct ScenArgs {
     #[arg(long, value_enum, default_value_t = Algo::Astar)]
     algo: Algo,
     /// Heuristic weight ε for `wastar`.
-    #[arg(long, value_parser = parse_eps, default_value = "2.0")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
     /// Run only every K-th query of each file (K ≥ 1).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     every: u64,
     /// Worker threads (default: one per core). Files and the queries within them run in
     /// parallel; the report is the same as with `--jobs 1` but for the timings.
-    #[arg(long, value_parser = parse_jobs)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_jobs)]
     jobs: Option<usize>,
     /// Print one JSON object instead of text.
     #[arg(long)]
