@@ -512,6 +512,11 @@ fn with_worker<R>(algo: Algo, eps: f64, f: impl FnOnce(&mut Runner) -> R) -> R {
     })
 }
 
+/// Runs a stretch of queries on a runner, adding their results to a report.
+type RunStretch<'a, T> = dyn Fn(&mut Runner, &[T], &mut FileReport, &mut dyn FnMut()) -> Result<(), ScenarioError>
+    + Sync
+    + 'a;
+
 impl Exec<'_> {
     /// Runs `items` with `run` (sequentially, or in chunks of [`CHUNK`] in parallel) and adds
     /// the results to `report` in item order; the first error in item order wins.
@@ -519,15 +524,7 @@ impl Exec<'_> {
         &mut self,
         items: &[T],
         report: &mut FileReport,
-        run: &(
-             dyn Fn(
-            &mut Runner,
-            &[T],
-            &mut FileReport,
-            &mut dyn FnMut(),
-        ) -> Result<(), ScenarioError>
-                 + Sync
-         ),
+        run: &RunStretch<'_, T>,
     ) -> Result<(), ScenarioError> {
         match self {
             Exec::Sequential(runner, progress) => run(runner, items, report, *progress),

@@ -19,6 +19,8 @@ pub struct ObstacleIndex {
 
 impl ObstacleIndex {
     /// Indexes the obstacle cells of `grid` (bulk load).
+    ///
+    /// Memory: roughly 20 bytes per obstacle cell.
     pub fn new(grid: &GridMap) -> Self {
         let pts: Vec<[i32; 2]> = grid
             .cells()

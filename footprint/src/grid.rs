@@ -36,6 +36,9 @@ pub struct FootprintGrid<'a, C = f64> {
 impl<'a, C: Cost> FootprintGrid<'a, C> {
     /// The space over `grid` for the checker's footprint.
     ///
+    /// Memory: nothing per cell (it borrows the grid and checker); a search over it keeps 16
+    /// bytes of engine state per padded cell.
+    ///
     /// # Errors
     /// [`FootprintError::SizeMismatch`] when the checker was built for another grid size.
     pub fn new(

@@ -125,6 +125,9 @@ impl<C, L: NodeCost<Cell, C>> NodeCost<LatticePose, C> for OnCell<L> {
 impl<'a, C: Cost> LatticeSpace<'a, C> {
     /// The lattice over `grid` for the checker's footprint.
     ///
+    /// Memory: nothing per cell (it borrows the grid and checker); a search over it keeps 16
+    /// bytes of engine state per pose, 16 poses per padded cell (256 bytes per cell).
+    ///
     /// # Errors
     /// [`FootprintError::SizeMismatch`] when the checker was built for another grid size.
     pub fn new(

@@ -81,6 +81,10 @@ pub struct PoseChecker {
 impl PoseChecker {
     /// Builds the checker for `footprint` on `grid` (stencils, distance field, R-tree).
     ///
+    /// Memory per padded cell: 5 bytes (free flags, distance field) plus one byte per heading
+    /// class (16 for a centred body, 32 otherwise); plus the R-tree, roughly 20 bytes per
+    /// obstacle cell.
+    ///
     /// # Errors
     /// [`FootprintError::LargerThanMap`] when the body cannot fit the map.
     pub fn new(grid: &GridMap, footprint: &Footprint) -> Result<Self, FootprintError> {

@@ -3,8 +3,8 @@
 #![no_main]
 
 use adfa::scenarios::{Algo, Runner, ScenarioFile, run_file};
-use adfa_grid_maps::movingai::{parse_dynamic_scen_with, parse_patches_with};
 use adfa_grid_maps::Limits;
+use adfa_grid_maps::movingai::{parse_dynamic_scen_with, parse_patches_with};
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
 

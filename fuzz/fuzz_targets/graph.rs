@@ -25,16 +25,25 @@ fuzz_target!(|data: &[u8]| {
         .map(|i| g.id(adfa::graph_file::GraphNode(i)).expect("dense ids"))
         .collect();
     let (s, t) = (ids[0], ids[n - 1]);
-    let a = g.plan(s, t, &GraphQuery::astar()).expect("A* on a valid graph");
-    let d = g.plan(s, t, &GraphQuery::dijkstra()).expect("Dijkstra on a valid graph");
+    let a = g
+        .plan(s, t, &GraphQuery::astar())
+        .expect("A* on a valid graph");
+    let d = g
+        .plan(s, t, &GraphQuery::dijkstra())
+        .expect("Dijkstra on a valid graph");
     assert_eq!(a.cost.is_some(), d.cost.is_some());
     if let (Some(ca), Some(cd)) = (a.cost, d.cost) {
         assert!(costs_agree(ca, cd, 1e-9), "A* {ca} vs Dijkstra {cd}");
         assert_eq!(a.path.first(), Some(&s));
         assert_eq!(a.path.last(), Some(&t));
     }
-    let w = g.plan(s, t, &GraphQuery::weighted(2.0)).expect("weighted A*");
+    let w = g
+        .plan(s, t, &GraphQuery::weighted(2.0))
+        .expect("weighted A*");
     if let (Some(cw), Some(cd)) = (w.cost, d.cost) {
-        assert!(cw <= 2.0 * cd + 1e-9 * cd.abs().max(1.0), "wA* {cw} vs 2 x {cd}");
+        assert!(
+            cw <= 2.0 * cd + 1e-9 * cd.abs().max(1.0),
+            "wA* {cw} vs 2 x {cd}"
+        );
     }
 });

@@ -32,14 +32,25 @@ fuzz_target!(|data: &[u8]| {
     let mut engine = Engine::new();
     let astar = SearchParams::astar();
     let a = engine
-        .search(&space, start, &Target(goal), &Octile::new(&space, goal), &astar)
+        .search(
+            &space,
+            start,
+            &Target(goal),
+            &Octile::new(&space, goal),
+            &astar,
+        )
         .expect("A* on a parsed map");
     let d = engine
         .search(&space, start, &Target(goal), &ZeroHeuristic, &astar)
         .expect("Dijkstra on a parsed map");
     assert_eq!(a.path.is_some(), d.path.is_some());
     if let (Some(p), Some(q)) = (&a.path, &d.path) {
-        assert!(costs_agree(p.cost, q.cost, 1e-9), "{} vs {}", p.cost, q.cost);
+        assert!(
+            costs_agree(p.cost, q.cost, 1e-9),
+            "{} vs {}",
+            p.cost,
+            q.cost
+        );
     }
 
     if grid.width() > 40 || grid.height() > 40 {
@@ -51,7 +62,13 @@ fuzz_target!(|data: &[u8]| {
     let layered = Layered::new(inner, &level);
     if layered.is_valid_node(start) {
         engine
-            .search(&layered, start, &Target(goal), &Octile::new(&inner, goal), &astar)
+            .search(
+                &layered,
+                start,
+                &Target(goal),
+                &Octile::new(&inner, goal),
+                &astar,
+            )
             .expect("FA* on a parsed map");
     }
     let fp = Footprint::new(2.5, 1.2, 1.0).expect("footprint");

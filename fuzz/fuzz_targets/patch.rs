@@ -39,5 +39,7 @@ fuzz_target!(|data: &[u8]| {
         }
         let _ = p.changes_at(u32::MAX - 1, 5);
     }
-    let _ = set.paste(set.patches.len(), 0, 0, &mut grid).expect_err("unknown patch id");
+    let _ = set
+        .paste(set.patches.len(), 0, 0, &mut grid)
+        .expect_err("unknown patch id");
 });

@@ -3,8 +3,8 @@
 #![no_main]
 
 use adfa::scenarios::{Algo, Runner, ScenarioFile, run_file};
-use adfa_grid_maps::movingai::{detect_scen_kind, parse_map_with, parse_scen, printed_tolerance};
 use adfa_grid_maps::Limits;
+use adfa_grid_maps::movingai::{detect_scen_kind, parse_map_with, parse_scen, printed_tolerance};
 use libfuzzer_sys::fuzz_target;
 use std::collections::HashMap;
 use std::path::Path;
@@ -41,7 +41,11 @@ fuzz_target!(|data: &[u8]| {
     };
     // As `scenarios::load` does: every query must be for a map of this size.
     let size = (grid.width(), grid.height());
-    if scen.queries.iter().any(|q| (q.map_width, q.map_height) != size) {
+    if scen
+        .queries
+        .iter()
+        .any(|q| (q.map_width, q.map_height) != size)
+    {
         return;
     }
     let maps: HashMap<String, _> = scen

@@ -33,6 +33,8 @@ pub struct Dilation {
 impl Dilation {
     /// Dilates the obstacles of `grid` (the map edge counts as an obstacle) by `radius` cells.
     ///
+    /// Memory: 6 bytes per padded cell (distance field and two flag arrays).
+    ///
     /// # Errors
     /// [`LayerError::InvalidParameter`] for a NaN, negative or infinite radius.
     pub fn new(grid: &GridMap, radius: f64) -> Result<Self, LayerError> {

@@ -61,6 +61,8 @@ const INF: f64 = f64::INFINITY;
 impl DistanceField {
     /// The exact (uncapped) distance field of `grid`. Updates of an uncapped field recompute
     /// the whole map; use [`DistanceField::capped`] for local updates.
+    ///
+    /// Memory: 4 bytes per padded cell (plus `O(width + height)` scratch while building).
     pub fn new(grid: &GridMap, boundary: Boundary) -> Self {
         Self::build(grid, boundary, f32::INFINITY)
     }

@@ -83,6 +83,8 @@ pub struct Inflation<C> {
 impl<C: Cost> Inflation<C> {
     /// Builds the layer for `grid`.
     ///
+    /// Memory: 5 bytes per padded cell (distance field and cost code).
+    ///
     /// # Errors
     /// [`LayerError::InvalidParameter`] for NaN, negative or infinite parameters or a radius
     /// below the inscribed radius; [`LayerError::UnrepresentableCost`] when the peak cost does

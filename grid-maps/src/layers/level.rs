@@ -178,6 +178,8 @@ impl ObstacleLevel<f64> {
 impl<C: Cost> ObstacleLevel<C> {
     /// Builds the layer for `grid`.
     ///
+    /// Memory: 7 bytes per padded cell (distance field, flags, ring and cost code).
+    ///
     /// # Errors
     /// [`LayerError::InvalidParameter`] for a NaN, negative or infinite radius or F, or more
     /// than 64 rings; [`LayerError::UnrepresentableCost`] when F does not fit `C`.

@@ -149,6 +149,9 @@ const NO_PARENT: u32 = u32::MAX;
 
 impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     /// An empty engine; it sizes itself on first use.
+    ///
+    /// Memory: one slot per node of the largest space searched (16 bytes for `f64` costs on
+    /// a dense space: 16 bytes per padded grid cell), plus the open list (16 bytes per entry).
     pub fn new() -> Self {
         Engine {
             slots: Vec::new(),
