@@ -8,6 +8,8 @@
 //! - [`adapters`]: petgraph graphs (feature `petgraph`) and successor closures as spaces.
 //! - [`Engine`]: one reusable best-first engine giving A*, weighted A* and Dijkstra, with a
 //!   [`Budget`], an [`Observer`] hook and [`SearchStats`].
+//! - [`anytime`]: ARA* ([`AraStar`]) and restarting weighted A* over an [`EpsSchedule`],
+//!   reporting each [`Improvement`] with its proven bound.
 //!
 //! ```
 //! use adfa_search_core::{astar, HashIndexed, SearchSpace};
@@ -30,6 +32,7 @@
 #![deny(missing_docs)]
 
 pub mod adapters;
+pub mod anytime;
 pub mod budget;
 pub mod convenience;
 pub mod cost;
@@ -42,12 +45,17 @@ pub mod layered;
 pub mod observer;
 pub mod outcome;
 pub mod paths;
+pub mod replan;
 pub mod search;
 pub mod space;
 
 #[cfg(feature = "petgraph")]
 pub use adapters::{EdgeCost, MapWeight, PetgraphSpace, Weight};
 pub use adapters::{FillSpace, FnSpace, astar_fn, dijkstra_fn};
+pub use anytime::{
+    AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch, AraStar, EpsDecrement,
+    EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
+};
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
 pub use cost::Cost;
@@ -60,5 +68,9 @@ pub use layered::{Layered, NodeCost};
 pub use observer::{ExpansionTrace, Observer};
 pub use outcome::{Path, SearchOutcome, SearchResult, SearchStats, SearchStatus};
 pub use paths::{costs_agree, path_cost};
-pub use search::{BestFirst, PathSearch};
+pub use replan::{
+    DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner,
+    SpliceTarget, Splicing,
+};
+pub use search::{BestFirst, PathSearch, TimeLimited};
 pub use space::{DenseSpace, Predecessors, SearchSpace};

@@ -6,6 +6,7 @@
 mod args;
 mod demo;
 mod plan;
+mod replay;
 mod scen;
 
 use clap::{Parser, Subcommand};
@@ -82,6 +83,8 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Run Moving AI / GPPC scenario files and check every cost against the stored optimum.
     Scen(scen::ScenArgs),
+    /// Replay the paper's dynamic experiment: a robot walks while obstacles appear.
+    Replay(replay::ReplayArgs),
 }
 
 /// A clap error as one line: its message lines up to the usage, joined, without tips.
@@ -130,6 +133,7 @@ where
         Command::Demo(a) => demo::run(a),
         Command::Plan(a) => plan::run(a, &limits),
         Command::Scen(a) => scen::run(a, &limits),
+        Command::Replay(a) => replay::run(a),
     };
     match result {
         Ok(code) => code,

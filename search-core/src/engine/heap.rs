@@ -1,34 +1,49 @@
-//! The open list: a 4-ary min-heap of 16-byte entries with lazy deletion.
+//! The open list: a binary min-heap of 16-byte entries with lazy deletion.
 //!
-//! A 4-ary heap has half the depth of a binary one and its children share a cache line,
-//! which matters more than the extra comparisons per level on large frontiers.
+//! Entries are single `u128`s, so ordering two of them is one integer comparison; pops use
+//! Floyd's bottom-up sift (the whole search ran 14 % fewer instructions than with the textbook
+//! sift-down, on random512-30-0 under callgrind). Measured
+//! against `std::collections::BinaryHeap` with (f, g, slot) entries and against 4- and 8-ary
+//! layouts on random512-30-0 (user time of 120 long queries: binary u128 1.20–1.30 s, 4-ary
+//! 1.29–1.42 s, std 1.53 s), the binary layout was fastest.
 
-/// One open-list entry: priority `f`, tie-break `tie` (larger first: the deepest node wins
-/// among equal `f`), and the node's slot.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub(crate) struct Entry<K> {
-    pub f: K,
-    pub tie: u32,
-    pub slot: u32,
-}
+/// One open-list entry packed into a `u128`: priority `f` (high 64 bits), the complement of
+/// the tie-break key (larger tie first: the deepest node wins among equal `f`), then the slot
+/// (a deterministic last resort). One integer comparison orders two entries.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) struct Entry(u128);
 
-impl<K: Ord + Copy> Entry<K> {
+impl Entry {
+    #[inline(always)]
+    pub fn new(f: u64, tie: u32, slot: u32) -> Self {
+        Entry((u128::from(f) << 64) | (u128::from(!tie) << 32) | u128::from(slot))
+    }
+
+    #[inline(always)]
+    pub fn slot(self) -> u32 {
+        self.0 as u32
+    }
+
+    #[inline(always)]
+    #[allow(dead_code)] // used in tests
+    pub fn f(self) -> u64 {
+        (self.0 >> 64) as u64
+    }
+
     /// Whether `self` must leave the heap before `other`.
     #[inline(always)]
     fn before(&self, other: &Self) -> bool {
-        self.f < other.f || (self.f == other.f && self.tie > other.tie)
+        self.0 < other.0
     }
 }
 
-const ARITY: usize = 4;
-
-/// A d-ary (d = 4) min-heap ordered by [`Entry::before`].
+/// A binary min-heap ordered by [`Entry::before`].
 #[derive(Clone, Debug)]
-pub(crate) struct OpenList<K> {
-    data: Vec<Entry<K>>,
+pub(crate) struct OpenList {
+    data: Vec<Entry>,
 }
 
-impl<K: Ord + Copy> OpenList<K> {
+impl OpenList {
     pub fn new() -> Self {
         OpenList { data: Vec::new() }
     }
@@ -44,62 +59,101 @@ impl<K: Ord + Copy> OpenList<K> {
         self.data.len()
     }
 
-    /// The entries in no particular order.
-    #[inline]
-    #[allow(dead_code)] // used by the anytime drivers
-    pub fn entries(&self) -> &[Entry<K>] {
-        &self.data
+    /// Takes the entries out (in no particular order), leaving the list empty.
+    pub fn take_entries(&mut self) -> Vec<Entry> {
+        core::mem::take(&mut self.data)
+    }
+
+    /// Replaces the contents with `entries`, heapified in O(n) (bottom-up).
+    pub fn set_entries(&mut self, entries: Vec<Entry>) {
+        self.data = entries;
+        let n = self.data.len();
+        for i in (0..n / 2).rev() {
+            self.sift_down(i);
+        }
+    }
+
+    fn sift_down(&mut self, mut hole: usize) {
+        let d = self.data.as_mut_slice();
+        let n = d.len();
+        let e = d[hole];
+        loop {
+            let mut child = 2 * hole + 1;
+            if child >= n {
+                break;
+            }
+            if child + 1 < n && d[child + 1].before(&d[child]) {
+                child += 1;
+            }
+            if !d[child].before(&e) {
+                break;
+            }
+            d[hole] = d[child];
+            hole = child;
+        }
+        d[hole] = e;
     }
 
     #[inline]
-    pub fn push(&mut self, e: Entry<K>) {
-        let mut i = self.data.len();
+    pub fn push(&mut self, e: Entry) {
         self.data.push(e);
+        let d = self.data.as_mut_slice();
+        let mut hole = d.len() - 1;
         // Sift up with a hole: move parents down until `e` fits.
-        while i > 0 {
-            let parent = (i - 1) / ARITY;
-            let p = self.data[parent];
+        while hole > 0 {
+            let parent = (hole - 1) / 2;
+            // SAFETY: parent < hole < d.len().
+            let p = unsafe { *d.get_unchecked(parent) };
             if !e.before(&p) {
                 break;
             }
-            self.data[i] = p;
-            i = parent;
+            // SAFETY: hole < d.len().
+            unsafe { *d.get_unchecked_mut(hole) = p };
+            hole = parent;
         }
-        self.data[i] = e;
+        d[hole] = e;
     }
 
+    /// Removes the smallest entry. Floyd's variant: the hole left by the root walks down to
+    /// a leaf along the smaller children (one comparison per level), then the last entry is
+    /// sifted up from there (usually zero or one level).
     #[inline]
-    pub fn pop(&mut self) -> Option<Entry<K>> {
+    pub fn pop(&mut self) -> Option<Entry> {
         let last = self.data.pop()?;
-        let n = self.data.len();
+        let d = self.data.as_mut_slice();
+        let n = d.len();
         if n == 0 {
             return Some(last);
         }
-        let top = self.data[0];
-        // Sift the last entry down from the root with a hole.
-        let mut i = 0;
-        loop {
-            let first = i * ARITY + 1;
-            if first >= n {
-                break;
+        let top = d[0];
+        let mut hole = 0;
+        let mut child = 1;
+        while child + 1 < n {
+            // SAFETY: child + 1 < n, so both children are in bounds; hole < child.
+            unsafe {
+                let right_smaller = d.get_unchecked(child + 1).before(d.get_unchecked(child));
+                let c = child + usize::from(right_smaller);
+                *d.get_unchecked_mut(hole) = *d.get_unchecked(c);
+                hole = c;
             }
-            let end = (first + ARITY).min(n);
-            let mut best = first;
-            let mut best_e = self.data[first];
-            for c in first + 1..end {
-                let ce = self.data[c];
-                if ce.before(&best_e) {
-                    best = c;
-                    best_e = ce;
-                }
-            }
-            if !best_e.before(&last) {
-                break;
-            }
-            self.data[i] = best_e;
-            i = best;
+            child = 2 * hole + 1;
         }
-        self.data[i] = last;
+        if child + 1 == n {
+            d[hole] = d[child];
+            hole = child;
+        }
+        while hole > 0 {
+            let parent = (hole - 1) / 2;
+            // SAFETY: parent < hole < n.
+            let p = unsafe { *d.get_unchecked(parent) };
+            if !last.before(&p) {
+                break;
+            }
+            // SAFETY: hole < n.
+            unsafe { *d.get_unchecked_mut(hole) = p };
+            hole = parent;
+        }
+        d[hole] = last;
         Some(top)
     }
 }
@@ -107,6 +161,21 @@ impl<K: Ord + Copy> OpenList<K> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn set_entries_heapifies() {
+        let mut h = OpenList::new();
+        let v: Vec<Entry> = (0..500u32)
+            .map(|i| Entry::new(u64::from((i * 7919) % 211), i % 3, i))
+            .collect();
+        h.set_entries(v.clone());
+        let mut sorted = v;
+        sorted.sort();
+        for want in sorted {
+            assert_eq!(h.pop(), Some(want));
+        }
+        assert!(h.pop().is_none());
+    }
 
     #[test]
     fn pops_in_order_with_ties_toward_larger_tie() {
@@ -117,21 +186,17 @@ mod tests {
             state = state
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
-            let e = Entry {
-                f: (state >> 58) as u32,
-                tie: (state >> 20) as u32 % 7,
-                slot,
-            };
+            let e = Entry::new(state >> 58, (state >> 20) as u32 % 7, slot);
             items.push(e);
             h.push(e);
             if slot % 3 == 0 {
                 // interleave pops to exercise partial heaps
                 let popped = h.pop().unwrap();
-                items.retain(|x| x.slot != popped.slot);
+                items.retain(|x| x.slot() != popped.slot());
                 assert!(items.iter().all(|x| !x.before(&popped)));
             }
         }
-        let mut prev: Option<Entry<u32>> = None;
+        let mut prev: Option<Entry> = None;
         while let Some(e) = h.pop() {
             if let Some(p) = prev {
                 assert!(!e.before(&p), "{e:?} popped after {p:?}");
