@@ -73,6 +73,7 @@ const FILES: &[(&str, &[u8])] = &[
     ("goal_blocked.scen", b"version 1\n0\tgood.map\t8\t8\t0\t0\t3\t3\t4.2\n"),
     ("missing_map.scen", b"version 1\n0\tnowhere.map\t8\t8\t0\t0\t7\t7\t9.9\n"),
     ("size_mismatch.scen", b"version 1\n0\tgood.map\t9\t8\t0\t0\t7\t7\t9.9\n"),
+    ("room.scen", b"version 1\n0\troom.map\t20\t20\t1\t1\t18\t18\t25.79898987\n0\troom.map\t20\t20\t1\t18\t18\t1\t25.79898987\n"),
     ("bad_map.scen", b"version 1\n0\ttruncated.map\t4\t4\t0\t0\t1\t1\t1.4\n"),
     // ------------------------------------------------------------------ dynamic (v2) scenarios
     ("dyn.patch", b"type patch\npatches 1\npatch 0\nheight 2\nwidth 2\nmap\n@@\n@@\n"),
@@ -1731,6 +1732,343 @@ const BAD: &[Case] = &[
         "--algo",
         "magic"
     ),
+    // --- anytime options of plan (ara, adfa)
+    bad!(
+        "anytime: deadline 0",
+        "no time to search",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "0"
+    ),
+    bad!(
+        "anytime: deadline 0ms",
+        "no time to search",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "adfa",
+        "--time-limit",
+        "0ms",
+        "--at-least-one"
+    ),
+    bad!(
+        "anytime: deadline negative",
+        "--time-limit",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "-5ms"
+    ),
+    bad!(
+        "anytime: deadline NaN",
+        "--time-limit",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "NaNs"
+    ),
+    bad!(
+        "anytime: deadline huge",
+        "one year",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "1e300s"
+    ),
+    bad!(
+        "anytime: deadline without unit",
+        "not a duration",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "20"
+    ),
+    bad!(
+        "anytime: schedule with NaN",
+        "--eps-schedule",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--eps-schedule",
+        "2,NaN,1"
+    ),
+    bad!(
+        "anytime: schedule negative",
+        "--eps-schedule",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--eps-schedule",
+        "-2,1"
+    ),
+    bad!(
+        "anytime: schedule huge",
+        "--eps-schedule",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--eps-schedule",
+        "1e308,1"
+    ),
+    bad!(
+        "anytime: schedule empty",
+        "--eps-schedule",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--eps-schedule",
+        ""
+    ),
+    // --- replay
+    bad!(
+        "replay: missing file",
+        "cannot read",
+        "replay",
+        "@nowhere.scen"
+    ),
+    bad!(
+        "replay: empty scen",
+        "missing `version 1`",
+        "replay",
+        "@empty.scen"
+    ),
+    bad!(
+        "replay: dynamic scen",
+        "version-1",
+        "replay",
+        "@dyn_good.scen"
+    ),
+    bad!(
+        "replay: map over --max-cells",
+        "exceeds the limit",
+        "replay",
+        "@room.scen",
+        "--max-cells",
+        "100"
+    ),
+    bad!(
+        "replay: deadline 0",
+        "no time to search",
+        "replay",
+        "@room.scen",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "0"
+    ),
+    bad!(
+        "replay: deadline negative",
+        "--time-limit",
+        "replay",
+        "@room.scen",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "-1ms"
+    ),
+    bad!(
+        "replay: queries 0",
+        "--queries",
+        "replay",
+        "@room.scen",
+        "--queries",
+        "0"
+    ),
+    bad!(
+        "replay: queries huge",
+        "--queries",
+        "replay",
+        "@room.scen",
+        "--queries",
+        "1e12"
+    ),
+    bad!(
+        "replay: step 0",
+        "--step",
+        "replay",
+        "@room.scen",
+        "--step",
+        "0"
+    ),
+    bad!(
+        "replay: step negative",
+        "--step",
+        "replay",
+        "@room.scen",
+        "--step",
+        "-2"
+    ),
+    bad!(
+        "replay: sensor NaN",
+        "--sensor",
+        "replay",
+        "@room.scen",
+        "--sensor",
+        "NaN"
+    ),
+    bad!(
+        "replay: seed negative",
+        "--seed",
+        "replay",
+        "@room.scen",
+        "--seed",
+        "-1"
+    ),
+    bad!(
+        "replay: blobs huge",
+        "--blobs",
+        "replay",
+        "@room.scen",
+        "--blobs",
+        "99999"
+    ),
+    bad!(
+        "replay: blob radius huge",
+        "--blob-radius",
+        "replay",
+        "@room.scen",
+        "--blob-radius",
+        "65"
+    ),
+    bad!(
+        "replay: vanish NaN",
+        "--vanish",
+        "replay",
+        "@room.scen",
+        "--vanish",
+        "NaN"
+    ),
+    bad!(
+        "replay: vanish negative",
+        "--vanish",
+        "replay",
+        "@room.scen",
+        "--vanish",
+        "-0.5"
+    ),
+    bad!(
+        "replay: vanish above 1",
+        "--vanish",
+        "replay",
+        "@room.scen",
+        "--vanish",
+        "2"
+    ),
+    bad!(
+        "replay: radius NaN",
+        "--radius",
+        "replay",
+        "@room.scen",
+        "--radius",
+        "NaN"
+    ),
+    bad!(
+        "replay: radius negative",
+        "--radius",
+        "replay",
+        "@room.scen",
+        "--radius",
+        "-1"
+    ),
+    bad!(
+        "replay: radius huge",
+        "--radius",
+        "replay",
+        "@room.scen",
+        "--radius",
+        "1e308"
+    ),
+    bad!(
+        "replay: max ticks 0",
+        "max_ticks",
+        "replay",
+        "@room.scen",
+        "--max-ticks",
+        "0"
+    ),
+    bad!(
+        "replay: unknown algorithm",
+        "unknown algorithm",
+        "replay",
+        "@room.scen",
+        "--algo",
+        "nope"
+    ),
+    bad!(
+        "replay: schedule huge",
+        "--eps-schedule",
+        "replay",
+        "@room.scen",
+        "--algo",
+        "ara",
+        "--eps-schedule",
+        "1e308,1"
+    ),
     // --- command line
     bad!("cli: unknown command", "unrecognized subcommand", "fly"),
     bad!("cli: unknown flag", "--warp", "plan", "--warp"),
@@ -1849,6 +2187,32 @@ const ACCEPTED: &[Case] = &[
         "1",
         "--goal-node",
         "2"
+    ),
+    ok!(
+        "anytime: shortest deadline, first solution",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "1us",
+        "--at-least-one"
+    ),
+    ok!(
+        "replay: one query",
+        "replay",
+        "@room.scen",
+        "--queries",
+        "1",
+        "--algo",
+        "astar,ara",
+        "--time-limit",
+        "1us"
     ),
     ok!("scen: good v1", "scen", "@good.scen", "--jobs", "1024"),
     ok!(

@@ -44,7 +44,8 @@ pub fn free_cell(grid: &GridMap, (x, y): (i64, i64), what: &str) -> Result<Cell,
         .map_err(|e| CliError::new(format!("{what} {e}")))
 }
 
-/// Parses a duration: a number with `s`, `ms` or `us` (`20ms`, `1.5s`, `0`).
+/// Parses a duration: a positive number with `s`, `ms` or `us` (`20ms`, `1.5s`), at most a
+/// year. A deadline of 0 is refused: it can only end the search before it starts.
 pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     let t = s.trim();
     let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
@@ -56,7 +57,7 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     } else if t == "0" {
         ("0", 1.0)
     } else {
-        return Err(format!("'{s}' is not a duration (use e.g. 20ms, 1.5s, 0)"));
+        return Err(format!("'{s}' is not a duration (use e.g. 20ms, 1.5s)"));
     };
     let v: f64 = num
         .trim()
@@ -66,11 +67,24 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     if !secs.is_finite() || !(0.0..=86_400.0 * 365.0).contains(&secs) {
         return Err(format!("duration '{s}' must be between 0 and one year"));
     }
+    if secs < 1e-9 {
+        return Err(format!(
+            "duration '{s}' leaves no time to search: give at least 1us"
+        ));
+    }
     Ok(std::time::Duration::from_secs_f64(secs))
 }
 
-/// Parses an ε schedule: decreasing numbers ≥ 1 ending at 1 (`2.5,1.5,1`).
+/// Parses an ε schedule: decreasing numbers from [`MAX_EPS`] down to 1, ending at 1
+/// (`2.5,1.5,1`).
 pub fn parse_schedule(s: &str) -> Result<adfa_search_core::EpsList, String> {
-    s.parse::<adfa_search_core::EpsList>()
-        .map_err(|e| e.to_string())
+    let list = s
+        .parse::<adfa_search_core::EpsList>()
+        .map_err(|e| e.to_string())?;
+    if list.steps().iter().any(|&e| e > MAX_EPS) {
+        return Err(format!(
+            "epsilon schedule '{s}' has a step above {MAX_EPS:e}"
+        ));
+    }
+    Ok(list)
 }

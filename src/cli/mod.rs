@@ -133,7 +133,7 @@ where
         Command::Demo(a) => demo::run(a),
         Command::Plan(a) => plan::run(a, &limits),
         Command::Scen(a) => scen::run(a, &limits),
-        Command::Replay(a) => replay::run(a),
+        Command::Replay(a) => replay::run(a, &limits),
     };
     match result {
         Ok(code) => code,

@@ -89,10 +89,10 @@ pub struct PlanArgs {
     #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
     /// ε schedule of `ara` and `adfa`: decreasing numbers ending at 1.
-    #[arg(long, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
-    /// Wall-clock limit of the search (e.g. 20ms; 0 is valid: no time at all).
-    #[arg(long, value_parser = parse_duration)]
+    /// Wall-clock limit of the search (e.g. 20ms, at least 1us).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_duration)]
     time_limit: Option<std::time::Duration>,
     /// With --time-limit on `ara`/`adfa`: produce a first solution even after the deadline.
     #[arg(long)]

@@ -4,8 +4,8 @@
 use super::args::{parse_duration, parse_schedule};
 use super::{CliError, CliResult};
 use crate::replay::{self, AlgoName, Query, ReplayConfig};
-use crate::scenarios::{ScenarioFile, load};
-use adfa_grid_maps::{Connectivity, LevelParams};
+use crate::scenarios::{ScenarioFile, load_with};
+use adfa_grid_maps::{Connectivity, LevelParams, Limits};
 use adfa_search_core::SpliceTarget;
 use adfa_search_core::replan::RelayRule;
 use clap::{Args, ValueEnum};
@@ -42,31 +42,31 @@ pub struct ReplayArgs {
     #[arg(long)]
     map: Option<PathBuf>,
     /// Number of queries, spread evenly over the longer half of the file (default 10).
-    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     queries: u64,
     /// Cells walked per tick.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     step: u32,
     /// New obstacles appear within this many cells ahead of the robot.
-    #[arg(long, default_value_t = 12, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 12, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     sensor: u32,
     /// Seed of the obstacle events (same seed, same run).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1)]
     seed: u64,
     /// Comma-separated algorithms: astar, da, dfa, dstar-lite, ara, adfa.
     #[arg(long, default_value = "astar,da,dfa,dstar-lite")]
     algo: String,
     /// New obstacle blobs per tick.
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=1000))]
     blobs: u32,
     /// Largest blob radius in cells.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
     blob_radius: u32,
     /// Share of earlier blobs that vanish each tick (0..1).
-    #[arg(long, default_value_t = 0.2)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.2)]
     vanish: f64,
     /// Stop each query after this many ticks.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     max_ticks: Option<u32>,
     /// Relay-point rule of the splicing replanners.
     #[arg(long, value_enum, default_value_t = RelayChoice::MinF)]
@@ -75,13 +75,13 @@ pub struct ReplayArgs {
     #[arg(long, value_enum, default_value_t = SpliceChoice::Goal)]
     splice: SpliceChoice,
     /// Wall-clock limit of each ARA*/ADFA* search (e.g. 20ms).
-    #[arg(long, value_parser = parse_duration)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_duration)]
     time_limit: Option<std::time::Duration>,
     /// ε schedule of ARA*/ADFA*.
-    #[arg(long, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
     /// Dilation radius (cells) of DFA*/ADFA*'s obstacle level.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     radius: f64,
     /// Print the paper's tables (first algorithm vs this one), e.g. --tables da.
     #[arg(long)]
@@ -91,20 +91,21 @@ pub struct ReplayArgs {
     json: bool,
 }
 
-pub fn run(args: ReplayArgs) -> CliResult {
+pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
     if !(0.0..=1.0).contains(&args.vanish) {
         return Err(CliError::new(format!(
             "--vanish must be in 0..1, got {}",
             args.vanish
         )));
     }
-    if !args.radius.is_finite() || args.radius < 0.0 {
+    if !(0.0..=4096.0).contains(&args.radius) {
         return Err(CliError::new(format!(
-            "--radius must be a number >= 0, got {}",
+            "--radius must be a number from 0 to 4096 cells, got {}",
             args.radius
         )));
     }
-    let loaded = load(&args.scen, args.map.as_deref()).map_err(|e| CliError::new(e.0))?;
+    let loaded =
+        load_with(&args.scen, args.map.as_deref(), limits).map_err(|e| CliError::new(e.0))?;
     let ScenarioFile::V1 { queries, maps } = loaded else {
         return Err(CliError::new(format!(
             "{}: replay needs a version-1 scenario file",
