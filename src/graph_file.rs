@@ -33,14 +33,31 @@
 //! assert_eq!(plan.cost, Some(10.0));
 //! ```
 
+use adfa_grid_maps::Limits;
 use adfa_search_core::{
     Budget, DenseSpace, Engine, Heuristic, Predecessors, SearchError, SearchParams, SearchSpace,
     SearchStats, SearchStatus, Target,
 };
 use serde::Deserialize;
+use serde::de::{self, DeserializeSeed, MapAccess, SeqAccess, Visitor};
+use std::cell::Cell;
 use std::collections::HashMap;
+use std::fmt;
 use std::path::Path;
 use thiserror::Error;
+
+/// How many grid cells of [`Limits::max_cells`] one node or edge of a graph counts as: a
+/// loaded node takes about 100 bytes (id, index, position, adjacency offsets, engine state,
+/// the parsed record), an edge about 80, against 32 bytes budgeted per grid cell.
+pub const CELLS_PER_GRAPH_ITEM: u64 = 4;
+
+/// Largest coordinate magnitude, total of all edge costs and heuristic value accepted: far
+/// beyond any real graph, small enough that `g + ε·h` never overflows to infinity (which
+/// would make reachable nodes look unreachable).
+pub const MAX_MAGNITUDE: f64 = 1e290;
+
+/// Bytes of JSON text accepted per allowed node or edge (with generous room for whitespace).
+const JSON_BYTES_PER_ITEM: u64 = 256;
 
 /// What can go wrong loading a graph file or searching it by ids.
 #[derive(Debug, Error)]
@@ -97,9 +114,21 @@ pub enum GraphFileError {
         /// Head id.
         to: u64,
     },
+    /// Edge costs whose sum exceeds [`MAX_MAGNITUDE`]: path costs could overflow.
+    #[error("edge costs are too large: they sum to more than {MAX_MAGNITUDE:e}")]
+    CostOverflow,
     /// More nodes or edges than 32-bit indices address.
     #[error("graph too large: at most 2^32 - 2 nodes and edges")]
     TooLarge,
+    /// More nodes plus edges than the size limit allows (refused while parsing, before the
+    /// lists are built), or a file too long to hold a graph within it.
+    #[error(
+        "graph too large: more than {max_items} nodes and edges, the most the size limit allows"
+    )]
+    OverLimit {
+        /// The largest number of nodes plus edges accepted.
+        max_items: u64,
+    },
     /// A start or goal id that is not a node.
     #[error("{role} node id {id} is not in the graph")]
     UnknownQueryNode {
@@ -113,14 +142,107 @@ pub enum GraphFileError {
     Search(#[from] SearchError),
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The parsed file. Deserialised through [`GraphSeed`], which counts nodes and edges as they
+/// arrive and stops at the limit.
 struct RawGraph {
-    #[serde(default)]
     directed: bool,
     nodes: Vec<RawNode>,
-    #[serde(default)]
     edges: Vec<RawEdge>,
+}
+
+/// Deserialises a [`RawGraph`] (the shape `{"directed"?, "nodes", "edges"?}`, no other keys)
+/// with at most `max_items` nodes plus edges; `tripped` records that the limit stopped it.
+struct GraphSeed<'a> {
+    max_items: u64,
+    tripped: &'a Cell<bool>,
+}
+
+/// A list that counts its elements against the shared budget.
+struct LimitedList<'a, T> {
+    left: &'a Cell<u64>,
+    tripped: &'a Cell<bool>,
+    _element: std::marker::PhantomData<T>,
+}
+
+impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for LimitedList<'_, T> {
+    type Value = Vec<T>;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<Vec<T>, D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de, T: Deserialize<'de>> Visitor<'de> for LimitedList<'_, T> {
+    type Value = Vec<T>;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a list")
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<T>, A::Error> {
+        let mut out = Vec::new();
+        loop {
+            if self.left.get() == 0 {
+                // One more element would be over the limit: stop if there is one.
+                if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    self.tripped.set(true);
+                    return Err(de::Error::custom("over the size limit"));
+                }
+                return Ok(out);
+            }
+            match seq.next_element()? {
+                Some(v) => {
+                    out.push(v);
+                    self.left.set(self.left.get() - 1);
+                }
+                None => return Ok(out),
+            }
+        }
+    }
+}
+
+impl<'de> DeserializeSeed<'de> for GraphSeed<'_> {
+    type Value = RawGraph;
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<RawGraph, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de> Visitor<'de> for GraphSeed<'_> {
+    type Value = RawGraph;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a graph object with `nodes` and optional `edges` and `directed`")
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawGraph, A::Error> {
+        const FIELDS: &[&str] = &["directed", "nodes", "edges"];
+        let left = Cell::new(self.max_items);
+        let (mut directed, mut nodes, mut edges) = (None, None, None);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "directed" if directed.is_none() => directed = Some(map.next_value()?),
+                "nodes" if nodes.is_none() => {
+                    nodes = Some(map.next_value_seed(LimitedList {
+                        left: &left,
+                        tripped: self.tripped,
+                        _element: std::marker::PhantomData,
+                    })?);
+                }
+                "edges" if edges.is_none() => {
+                    edges = Some(map.next_value_seed(LimitedList {
+                        left: &left,
+                        tripped: self.tripped,
+                        _element: std::marker::PhantomData,
+                    })?);
+                }
+                "directed" | "nodes" | "edges" => {
+                    return Err(de::Error::custom(format_args!("duplicate field `{key}`")));
+                }
+                other => return Err(de::Error::unknown_field(other, FIELDS)),
+            }
+        }
+        Ok(RawGraph {
+            directed: directed.unwrap_or(false),
+            nodes: nodes.ok_or_else(|| de::Error::missing_field("nodes"))?,
+            edges: edges.unwrap_or_default(),
+        })
+    }
 }
 
 #[derive(Deserialize)]
@@ -214,28 +336,89 @@ pub struct GraphPlan {
     pub stats: SearchStats,
 }
 
-/// Reads and validates a graph file.
+/// Reads and validates a graph file within [`Limits::default`].
 ///
 /// # Errors
 /// [`GraphFileError::Io`] and every validation error of [`JsonGraph::from_json_str`].
 pub fn load(path: impl AsRef<Path>) -> Result<JsonGraph, GraphFileError> {
+    load_with(path, &Limits::default())
+}
+
+/// Reads and validates a graph file of at most `limits.max_cells / CELLS_PER_GRAPH_ITEM`
+/// nodes plus edges (see [`JsonGraph::from_json_str_with`]); a file longer than 256 bytes per
+/// allowed item is refused unread.
+///
+/// # Errors
+/// As [`load`], plus [`GraphFileError::OverLimit`].
+pub fn load_with(path: impl AsRef<Path>, limits: &Limits) -> Result<JsonGraph, GraphFileError> {
+    use std::io::Read as _;
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| GraphFileError::Io {
+    let io = |source| GraphFileError::Io {
         path: path.display().to_string(),
         source,
-    })?;
-    JsonGraph::from_json_str(&text)
+    };
+    let max_items = max_items(limits);
+    let max_bytes = max_items
+        .saturating_mul(JSON_BYTES_PER_ITEM)
+        .saturating_add(1 << 20);
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(max_bytes.saturating_add(1))
+        .read_to_string(&mut text)
+        .map_err(io)?;
+    if text.len() as u64 > max_bytes {
+        return Err(GraphFileError::OverLimit { max_items });
+    }
+    JsonGraph::from_json_str_with(&text, limits)
+}
+
+fn max_items(limits: &Limits) -> u64 {
+    limits.max_cells / CELLS_PER_GRAPH_ITEM
 }
 
 impl JsonGraph {
-    /// Parses and validates a graph from JSON text.
+    /// Parses and validates a graph from JSON text, within [`Limits::default`].
     ///
     /// # Errors
     /// See [`GraphFileError`].
     pub fn from_json_str(text: &str) -> Result<Self, GraphFileError> {
-        let raw: RawGraph =
-            serde_json::from_str(text).map_err(|e| GraphFileError::Json(e.to_string()))?;
-        Self::from_raw(raw)
+        Self::from_json_str_with(text, &Limits::default())
+    }
+
+    /// As [`JsonGraph::from_json_str`], refusing graphs of more than
+    /// `limits.max_cells / CELLS_PER_GRAPH_ITEM` nodes plus edges while parsing
+    /// ([`GraphFileError::OverLimit`]), before the adjacency arrays are built.
+    ///
+    /// Memory: about 100 bytes per node and 80 per edge while loading, then 36 per node
+    /// (plus 16 per node of engine state when searched) and 16 per edge direction.
+    ///
+    /// ```
+    /// use adfa::graph_file::{GraphFileError, JsonGraph};
+    /// use adfa::grid::Limits;
+    /// let text = r#"{"nodes": [{"id": 0}, {"id": 1}], "edges": [{"from": 0, "to": 1, "cost": 1}]}"#;
+    /// assert!(JsonGraph::from_json_str_with(text, &Limits::new(12)).is_ok()); // 3 items × 4
+    /// let err = JsonGraph::from_json_str_with(text, &Limits::new(11)).unwrap_err();
+    /// assert!(matches!(err, GraphFileError::OverLimit { max_items: 2 }));
+    /// ```
+    ///
+    /// # Errors
+    /// See [`GraphFileError`].
+    pub fn from_json_str_with(text: &str, limits: &Limits) -> Result<Self, GraphFileError> {
+        let max_items = max_items(limits);
+        let tripped = Cell::new(false);
+        let mut de = serde_json::Deserializer::from_str(text);
+        let raw = GraphSeed {
+            max_items,
+            tripped: &tripped,
+        }
+        .deserialize(&mut de)
+        .and_then(|raw| de.end().map(|()| raw));
+        match raw {
+            Ok(raw) => Self::from_raw(raw),
+            Err(_) if tripped.get() => Err(GraphFileError::OverLimit { max_items }),
+            Err(e) => Err(GraphFileError::Json(e.to_string())),
+        }
     }
 
     fn from_raw(raw: RawGraph) -> Result<Self, GraphFileError> {
@@ -260,6 +443,12 @@ impl JsonGraph {
                             reason: "x and y must be finite numbers",
                         });
                     }
+                    if x.abs().max(y.abs()) > MAX_MAGNITUDE {
+                        return Err(GraphFileError::InvalidCoordinates {
+                            id: node.id,
+                            reason: "x and y must be at most 1e290 in magnitude",
+                        });
+                    }
                     positions.push(Some([x, y]));
                 }
                 (None, None) => {
@@ -276,6 +465,7 @@ impl JsonGraph {
         }
         let mut edges: Vec<(u32, u32, f64)> = Vec::with_capacity(raw.edges.len());
         let mut scale = f64::INFINITY;
+        let mut total = 0.0f64;
         for (k, e) in raw.edges.iter().enumerate() {
             let lookup = |id: u64| {
                 index
@@ -307,15 +497,27 @@ impl JsonGraph {
                     cost,
                 });
             }
+            total += cost;
+            if total > MAX_MAGNITUDE {
+                return Err(GraphFileError::CostOverflow);
+            }
             if let Some(l) = length.filter(|&l| l > 0.0 && l.is_finite()) {
                 scale = scale.min(cost / l);
             }
             edges.push((a, b, cost));
         }
+
         let heuristic_scale = if all_positioned && n > 0 {
             // No edge with a length: any scale is admissible; keep 1. Shave an ulp-sized
             // margin so rounding cannot make the heuristic inconsistent.
-            let s = if scale.is_finite() { scale } else { 1.0 };
+            let mut s = if scale.is_finite() { scale } else { 1.0 };
+            // Every straight-line distance is at most the bounding box's diagonal: cap the
+            // scale so that no heuristic value exceeds MAX_MAGNITUDE (a smaller scale stays
+            // admissible and consistent).
+            let diagonal = bounding_diagonal(&positions);
+            if diagonal > 0.0 {
+                s = s.min(MAX_MAGNITUDE / diagonal);
+            }
             s * (1.0 - 1e-12)
         } else {
             0.0
@@ -439,6 +641,22 @@ impl JsonGraph {
             stats: r.stats,
         })
     }
+}
+
+/// Diagonal of the bounding box of the known positions (0 without any).
+fn bounding_diagonal(positions: &[Option<[f64; 2]>]) -> f64 {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in positions.iter().flatten() {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    if lo[0] > hi[0] {
+        return 0.0;
+    }
+    (hi[0] - lo[0]).hypot(hi[1] - lo[1])
 }
 
 /// Compressed adjacency of `edges` (`(from, to, cost)`), both ways when `both`, reversed when

@@ -60,6 +60,19 @@ pub type CliResult = Result<i32, CliError>;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Largest map (padded cells, `(width+2)·(height+2)`) any command loads; graphs count 4
+    /// cells per node or edge, lattice plans 16 per map cell. Larger inputs are refused before
+    /// allocation. Default: a quarter of physical memory at 32 bytes per cell.
+    #[arg(long, global = true, allow_hyphen_values = true, value_parser = parse_max_cells)]
+    max_cells: Option<u64>,
+}
+
+/// Parses `--max-cells`: a whole number ≥ 1 (clamped to the 2^32 cells a grid can have).
+fn parse_max_cells(s: &str) -> Result<u64, String> {
+    match s.trim().parse::<u64>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("expected a whole number of cells >= 1, got '{s}'")),
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -72,6 +85,23 @@ enum Command {
     Scen(scen::ScenArgs),
     /// Replay the paper's dynamic experiment: a robot walks while obstacles appear.
     Replay(replay::ReplayArgs),
+}
+
+/// A clap error as one line: its message lines up to the usage, joined, without tips.
+fn one_line(text: &str) -> String {
+    let parts: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.is_empty() && !l.starts_with("tip:"))
+        .collect();
+    let line = parts.join(" ");
+    let line = line.trim_start_matches("error: ");
+    if line.is_empty() {
+        "invalid arguments".to_string()
+    } else {
+        line.to_string()
+    }
 }
 
 /// Parses `args` (program name first), runs the command and returns the exit code.
@@ -92,20 +122,18 @@ where
                 eprint!("{e}");
                 return 2;
             }
-            let text = e.to_string();
-            let line = text
-                .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("invalid arguments");
-            eprintln!("adfa: {}", line.trim_start_matches("error: "));
+            eprintln!("adfa: {}", one_line(&e.to_string()));
             return 2;
         }
     };
+    let limits = cli
+        .max_cells
+        .map_or_else(adfa_grid_maps::Limits::default, adfa_grid_maps::Limits::new);
     let result = match cli.command {
         Command::Demo(a) => demo::run(a),
-        Command::Plan(a) => plan::run(a),
-        Command::Scen(a) => scen::run(a),
-        Command::Replay(a) => replay::run(a),
+        Command::Plan(a) => plan::run(a, &limits),
+        Command::Scen(a) => scen::run(a, &limits),
+        Command::Replay(a) => replay::run(a, &limits),
     };
     match result {
         Ok(code) => code,

@@ -8,11 +8,11 @@ use adfa_footprint::{
     CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, OnCell,
     PoseChecker,
 };
-use adfa_grid_maps::movingai::read_map;
+use adfa_grid_maps::movingai::read_map_with;
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
     Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
-    Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
+    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace, Engine, Goal,
@@ -65,55 +65,55 @@ pub struct PlanArgs {
     #[arg(long, required_unless_present = "graph", conflicts_with = "graph")]
     map: Option<PathBuf>,
     /// Start cell as X,Y (column, row; 0,0 is top-left).
-    #[arg(long, value_parser = parse_xy, required_unless_present = "graph")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present = "graph")]
     start: Option<(i64, i64)>,
     /// Goal cell as X,Y.
-    #[arg(long, value_parser = parse_xy, required_unless_present = "graph")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present = "graph")]
     goal: Option<(i64, i64)>,
     /// JSON graph file (see the README) instead of a map.
     #[arg(long, requires_all = ["start_node", "goal_node"])]
     graph: Option<PathBuf>,
     /// Start node id of `--graph`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     start_node: Option<u64>,
     /// Goal node id of `--graph`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     goal_node: Option<u64>,
     /// 4 or 8 neighbours (8: no corner cutting, diagonals cost √2).
-    #[arg(long, default_value_t = 8, value_parser = parse_connectivity)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 8, value_parser = parse_connectivity)]
     connectivity: u8,
     /// Search algorithm.
     #[arg(long, value_enum, default_value_t = Algo::Astar)]
     algo: Algo,
     /// Heuristic weight ε for `wastar` (≥ 1).
-    #[arg(long, value_parser = parse_eps, default_value = "2.0")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
     /// ε schedule of `ara` and `adfa`: decreasing numbers ending at 1.
-    #[arg(long, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
-    /// Wall-clock limit of the search (e.g. 20ms; 0 is valid: no time at all).
-    #[arg(long, value_parser = parse_duration)]
+    /// Wall-clock limit of the search (e.g. 20ms, at least 1us).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_duration)]
     time_limit: Option<std::time::Duration>,
     /// With --time-limit on `ara`/`adfa`: produce a first solution even after the deadline.
     #[arg(long)]
     at_least_one: bool,
     /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3); needs --resolution.
-    #[arg(long, requires = "resolution")]
+    #[arg(long, allow_hyphen_values = true, requires = "resolution")]
     footprint: Option<String>,
     /// Cell size in metres.
-    #[arg(long, value_parser = parse_positive)]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_positive)]
     resolution: Option<f64>,
     /// Cost layer around obstacles (with --footprint).
     #[arg(long, value_enum, default_value_t = LayerChoice::Paper)]
     layer: LayerChoice,
     /// F0, the edge-cell level, in the paper's units (a straight move costs 10).
-    #[arg(long, value_parser = parse_non_negative, default_value = "15")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_non_negative, default_value = "15")]
     f0: f64,
     /// F1, the corner-cell level, in the paper's units.
-    #[arg(long, value_parser = parse_non_negative, default_value = "5")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_non_negative, default_value = "5")]
     f1: f64,
     /// Rings of cells beyond the dilation that carry a level (≤ 64).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 2, value_parser = clap::value_parser!(u32).range(0..=64))]
     rings: u32,
     /// Plan over (x, y, θ) with 16 headings and turns in place (with --footprint).
     #[arg(long, requires = "footprint")]
@@ -146,11 +146,17 @@ pub fn parse_positive(s: &str) -> Result<f64, String> {
     }
 }
 
-/// Parses a finite number ≥ 0.
+/// Largest layer level (`--f0`, `--f1`) accepted, in the paper's units: path costs summed
+/// over every cell of the largest map stay far from overflowing.
+pub const MAX_LEVEL: f64 = 1e12;
+
+/// Parses a layer level: a number from 0 to [`MAX_LEVEL`].
 pub fn parse_non_negative(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        _ => Err(format!("expected a finite number >= 0, got '{s}'")),
+        Ok(v) if (0.0..=MAX_LEVEL).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected a number from 0 to {MAX_LEVEL:e}, got '{s}'"
+        )),
     }
 }
 
@@ -416,10 +422,10 @@ fn method(args: &PlanArgs) -> Method<'_> {
     }
 }
 
-pub fn run(args: PlanArgs) -> CliResult {
+pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
     let report = match &args.graph {
-        Some(file) => plan_graph(file, &args)?,
-        None => plan_grid(&args)?,
+        Some(file) => plan_graph(file, &args, limits)?,
+        None => plan_grid(&args, limits)?,
     };
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
@@ -429,8 +435,13 @@ pub fn run(args: PlanArgs) -> CliResult {
     Ok(0)
 }
 
-fn plan_graph(file: &std::path::Path, args: &PlanArgs) -> Result<PlanReport, CliError> {
-    let g = graph_file::load(file).map_err(|e| CliError::new(e.to_string()))?;
+fn plan_graph(
+    file: &std::path::Path,
+    args: &PlanArgs,
+    limits: &Limits,
+) -> Result<PlanReport, CliError> {
+    let g = graph_file::load_with(file, limits)
+        .map_err(|e| CliError::new(format!("{}: {e}", file.display())))?;
     let node = |id: Option<u64>, role: &str| {
         let id = id.ok_or_else(|| CliError::new(format!("--graph needs --{role}-node")))?;
         g.node_of(id)
@@ -451,12 +462,12 @@ fn plan_graph(file: &std::path::Path, args: &PlanArgs) -> Result<PlanReport, Cli
     Ok(report)
 }
 
-fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
+fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
     let map = args
         .map
         .as_ref()
         .ok_or_else(|| CliError::new("--map is required"))?;
-    let grid = read_map(map)?;
+    let grid = read_map_with(map, limits)?;
     let start_xy = args
         .start
         .ok_or_else(|| CliError::new("--start is required"))?;
@@ -546,6 +557,15 @@ fn plan_grid(args: &PlanArgs) -> Result<PlanReport, CliError> {
         .map_err(|e| CliError::new(e.to_string()))?;
     let layer = build_layer(&grid, &fp, args)?;
     let (p_cells, mut report, headings) = if args.lattice {
+        let poses = grid.padded_len() as u64 * adfa_footprint::HEADINGS as u64;
+        if poses > limits.max_cells {
+            return Err(CliError::new(format!(
+                "a lattice plan on this {}x{} map needs {poses} poses (16 per cell), over the limit of {} (--max-cells)",
+                grid.width(),
+                grid.height(),
+                limits.max_cells
+            )));
+        }
         let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
         let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
             .map_err(|e| CliError::new(e.to_string()))?;
