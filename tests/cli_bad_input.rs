@@ -1734,37 +1734,6 @@ const BAD: &[Case] = &[
     ),
     // --- anytime options of plan (ara, adfa)
     bad!(
-        "anytime: deadline 0",
-        "no time to search",
-        "plan",
-        "--map",
-        "@room.map",
-        "--start",
-        "1,1",
-        "--goal",
-        "18,18",
-        "--algo",
-        "ara",
-        "--time-limit",
-        "0"
-    ),
-    bad!(
-        "anytime: deadline 0ms",
-        "no time to search",
-        "plan",
-        "--map",
-        "@room.map",
-        "--start",
-        "1,1",
-        "--goal",
-        "18,18",
-        "--algo",
-        "adfa",
-        "--time-limit",
-        "0ms",
-        "--at-least-one"
-    ),
-    bad!(
         "anytime: deadline negative",
         "--time-limit",
         "plan",
@@ -1910,16 +1879,6 @@ const BAD: &[Case] = &[
         "@room.scen",
         "--max-cells",
         "100"
-    ),
-    bad!(
-        "replay: deadline 0",
-        "no time to search",
-        "replay",
-        "@room.scen",
-        "--algo",
-        "ara",
-        "--time-limit",
-        "0"
     ),
     bad!(
         "replay: deadline negative",
@@ -2076,6 +2035,46 @@ const BAD: &[Case] = &[
 
 /// Extreme but valid inputs: exit 0.
 const ACCEPTED: &[Case] = &[
+    // A zero deadline is valid input (the anytime issue): no solution in time, or the first
+    // one with --at-least-one; exit 0 either way.
+    ok!(
+        "replay: deadline 0 (replanners always keep a first solution)",
+        "replay",
+        "@room.scen",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "0"
+    ),
+    ok!(
+        "anytime: deadline 0",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "ara",
+        "--time-limit",
+        "0"
+    ),
+    ok!(
+        "anytime: deadline 0ms with at least one solution",
+        "plan",
+        "--map",
+        "@room.map",
+        "--start",
+        "1,1",
+        "--goal",
+        "18,18",
+        "--algo",
+        "adfa",
+        "--time-limit",
+        "0ms",
+        "--at-least-one"
+    ),
     ok!(
         "plan: good map",
         "plan",

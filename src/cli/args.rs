@@ -44,8 +44,9 @@ pub fn free_cell(grid: &GridMap, (x, y): (i64, i64), what: &str) -> Result<Cell,
         .map_err(|e| CliError::new(format!("{what} {e}")))
 }
 
-/// Parses a duration: a positive number with `s`, `ms` or `us` (`20ms`, `1.5s`), at most a
-/// year. A deadline of 0 is refused: it can only end the search before it starts.
+/// Parses a duration: a number with `s`, `ms` or `us` (`20ms`, `1.5s`, `0`), at most a year.
+/// Zero is valid: the search reports that no solution was found in time (or, with
+/// `--at-least-one`, returns the first one).
 pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     let t = s.trim();
     let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
@@ -66,11 +67,6 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     let secs = v * scale;
     if !secs.is_finite() || !(0.0..=86_400.0 * 365.0).contains(&secs) {
         return Err(format!("duration '{s}' must be between 0 and one year"));
-    }
-    if secs < 1e-9 {
-        return Err(format!(
-            "duration '{s}' leaves no time to search: give at least 1us"
-        ));
     }
     Ok(std::time::Duration::from_secs_f64(secs))
 }
