@@ -85,7 +85,10 @@ proptest! {
                 let pts = rm.path_points(&p.nodes);
                 let len: f64 = pts.windows(2).map(|w| distance(w[0], w[1])).sum();
                 prop_assert!(costs_agree(len, p.cost, 1e-9));
-                prop_assert!(p.cost + 1e-9 >= distance(sp, gp) - 2.0);
+                // No path is shorter than the straight line between its end nodes (PRM snaps
+                // start and goal to nearby nodes, so compare with those, not sp/gp).
+                let (ps, pg) = (rm.position(s).unwrap(), rm.position(g).unwrap());
+                prop_assert!(p.cost + 1e-9 >= distance(ps, pg));
             }
         }
     }
