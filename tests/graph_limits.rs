@@ -51,7 +51,7 @@ fn costs_that_would_overflow_a_path_are_refused() {
         &[(1, 0.0, 0.0), (2, 1.0, 0.0), (3, 2.0, 0.0)],
         &[(1, 2, 1e308), (2, 3, 1e308)],
     );
-    // Each cost is finite, their sum is not: before the check, the search reported "no path".
+    // Each cost is finite, their sum is not: before the check, plan reported "found: cost inf".
     let e = JsonGraph::from_json_str(&text).unwrap_err();
     assert!(matches!(e, GraphFileError::CostOverflow), "{e}");
     let ok = graph(
