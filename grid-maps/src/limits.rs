@@ -11,8 +11,8 @@
 //! |---|---|
 //! | [`GridMap`] | 1 |
 //! | search engine state (`Engine<Cell, f64>`) | 16 |
-//! | distance field / dilation / obstacle level / inflation layers | 4 to 8 each |
-//! | footprint collision cache (one byte per heading class) | 16 |
+//! | distance field / inflation / dilation / obstacle level layers | 4 / 5 / 6 / 7 |
+//! | footprint collision checker (`adfa_footprint::PoseChecker`) | 21 (37 for an off-centre body) |
 //! | (x, y, θ) lattice search (16 headings × 16 B) | 256 |
 //!
 //! [`Limits::default`] budgets [`BYTES_PER_CELL`] bytes per cell and allows a quarter of the
