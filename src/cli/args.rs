@@ -67,7 +67,7 @@ pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
     if !secs.is_finite() || !(0.0..=86_400.0 * 365.0).contains(&secs) {
         return Err(format!("duration '{s}' must be between 0 and one year"));
     }
-    if secs < 1e-9 {
+    if secs < 0.999e-6 {
         return Err(format!(
             "duration '{s}' leaves no time to search: give at least 1us"
         ));
