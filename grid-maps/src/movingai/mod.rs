@@ -6,7 +6,7 @@
 //! and attach its path to any error. They never panic, and header values are validated before
 //! anything is allocated, so arbitrary input is safe to feed them. Map and patch sizes are
 //! checked against [`Limits::default`](crate::Limits) (a fraction of physical memory); the
-//! `*_with` variants take other [`Limits`](crate::Limits).
+//! `*_with` variants take other [`Limits`].
 //!
 //! Common conventions of every format:
 //! - lines end in `\n` or `\r\n`; a leading UTF-8 byte-order mark is ignored;
