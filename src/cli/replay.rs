@@ -86,6 +86,10 @@ pub struct ReplayArgs {
     /// Print the paper's tables (first algorithm vs this one), e.g. --tables da.
     #[arg(long)]
     tables: Option<String>,
+    /// Worker threads (default: all cores); the report is the same as with `--jobs 1` but
+    /// for the timings.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=256))]
+    jobs: Option<u64>,
     /// Print one JSON object instead of the table.
     #[arg(long)]
     json: bool,
@@ -159,6 +163,10 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
         level: LevelParams::unit(args.radius),
         time_limit: args.time_limit,
         schedule: args.eps_schedule.clone(),
+        jobs: args
+            .jobs
+            .map(|j| j as usize)
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
     };
     let report = replay::run(grid, &picked, &config).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {

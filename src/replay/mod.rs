@@ -226,6 +226,8 @@ pub struct ReplayConfig {
     /// The ε schedule of `ara` and `adfa` (at least one solution is always produced, so the
     /// robot never stands without a path).
     pub schedule: adfa_search_core::EpsList,
+    /// Worker threads (1: sequential); the report is the same for any value but timings.
+    pub jobs: usize,
 }
 
 impl Default for ReplayConfig {
@@ -247,6 +249,7 @@ impl Default for ReplayConfig {
             level: adfa_grid_maps::LevelParams::unit(0.0),
             time_limit: None,
             schedule: adfa_search_core::EpsList::paper(),
+            jobs: 1,
         }
     }
 }
@@ -386,7 +389,7 @@ pub fn run_with_layer<L, M>(
 ) -> Result<ReplayReport, ReplayError>
 where
     L: CostLayer + 'static,
-    M: Fn(&GridMap) -> L,
+    M: Fn(&GridMap) -> L + Sync,
 {
     config.validate()?;
     if queries.is_empty() {
@@ -404,15 +407,42 @@ where
         };
         cells.push((cell(q.start, "start")?, cell(q.goal, "goal")?));
     }
-    let mut totals = Vec::new();
-    let mut rows = Vec::new();
-    for &algo in &config.algos {
+    // Every (algorithm, query) pair is an independent simulation: run them on `jobs` worker
+    // threads, then merge in the fixed (algorithm, query) order, so the report does not
+    // depend on the number of threads (timings aside).
+    let tasks: Vec<(AlgoName, usize)> = config
+        .algos
+        .iter()
+        .flat_map(|&a| (0..cells.len()).map(move |q| (a, q)))
+        .collect();
+    let run_one = |&(algo, qi): &(AlgoName, usize)| {
+        let (start, goal) = cells[qi];
         let mut t = AlgoTotals::default();
-        for (qi, &(start, goal)) in cells.iter().enumerate() {
-            let row = sim::replay_query(map, qi, start, goal, algo, config, &make_layer, &mut t)?;
-            rows.push(row);
+        sim::replay_query(map, qi, start, goal, algo, config, &make_layer, &mut t)
+            .map(|row| (t, row))
+    };
+    let results: Vec<Result<(AlgoTotals, QueryRow), ReplayError>> = if config.jobs <= 1 {
+        tasks.iter().map(run_one).collect()
+    } else {
+        use rayon::prelude::*;
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(config.jobs)
+            .build()
+            .map_err(|e| ReplayError::InvalidParameter {
+                name: "jobs",
+                reason: format!("cannot start worker threads: {e}"),
+            })?;
+        pool.install(|| tasks.par_iter().map(run_one).collect())
+    };
+    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
+    let mut rows = Vec::new();
+    for (&(algo, _), r) in tasks.iter().zip(results) {
+        let (t, row) = r?;
+        match totals.last_mut() {
+            Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
+            _ => totals.push((algo.as_str().to_string(), t)),
         }
-        totals.push((algo.as_str().to_string(), t));
+        rows.push(row);
     }
     Ok(ReplayReport::new(totals, rows))
 }

@@ -51,6 +51,29 @@ pub struct AlgoTotals {
 
 impl AlgoTotals {
     /// Mean cost ratio, when there was at least one comparison.
+    /// Adds the totals of another run (e.g. one query) to these.
+    pub fn merge(&mut self, o: &AlgoTotals) {
+        self.replans += o.replans;
+        self.reached_goal += o.reached_goal;
+        self.invalid_paths += o.invalid_paths;
+        self.expansions += o.expansions;
+        self.fresh_expansions += o.fresh_expansions;
+        self.plan_expansions += o.plan_expansions;
+        self.ratio_sum += o.ratio_sum;
+        self.ratio_count += o.ratio_count;
+        self.ratio_max = self.ratio_max.max(o.ratio_max);
+        self.seconds += o.seconds;
+        self.kept += o.kept;
+        self.spliced += o.spliced;
+        self.rejoined += o.rejoined;
+        self.full += o.full;
+        self.repaired += o.repaired;
+        self.no_path += o.no_path;
+        self.queries += o.queries;
+        self.travelled += o.travelled;
+    }
+
+    /// Mean of the cost ratios (path cost from the robot / fresh optimum) over all updates.
     pub fn cost_ratio_mean(&self) -> Option<f64> {
         (self.ratio_count > 0).then(|| self.ratio_sum / self.ratio_count as f64)
     }

@@ -137,6 +137,17 @@ fn replays_are_deterministic() {
         r
     };
     assert_eq!(strip(&a), strip(&b));
+    // The same report on two worker threads (merged in the fixed order).
+    let parallel = run(
+        &map,
+        &queries,
+        &ReplayConfig {
+            jobs: 2,
+            ..config.clone()
+        },
+    )
+    .unwrap();
+    assert_eq!(strip(&a), strip(&parallel));
     let other = run(
         &map,
         &queries,
