@@ -100,18 +100,11 @@ impl<'a, C: Cost> FootprintGrid<'a, C> {
     pub fn move_ok(&self, from: Cell, d: usize) -> bool {
         let to = Cell::from_index((from.index() as isize + self.deltas[d]) as usize);
         let h = 2 * d;
-        self.grid.is_free(to)
-            && self.checker.pose_free(from, h)
-            && self.checker.pose_free(to, h)
-            && self.checker.sweep_free(from, h)
+        self.grid.is_free(to) && self.checker.move_free(from, to, h)
     }
 
     fn in_map(&self, c: Cell) -> bool {
-        let (i, w) = (c.index(), self.grid.stride());
-        i < self.grid.padded_len() && {
-            let (x, y) = (i % w, i / w);
-            x >= 1 && y >= 1 && x <= self.grid.width() as usize && y <= self.grid.height() as usize
-        }
+        self.grid.contains(c)
     }
 }
 

@@ -205,18 +205,11 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
 
     #[inline]
     fn forward_ok(&self, from: Cell, to: Cell, h: usize) -> bool {
-        self.grid.is_free(to)
-            && self.checker.pose_free(from, h)
-            && self.checker.pose_free(to, h)
-            && self.checker.sweep_free(from, h)
+        self.grid.is_free(to) && self.checker.move_free(from, to, h)
     }
 
     fn in_map(&self, c: Cell) -> bool {
-        let (i, w) = (c.index(), self.grid.stride());
-        i < self.grid.padded_len() && {
-            let (x, y) = (i % w, i / w);
-            x >= 1 && y >= 1 && x <= self.grid.width() as usize && y <= self.grid.height() as usize
-        }
+        self.grid.contains(c)
     }
 }
 

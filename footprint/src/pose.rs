@@ -290,6 +290,15 @@ impl PoseChecker {
         self.cached(i, self.turn_class[turn % HEADINGS] as usize, d)
     }
 
+    /// Whether the body can drive from `from` to `to` along `heading`'s primitive: free at
+    /// both ends and along the sweep in between (callers check the target cell on the grid).
+    #[inline]
+    pub fn move_free(&self, from: Cell, to: Cell, heading: usize) -> bool {
+        self.pose_free(from, heading)
+            && self.pose_free(to, heading)
+            && self.sweep_free(from, heading)
+    }
+
     /// Whether the intermediate poses of the forward move of `heading` from `cell` are free
     /// (always true when the body is at least as long as the move: the end poses cover it).
     #[inline]

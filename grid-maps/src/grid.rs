@@ -146,6 +146,16 @@ impl GridMap {
         ((i % self.stride - 1) as u32, (i / self.stride - 1) as u32)
     }
 
+    /// Whether `cell` is an id of a map cell of this grid (not a border id, not out of range).
+    #[inline]
+    pub fn contains(&self, cell: Cell) -> bool {
+        let (i, w) = (cell.index(), self.stride);
+        i < self.free.len() && {
+            let (x, y) = (i % w, i / w);
+            x >= 1 && y >= 1 && x <= self.width as usize && y <= self.height as usize
+        }
+    }
+
     /// Whether a cell is free. Border ids (never returned by [`GridMap::cell`]) read as blocked.
     #[inline]
     pub fn is_free(&self, cell: Cell) -> bool {

@@ -198,18 +198,7 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
 
     #[inline]
     fn is_valid_node(&self, node: Cell) -> bool {
-        node.index() < self.grid.padded_len()
-            && {
-                let (x, y) = (
-                    node.index() % self.grid.stride(),
-                    node.index() / self.grid.stride(),
-                );
-                x >= 1
-                    && y >= 1
-                    && x <= self.grid.width() as usize
-                    && y <= self.grid.height() as usize
-            }
-            && self.grid.is_free(node)
+        self.grid.contains(node) && self.grid.is_free(node)
     }
 }
 
