@@ -24,12 +24,6 @@ impl Entry {
         self.0 as u32
     }
 
-    #[inline(always)]
-    #[allow(dead_code)] // used in tests
-    pub fn f(self) -> u64 {
-        (self.0 >> 64) as u64
-    }
-
     /// Whether `self` must leave the heap before `other`.
     #[inline(always)]
     fn before(&self, other: &Self) -> bool {
@@ -51,12 +45,6 @@ impl OpenList {
     #[inline]
     pub fn clear(&mut self) {
         self.data.clear();
-    }
-
-    #[inline]
-    #[allow(dead_code)] // used by the anytime drivers
-    pub fn len(&self) -> usize {
-        self.data.len()
     }
 
     /// Takes the entries out (in no particular order), leaving the list empty.

@@ -207,7 +207,6 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
 
     /// Starts a new iteration of the same query (anytime drivers): g values stay valid,
     /// nothing is open or closed any more. Collect the open entries before calling it.
-    #[allow(dead_code)] // used by the anytime drivers
     pub(crate) fn begin_iteration(&mut self) {
         if self.current >= STAMP_LIMIT {
             // Keep g valid: collapse every stamp of this query onto the new base.
@@ -224,20 +223,6 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         }
         self.current += 2;
         self.heap.clear();
-    }
-
-    /// Whether the slot's g belongs to this query.
-    #[allow(dead_code)] // used by the anytime drivers
-    #[inline(always)]
-    pub(crate) fn has_g(&self, slot: u32) -> bool {
-        let s = self.slots[slot as usize].stamp;
-        s >= self.query_base && s <= self.current + 1
-    }
-
-    #[allow(dead_code)] // used by the anytime drivers
-    #[inline(always)]
-    pub(crate) fn is_closed(&self, slot: u32) -> bool {
-        self.slots[slot as usize].stamp == self.current + 1
     }
 
     #[inline(always)]
@@ -282,20 +267,9 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         Ok(slot)
     }
 
-    #[allow(dead_code)] // used by the anytime drivers
-    /// Re-inserts a node whose g is already valid (anytime drivers, between iterations).
-    pub(crate) fn reinsert(&mut self, space_node: N, slot: u32, h: C, weight: f64) {
-        let cur = self.current;
-        let s = &mut self.slots[slot as usize];
-        s.stamp = cur;
-        let f = s.g.add_saturating(h.weighted(weight));
-        self.heap.push(Entry::new(f.key(), s.g.tie_key(), slot));
-        let _ = space_node;
-    }
-
     /// The best-first loop: expands until a goal is expanded, the open list empties or the
-    /// budget ends. `expanded_before` counts expansions of earlier iterations of the same
-    /// query against the budget.
+    /// budget ends. Expansions already counted in `stats` (earlier iterations of the same
+    /// query) count against the budget's expansion limit.
     #[allow(clippy::too_many_arguments)]
     #[inline]
     pub(crate) fn run_loop<S, G, H, O>(
