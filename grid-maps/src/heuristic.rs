@@ -4,18 +4,26 @@ use crate::{Cell, GridMap, GridSpace, MoveCosts};
 use adfa_search_core::{Cost, Heuristic};
 
 /// Column/row differences between a cell and the goal, computed on padded ids.
+///
+/// The row is found by multiplying with a precomputed reciprocal instead of dividing by the
+/// stride (a 32-bit division costs 10–30 cycles; the heuristic runs for every generated node).
 #[derive(Copy, Clone, Debug)]
 struct GoalOffset {
     stride: u32,
+    /// `⌊2⁶⁴ / stride⌋ + 1`: `(id · reciprocal) >> 64` is `id / stride` for every 32-bit id
+    /// (Lemire, Kaser & Kurz, "Faster remainder by direct computation", 2019).
+    reciprocal: u64,
     gx: u32,
     gy: u32,
 }
 
 impl GoalOffset {
     fn new(grid: &GridMap, goal: Cell) -> Self {
+        // A padded stride is at least 3, so the reciprocal fits in 64 bits.
         let stride = grid.stride() as u32;
         GoalOffset {
             stride,
+            reciprocal: u64::MAX / u64::from(stride) + 1,
             gx: goal.0 % stride,
             gy: goal.0 / stride,
         }
@@ -23,7 +31,8 @@ impl GoalOffset {
 
     #[inline(always)]
     fn delta(&self, c: Cell) -> (u32, u32) {
-        let (x, y) = (c.0 % self.stride, c.0 / self.stride);
+        let y = ((u128::from(self.reciprocal) * u128::from(c.0)) >> 64) as u32;
+        let x = c.0 - y * self.stride;
         (x.abs_diff(self.gx), y.abs_diff(self.gy))
     }
 }
@@ -117,6 +126,43 @@ impl<C: Cost> Heuristic<Cell, C> for Euclidean<C> {
         match C::from_f64(d) {
             Some(c) if c.to_f64() <= d => c,
             _ => C::from_f64(d - 1.0).unwrap_or_else(C::zero),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reciprocal_row_equals_division() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for stride in (3u32..=4099).chain([65_537, 1 << 20, u32::MAX / 3]) {
+            let o = GoalOffset {
+                stride,
+                reciprocal: u64::MAX / u64::from(stride) + 1,
+                gx: 0,
+                gy: 0,
+            };
+            let edge = [0, 1, stride - 1, stride, stride + 1, u32::MAX - 1, u32::MAX];
+            for _ in 0..64 {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                let id = state as u32;
+                assert_eq!(
+                    o.delta(Cell(id)),
+                    (id % stride, id / stride),
+                    "{id} / {stride}"
+                );
+            }
+            for id in edge {
+                assert_eq!(
+                    o.delta(Cell(id)),
+                    (id % stride, id / stride),
+                    "{id} / {stride}"
+                );
+            }
         }
     }
 }

@@ -2,6 +2,7 @@
 
 use crate::{Cell, GridMap};
 use adfa_search_core::{Cost, DenseSpace, Predecessors, SearchSpace};
+use core::mem::MaybeUninit;
 
 /// Which neighbours a cell has.
 #[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, Default)]
@@ -145,36 +146,40 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
         let free = self.grid.raw();
         let i = node.index();
         let w = self.grid.stride();
-        // The one-cell blocked border keeps every neighbour index of a map cell in range.
+        // Every map cell has its eight neighbours inside the padded storage (the blocked
+        // border); anything else (a padding cell, an id past the end) has no successors.
+        if i <= w || i + w + 1 >= free.len() {
+            return;
+        }
         let (n, s, e, west) = (free[i - w], free[i + w], free[i + 1], free[i - 1]);
         let st = self.costs.straight;
-        if n {
-            out.push((Cell((i - w) as u32), st));
-        }
-        if s {
-            out.push((Cell((i + w) as u32), st));
-        }
-        if e {
-            out.push((Cell((i + 1) as u32), st));
-        }
-        if west {
-            out.push((Cell((i - 1) as u32), st));
-        }
+        // Branch-free: every candidate is written, and the count advances only for the free
+        // ones (obstacle patterns are unpredictable: branching here mispredicts about half
+        // the time on random maps).
+        out.reserve(8);
+        let len = out.len();
+        let spare: &mut [MaybeUninit<(Cell, C)>; 8] = (&mut out.spare_capacity_mut()[..8])
+            .try_into()
+            .expect("reserved eight");
+        let mut k = 0usize;
+        let mut put = |cell: usize, cost: C, ok: bool| {
+            spare[k & 7].write((Cell(cell as u32), cost));
+            k += usize::from(ok);
+        };
+        put(i - w, st, n);
+        put(i + w, st, s);
+        put(i + 1, st, e);
+        put(i - 1, st, west);
         if self.connectivity == Connectivity::Eight {
             let d = self.costs.diagonal;
-            if free[i - w + 1] && self.diagonal_ok(n, e) {
-                out.push((Cell((i - w + 1) as u32), d));
-            }
-            if free[i - w - 1] && self.diagonal_ok(n, west) {
-                out.push((Cell((i - w - 1) as u32), d));
-            }
-            if free[i + w + 1] && self.diagonal_ok(s, e) {
-                out.push((Cell((i + w + 1) as u32), d));
-            }
-            if free[i + w - 1] && self.diagonal_ok(s, west) {
-                out.push((Cell((i + w - 1) as u32), d));
-            }
+            put(i - w + 1, d, free[i - w + 1] & self.diagonal_ok(n, e));
+            put(i - w - 1, d, free[i - w - 1] & self.diagonal_ok(n, west));
+            put(i + w + 1, d, free[i + w + 1] & self.diagonal_ok(s, e));
+            put(i + w - 1, d, free[i + w - 1] & self.diagonal_ok(s, west));
         }
+        // SAFETY: `put` wrote the spare slots 0..k (k ≤ 8 ≤ the reserved capacity) before
+        // advancing past them, so the first `len + k` elements are initialised.
+        unsafe { out.set_len(len + k) };
     }
 
     fn edge_cost(&self, from: Cell, to: Cell) -> Option<C> {

@@ -1,4 +1,5 @@
-//! The open list: a binary min-heap of 16-byte entries with lazy deletion.
+//! The open list: a binary min-heap of 16-byte entries with lazy deletion, behind a small
+//! sorted buffer for entries that are popped next anyway (see [`OpenList`]).
 //!
 //! Entries are single `u128`s, so ordering two of them is one integer comparison; pops use
 //! Floyd's bottom-up sift (the whole search ran 14 % fewer instructions than with the textbook
@@ -31,34 +32,91 @@ impl Entry {
     }
 }
 
-/// A binary min-heap ordered by [`Entry::before`].
+/// Capacity of the hot buffer in front of the heap.
+const HOT: usize = 16;
+
+/// A binary min-heap ordered by [`Entry::before`], fronted by a small sorted "hot" buffer.
+///
+/// On grids with an octile heuristic and ties toward larger `g`, about a quarter of the
+/// entries pushed are already smaller than the heap's top (a successor with the same `f` and
+/// a larger `g`): they are popped next. Those go to the hot buffer (kept sorted, smallest
+/// last: inserting the newest, deepest entry is usually an append) and skip the heap both
+/// ways. `pop` takes the smaller of the buffer's last entry and the heap's top, so the order
+/// is exactly the heap order over both.
 #[derive(Clone, Debug)]
 pub(crate) struct OpenList {
     data: Vec<Entry>,
+    hot: [Entry; HOT],
+    hot_len: usize,
 }
 
 impl OpenList {
     pub fn new() -> Self {
-        OpenList { data: Vec::new() }
+        OpenList {
+            data: Vec::new(),
+            hot: [Entry(0); HOT],
+            hot_len: 0,
+        }
     }
 
     #[inline]
     pub fn clear(&mut self) {
         self.data.clear();
+        self.hot_len = 0;
     }
 
     /// Takes the entries out (in no particular order), leaving the list empty.
     pub fn take_entries(&mut self) -> Vec<Entry> {
-        core::mem::take(&mut self.data)
+        let mut all = core::mem::take(&mut self.data);
+        all.extend_from_slice(&self.hot[..self.hot_len]);
+        self.hot_len = 0;
+        all
     }
 
     /// Replaces the contents with `entries`, heapified in O(n) (bottom-up).
     pub fn set_entries(&mut self, entries: Vec<Entry>) {
         self.data = entries;
+        self.hot_len = 0;
         let n = self.data.len();
         for i in (0..n / 2).rev() {
             self.sift_down(i);
         }
+    }
+
+    /// Adds an entry.
+    #[inline]
+    pub fn push(&mut self, e: Entry) {
+        let hot_has_room = self.hot_len < HOT;
+        if hot_has_room && self.data.first().is_none_or(|top| e.before(top)) {
+            self.push_hot(e);
+        } else {
+            self.push_heap(e);
+        }
+    }
+
+    /// Inserts into the sorted hot buffer (largest first); `hot_len < HOT`.
+    #[inline]
+    fn push_hot(&mut self, e: Entry) {
+        let mut i = self.hot_len;
+        while i > 0 && self.hot[i - 1].before(&e) {
+            self.hot[i] = self.hot[i - 1];
+            i -= 1;
+        }
+        self.hot[i] = e;
+        self.hot_len += 1;
+    }
+
+    /// Removes the smallest entry.
+    #[inline]
+    pub fn pop(&mut self) -> Option<Entry> {
+        if self.hot_len > 0 {
+            let h = self.hot[self.hot_len - 1];
+            if self.data.first().is_none_or(|top| h.before(top)) {
+                self.hot_len -= 1;
+                return Some(h);
+            }
+        }
+        self.pop_heap()
     }
 
     fn sift_down(&mut self, mut hole: usize) {
@@ -83,7 +141,7 @@ impl OpenList {
     }
 
     #[inline]
-    pub fn push(&mut self, e: Entry) {
+    fn push_heap(&mut self, e: Entry) {
         self.data.push(e);
         let d = self.data.as_mut_slice();
         let mut hole = d.len() - 1;
@@ -106,7 +164,7 @@ impl OpenList {
     /// a leaf along the smaller children (one comparison per level), then the last entry is
     /// sifted up from there (usually zero or one level).
     #[inline]
-    pub fn pop(&mut self) -> Option<Entry> {
+    fn pop_heap(&mut self) -> Option<Entry> {
         let last = self.data.pop()?;
         let d = self.data.as_mut_slice();
         let n = d.len();
@@ -149,6 +207,31 @@ impl OpenList {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn hot_buffer_keeps_heap_order() {
+        // Descending pushes: each is below the top, so the hot buffer fills and overflows.
+        let mut h = OpenList::new();
+        let mut model = Vec::new();
+        for i in (0..200u32).rev() {
+            let e = Entry::new(u64::from(i / 3), i % 5, i);
+            h.push(e);
+            model.push(e);
+            if i % 7 == 0 {
+                model.sort();
+                assert_eq!(h.pop(), Some(model.remove(0)));
+            }
+        }
+        let mut taken = h.take_entries();
+        taken.sort();
+        model.sort();
+        assert_eq!(taken, model, "take_entries returns the hot entries too");
+        h.set_entries(taken);
+        for want in model {
+            assert_eq!(h.pop(), Some(want));
+        }
+        assert!(h.pop().is_none());
+    }
 
     #[test]
     fn set_entries_heapifies() {

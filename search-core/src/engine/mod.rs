@@ -352,33 +352,29 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 let ng = s.g.add_saturating(c);
                 let t = &mut self.slots[j as usize];
                 let stamp = t.stamp;
-                if stamp == closed {
-                    if ng < t.g {
-                        match params.closed {
-                            ClosedPolicy::Ignore => continue,
-                            ClosedPolicy::Reopen => {
-                                stats.reopened += 1;
-                                t.stamp = cur;
-                            }
-                            ClosedPolicy::Inconsistent => {
-                                stats.reopened += 1;
-                                t.g = ng;
-                                t.parent = slot;
-                                self.inconsistent.push(j);
-                                continue;
-                            }
-                        }
-                    } else {
-                        continue;
-                    }
-                } else if stamp >= base && stamp <= closed {
-                    if ng >= t.g {
-                        continue;
-                    }
-                    t.stamp = cur;
-                } else {
-                    t.stamp = cur;
+                // One hard-to-predict branch per successor instead of three: `seen` covers
+                // every stamp of this query (earlier iterations, open, closed), whose `g` is
+                // valid; an unseen node always improves. `|` on bools does not branch.
+                let seen = stamp.wrapping_sub(base) <= closed - base;
+                if !(!seen | (ng < t.g)) {
+                    continue;
                 }
+                if stamp == closed {
+                    // A cheaper path to an expanded node: only inconsistent heuristics or
+                    // ε > 1 get here.
+                    match params.closed {
+                        ClosedPolicy::Ignore => continue,
+                        ClosedPolicy::Reopen => stats.reopened += 1,
+                        ClosedPolicy::Inconsistent => {
+                            stats.reopened += 1;
+                            t.g = ng;
+                            t.parent = slot;
+                            self.inconsistent.push(j);
+                            continue;
+                        }
+                    }
+                }
+                t.stamp = cur;
                 t.g = ng;
                 t.parent = slot;
                 let f = ng.add_saturating(heuristic.estimate(m).weighted(weight));
