@@ -33,7 +33,8 @@ impl Cell {
 ///
 /// (0, 0) is the top-left cell, `x` is the column and `y` the row (the Moving AI convention).
 ///
-/// Memory: one byte per cell, plus a one-cell border.
+/// Memory: two bytes per cell (free flag and the neighbour mask, see
+/// [`GridMap::neighbour_mask`]), plus a one-cell border.
 ///
 /// ```
 /// use adfa_grid_maps::GridMap;
@@ -51,7 +52,22 @@ pub struct GridMap {
     height: u32,
     stride: usize,
     free: Vec<bool>,
+    /// Per padded cell: which of its eight neighbours are free (see
+    /// [`GridMap::neighbour_mask`]). Derived from `free`, kept in step by every setter.
+    neighbours: Vec<u8>,
 }
+
+/// Bit of each neighbour in a [`GridMap::neighbour_mask`], as (bit, dx, dy).
+pub const NEIGHBOUR_BITS: [(u8, i32, i32); 8] = [
+    (0, 0, -1),  // north
+    (1, 0, 1),   // south
+    (2, 1, 0),   // east
+    (3, -1, 0),  // west
+    (4, 1, -1),  // north-east
+    (5, -1, -1), // north-west
+    (6, 1, 1),   // south-east
+    (7, -1, 1),  // south-west
+];
 
 impl GridMap {
     /// A grid of `width × height` free cells.
@@ -77,12 +93,59 @@ impl GridMap {
                 cells[row..row + width as usize].fill(true);
             }
         }
-        Ok(GridMap {
+        let mut grid = GridMap {
             width,
             height,
             stride,
             free: cells,
+            neighbours: vec![0; padded],
+        };
+        grid.rebuild_neighbours();
+        Ok(grid)
+    }
+
+    /// Recomputes every neighbour mask from the free flags.
+    fn rebuild_neighbours(&mut self) {
+        let w = self.stride;
+        for y in 1..=self.height as usize {
+            for x in 1..=self.width as usize {
+                let i = y * w + x;
+                self.neighbours[i] = self.mask_of(i);
+            }
+        }
+    }
+
+    /// The neighbour mask of interior (map) cell `i`, computed from the free flags.
+    fn mask_of(&self, i: usize) -> u8 {
+        let w = self.stride as isize;
+        NEIGHBOUR_BITS.iter().fold(0, |m, &(bit, dx, dy)| {
+            let j = (i as isize + dy as isize * w + dx as isize) as usize;
+            m | (u8::from(self.free[j]) << bit)
         })
+    }
+
+    /// Sets the free flag of map cell `i` and the masks of the map cells around it.
+    fn write_free(&mut self, i: usize, free: bool) {
+        if self.free[i] == free {
+            return;
+        }
+        self.free[i] = free;
+        let w = self.stride as isize;
+        let (x, y) = ((i % self.stride) as i32, (i / self.stride) as i32);
+        let (max_x, max_y) = (self.width as i32, self.height as i32);
+        for &(bit, dx, dy) in &NEIGHBOUR_BITS {
+            // Padding cells keep mask 0.
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 1 || ny < 1 || nx > max_x || ny > max_y {
+                continue;
+            }
+            // The neighbour at (dx, dy) sees this cell in the opposite direction, whose bit
+            // is the partner of `bit` (pairs 0/1, 2/3, 4/7, 5/6).
+            let j = (i as isize + dy as isize * w + dx as isize) as usize;
+            let opposite = [1, 0, 3, 2, 7, 6, 5, 4][bit as usize];
+            let m = &mut self.neighbours[j];
+            *m = (*m & !(1 << opposite)) | (u8::from(free) << opposite);
+        }
     }
 
     /// Checks that a grid of this size can be represented and returns its padded cell count.
@@ -168,12 +231,13 @@ impl GridMap {
         self.cell(x, y).is_some_and(|c| self.is_free(c))
     }
 
-    /// Marks a cell free or blocked.
+    /// Marks a cell free or blocked. Ids outside the map (the padding; only reachable through
+    /// [`Cell::from_index`]) are left alone: the border stays blocked.
     #[inline]
     pub fn set(&mut self, cell: Cell, free: bool) {
-        let (x, y) = self.xy(cell);
-        debug_assert!(x < self.width && y < self.height);
-        self.free[cell.0 as usize] = free;
+        if self.contains(cell) {
+            self.write_free(cell.index(), free);
+        }
     }
 
     /// Marks the cell at `(x, y)` free or blocked.
@@ -187,8 +251,33 @@ impl GridMap {
             width: self.width,
             height: self.height,
         })?;
-        self.free[cell.0 as usize] = free;
+        self.write_free(cell.index(), free);
         Ok(())
+    }
+
+    /// Which of the eight neighbours of `cell` are free, one bit each as listed in
+    /// [`NEIGHBOUR_BITS`] (north, south, east, west, then the diagonals NE, NW, SE, SW).
+    /// Successor generation reads this one byte instead of eight flags. Padding ids read 0.
+    ///
+    /// ```
+    /// use adfa_grid_maps::GridMap;
+    /// let mut grid = GridMap::new(3, 3).unwrap();
+    /// grid.set_free(1, 0, false).unwrap(); // north of the centre
+    /// let centre = grid.cell(1, 1).unwrap();
+    /// assert_eq!(grid.neighbour_mask(centre), 0b1111_1110);
+    /// let corner = grid.cell(0, 0).unwrap();
+    /// assert_eq!(grid.neighbour_mask(corner), 0b0100_0010); // south, south-east
+    /// ```
+    #[inline]
+    pub fn neighbour_mask(&self, cell: Cell) -> u8 {
+        self.neighbours.get(cell.index()).copied().unwrap_or(0)
+    }
+
+    /// The padded neighbour-mask array, indexed by [`Cell::index`] (see
+    /// [`GridMap::neighbour_mask`]).
+    #[inline]
+    pub fn raw_neighbours(&self) -> &[u8] {
+        &self.neighbours
     }
 
     /// The padded free/blocked array, indexed by [`Cell::index`] (border cells are `false`).
@@ -243,6 +332,35 @@ mod tests {
         assert!(g.cell(3, 0).is_none());
         assert!(g.cell(0, 2).is_none());
         assert!(!g.is_free_xy(-1, -1));
+    }
+
+    #[test]
+    fn neighbour_masks_follow_every_change() {
+        let mut g = GridMap::new(7, 5).unwrap();
+        let mut state = 7u32;
+        for _ in 0..300 {
+            state = state.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            let (x, y) = ((state >> 8) % 7, (state >> 16) % 5);
+            if state % 3 == 0 {
+                let c = g.cell(i64::from(x), i64::from(y)).unwrap();
+                g.set(c, state % 2 == 0);
+            } else {
+                g.set_free(i64::from(x), i64::from(y), state % 2 == 0)
+                    .unwrap();
+            }
+            for c in g.cells() {
+                let (cx, cy) = g.xy(c);
+                let want = NEIGHBOUR_BITS.iter().fold(0u8, |m, &(bit, dx, dy)| {
+                    let free =
+                        g.is_free_xy(i64::from(cx) + i64::from(dx), i64::from(cy) + i64::from(dy));
+                    m | (u8::from(free) << bit)
+                });
+                assert_eq!(g.neighbour_mask(c), want, "cell ({cx}, {cy})");
+            }
+        }
+        // Padding ids are ignored by `set` and keep the border blocked.
+        g.set(Cell::from_index(0), true);
+        assert!(!g.raw()[0]);
     }
 
     #[test]

@@ -76,6 +76,58 @@ pub struct GridSpace<'g, C = f64> {
     connectivity: Connectivity,
     corners: CornerPolicy,
     costs: MoveCosts<C>,
+    /// Allowed moves for each neighbour mask (see [`move_table`]).
+    moves: &'static [u8; 256],
+}
+
+/// For each [`GridMap::neighbour_mask`], the moves allowed under a connectivity and corner
+/// policy (same bit layout): straight moves need their cell free, diagonal ones also need the
+/// corner policy's orthogonal cells.
+const fn move_table(connectivity: Connectivity, corners: CornerPolicy) -> [u8; 256] {
+    let mut table = [0u8; 256];
+    let mut m = 0;
+    while m < 256 {
+        let b = m as u8;
+        let mut moves = b & 0x0f;
+        if let Connectivity::Eight = connectivity {
+            // (diagonal bit, its two orthogonal bits): NE = N+E, NW = N+W, SE = S+E, SW = S+W.
+            let diagonals = [(4, 0, 2), (5, 0, 3), (6, 1, 2), (7, 1, 3)];
+            let mut j = 0;
+            while j < 4 {
+                let (dg, a, c) = diagonals[j];
+                let corner_ok = match corners {
+                    CornerPolicy::Never => has_bit(b, a) && has_bit(b, c),
+                    CornerPolicy::IfOneFree => has_bit(b, a) || has_bit(b, c),
+                    CornerPolicy::Always => true,
+                };
+                if has_bit(b, dg) && corner_ok {
+                    moves |= 1 << dg;
+                }
+                j += 1;
+            }
+        }
+        table[m] = moves;
+        m += 1;
+    }
+    table
+}
+
+const fn has_bit(mask: u8, k: u32) -> bool {
+    (mask >> k) & 1 == 1
+}
+
+static MOVES_FOUR: [u8; 256] = move_table(Connectivity::Four, CornerPolicy::Never);
+static MOVES_NEVER: [u8; 256] = move_table(Connectivity::Eight, CornerPolicy::Never);
+static MOVES_ONE_FREE: [u8; 256] = move_table(Connectivity::Eight, CornerPolicy::IfOneFree);
+static MOVES_ALWAYS: [u8; 256] = move_table(Connectivity::Eight, CornerPolicy::Always);
+
+fn moves_for(connectivity: Connectivity, corners: CornerPolicy) -> &'static [u8; 256] {
+    match (connectivity, corners) {
+        (Connectivity::Four, _) => &MOVES_FOUR,
+        (Connectivity::Eight, CornerPolicy::Never) => &MOVES_NEVER,
+        (Connectivity::Eight, CornerPolicy::IfOneFree) => &MOVES_ONE_FREE,
+        (Connectivity::Eight, CornerPolicy::Always) => &MOVES_ALWAYS,
+    }
 }
 
 impl<'g> GridSpace<'g, f64> {
@@ -98,12 +150,14 @@ impl<'g, C: Cost> GridSpace<'g, C> {
             connectivity,
             corners: CornerPolicy::Never,
             costs,
+            moves: moves_for(connectivity, CornerPolicy::Never),
         }
     }
 
     /// Replaces the corner-cutting policy.
     pub fn with_corners(mut self, corners: CornerPolicy) -> Self {
         self.corners = corners;
+        self.moves = moves_for(self.connectivity, corners);
         self
     }
 
@@ -143,40 +197,39 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
 
     #[inline]
     fn successors(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
-        let free = self.grid.raw();
+        let masks = self.grid.raw_neighbours();
         let i = node.index();
         let w = self.grid.stride();
         // Every map cell has its eight neighbours inside the padded storage (the blocked
         // border); anything else (a padding cell, an id past the end) has no successors.
-        if i <= w || i + w + 1 >= free.len() {
+        if i <= w || i + w + 1 >= masks.len() {
             return;
         }
-        let (n, s, e, west) = (free[i - w], free[i + w], free[i + 1], free[i - 1]);
-        let st = self.costs.straight;
-        // Branch-free: every candidate is written, and the count advances only for the free
-        // ones (obstacle patterns are unpredictable: branching here mispredicts about half
-        // the time on random maps).
+        // One byte says which neighbours are free; the table turns it into the allowed moves
+        // under this connectivity and corner policy.
+        let moves = self.moves[usize::from(masks[i])];
+        let (st, d) = (self.costs.straight, self.costs.diagonal);
+        // Branch-free: every candidate is written, and the count advances only for allowed
+        // moves (obstacle patterns are unpredictable: branching here mispredicts often on
+        // random maps).
         out.reserve(8);
         let len = out.len();
         let spare: &mut [MaybeUninit<(Cell, C)>; 8] = (&mut out.spare_capacity_mut()[..8])
             .try_into()
             .expect("reserved eight");
         let mut k = 0usize;
-        let mut put = |cell: usize, cost: C, ok: bool| {
+        let mut put = |cell: usize, cost: C, bit: u8| {
             spare[k & 7].write((Cell(cell as u32), cost));
-            k += usize::from(ok);
+            k += usize::from((moves >> bit) & 1);
         };
-        put(i - w, st, n);
-        put(i + w, st, s);
-        put(i + 1, st, e);
-        put(i - 1, st, west);
-        if self.connectivity == Connectivity::Eight {
-            let d = self.costs.diagonal;
-            put(i - w + 1, d, free[i - w + 1] & self.diagonal_ok(n, e));
-            put(i - w - 1, d, free[i - w - 1] & self.diagonal_ok(n, west));
-            put(i + w + 1, d, free[i + w + 1] & self.diagonal_ok(s, e));
-            put(i + w - 1, d, free[i + w - 1] & self.diagonal_ok(s, west));
-        }
+        put(i - w, st, 0);
+        put(i + w, st, 1);
+        put(i + 1, st, 2);
+        put(i - 1, st, 3);
+        put(i - w + 1, d, 4);
+        put(i - w - 1, d, 5);
+        put(i + w + 1, d, 6);
+        put(i + w - 1, d, 7);
         // SAFETY: `put` wrote the spare slots 0..k (k ≤ 8 ≤ the reserved capacity) before
         // advancing past them, so the first `len + k` elements are initialised.
         unsafe { out.set_len(len + k) };

@@ -172,18 +172,32 @@ impl OpenList {
             return Some(last);
         }
         let top = d[0];
+        // The descent works on byte offsets (the children of the entry at offset `o` are at
+        // `2·o + 16` and `2·o + 32`): no index scaling in the loop.
+        const SIZE: usize = core::mem::size_of::<Entry>();
+        let end = n * SIZE;
+        let base = d.as_mut_ptr().cast::<u8>();
         let mut hole = 0;
-        let mut child = 1;
-        while child + 1 < n {
-            // SAFETY: child + 1 < n, so both children are in bounds; hole < child.
+        let mut child = SIZE;
+        while child + SIZE < end {
+            // SAFETY: child + SIZE < end = n·SIZE, so both children are whole entries inside
+            // `d`; hole < child. Offsets are multiples of SIZE, so the pointers are aligned.
             unsafe {
-                let right_smaller = d.get_unchecked(child + 1).before(d.get_unchecked(child));
-                let c = child + usize::from(right_smaller);
-                *d.get_unchecked_mut(hole) = *d.get_unchecked(c);
+                let left = *base.add(child).cast::<Entry>();
+                let right = *base.add(child + SIZE).cast::<Entry>();
+                let right_smaller = right.before(&left);
+                let (c, v) = if right_smaller {
+                    (child + SIZE, right)
+                } else {
+                    (child, left)
+                };
+                *base.add(hole).cast::<Entry>() = v;
                 hole = c;
             }
-            child = 2 * hole + 1;
+            child = 2 * hole + SIZE;
         }
+        let mut hole = hole / SIZE;
+        let child = child / SIZE;
         if child + 1 == n {
             d[hole] = d[child];
             hole = child;
