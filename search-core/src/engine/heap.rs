@@ -1,12 +1,17 @@
-//! The open list: a binary min-heap of 16-byte entries with lazy deletion, behind a small
+//! The open list: a 4-ary min-heap of 16-byte entries with lazy deletion, behind a small
 //! sorted buffer for entries that are popped next anyway (see [`OpenList`]).
 //!
-//! Entries are single `u128`s, so ordering two of them is one integer comparison; pops use
-//! Floyd's bottom-up sift (the whole search ran 14 % fewer instructions than with the textbook
-//! sift-down, on random512-30-0 under callgrind). Measured
-//! against `std::collections::BinaryHeap` with (f, g, slot) entries and against 4- and 8-ary
-//! layouts on random512-30-0 (user time of 120 long queries: binary u128 1.20–1.30 s, 4-ary
-//! 1.29–1.42 s, std 1.53 s), the binary layout was fastest.
+//! Entries are single `u128`s, so ordering two of them is one integer comparison. Pops use
+//! Floyd's bottom-up sift: the hole walks to a leaf along the smallest children, then the
+//! last entry sifts up (usually zero or one level).
+//!
+//! Why 4-ary: a pop is a chain of dependent loads and compares, one per level, and that
+//! chain (not the instruction count) bounds the search. Four children per node halve the
+//! levels; the minimum of four is two independent compares and a third, without branches.
+//! It runs more instructions than the binary layout (1.32 G against 1.19 G under callgrind,
+//! 20 long random512-30-0 queries twice) but less time (the fastest of ten runs: 70–74 ms
+//! against 74–79 ms, u32 costs). Measured and dropped: `std::collections::BinaryHeap`, a
+//! binary heap (faster before the hot buffer), 8-ary, and a radix heap.
 
 /// One open-list entry packed into a `u128`: priority `f` (high 64 bits), the complement of
 /// the tie-break key (larger tie first: the deepest node wins among equal `f`), then the slot
@@ -35,7 +40,7 @@ impl Entry {
 /// Capacity of the hot buffer in front of the heap.
 const HOT: usize = 16;
 
-/// A binary min-heap ordered by [`Entry::before`], fronted by a small sorted "hot" buffer.
+/// A 4-ary min-heap ordered by [`Entry::before`], fronted by a small sorted "hot" buffer.
 ///
 /// On grids with an octile heuristic and ties toward larger `g`, about a quarter of the
 /// entries pushed are already smaller than the heap's top (a successor with the same `f` and
@@ -43,17 +48,28 @@ const HOT: usize = 16;
 /// last: inserting the newest, deepest entry is usually an append) and skip the heap both
 /// ways. `pop` takes the smaller of the buffer's last entry and the heap's top, so the order
 /// is exactly the heap order over both.
+///
+/// The heap array always ends with `ARITY` sentinels, so every group of children read
+/// during a pop is complete.
 #[derive(Clone, Debug)]
 pub(crate) struct OpenList {
+    /// `len` heap entries, then `ARITY` sentinels.
     data: Vec<Entry>,
+    len: usize,
     hot: [Entry; HOT],
     hot_len: usize,
 }
 
+/// Children per heap node.
+const ARITY: usize = 4;
+/// Above every real entry (real slots are below `u32::MAX`).
+const SENTINEL: Entry = Entry(u128::MAX);
+
 impl OpenList {
     pub fn new() -> Self {
         OpenList {
-            data: Vec::new(),
+            data: vec![SENTINEL; ARITY],
+            len: 0,
             hot: [Entry(0); HOT],
             hot_len: 0,
         }
@@ -62,23 +78,27 @@ impl OpenList {
     #[inline]
     pub fn clear(&mut self) {
         self.data.clear();
+        self.data.resize(ARITY, SENTINEL);
+        self.len = 0;
         self.hot_len = 0;
     }
 
     /// Takes the entries out (in no particular order), leaving the list empty.
     pub fn take_entries(&mut self) -> Vec<Entry> {
         let mut all = core::mem::take(&mut self.data);
+        all.truncate(self.len);
         all.extend_from_slice(&self.hot[..self.hot_len]);
-        self.hot_len = 0;
+        self.clear();
         all
     }
 
     /// Replaces the contents with `entries`, heapified in O(n) (bottom-up).
     pub fn set_entries(&mut self, entries: Vec<Entry>) {
         self.data = entries;
+        self.len = self.data.len();
+        self.data.extend([SENTINEL; ARITY]);
         self.hot_len = 0;
-        let n = self.data.len();
-        for i in (0..n / 2).rev() {
+        for i in (0..self.len.div_ceil(ARITY)).rev() {
             self.sift_down(i);
         }
     }
@@ -87,7 +107,7 @@ impl OpenList {
     #[inline]
     pub fn push(&mut self, e: Entry) {
         let hot_has_room = self.hot_len < HOT;
-        if hot_has_room && self.data.first().is_none_or(|top| e.before(top)) {
+        if hot_has_room && e.before(&self.data[0]) {
             self.push_hot(e);
         } else {
             self.push_heap(e);
@@ -111,7 +131,7 @@ impl OpenList {
     pub fn pop(&mut self) -> Option<Entry> {
         if self.hot_len > 0 {
             let h = self.hot[self.hot_len - 1];
-            if self.data.first().is_none_or(|top| h.before(top)) {
+            if h.before(&self.data[0]) {
                 self.hot_len -= 1;
                 return Some(h);
             }
@@ -120,101 +140,100 @@ impl OpenList {
     }
 
     fn sift_down(&mut self, mut hole: usize) {
+        let n = self.len;
         let d = self.data.as_mut_slice();
-        let n = d.len();
         let e = d[hole];
         loop {
-            let mut child = 2 * hole + 1;
-            if child >= n {
+            let first = ARITY * hole + 1;
+            if first >= n {
                 break;
             }
-            if child + 1 < n && d[child + 1].before(&d[child]) {
-                child += 1;
-            }
-            if !d[child].before(&e) {
+            let (c, v) = min_of_four(d, first);
+            if !v.before(&e) {
                 break;
             }
-            d[hole] = d[child];
-            hole = child;
+            d[hole] = v;
+            hole = c;
         }
         d[hole] = e;
     }
 
     #[inline]
     fn push_heap(&mut self, e: Entry) {
-        self.data.push(e);
+        self.data.push(SENTINEL);
         let d = self.data.as_mut_slice();
-        let mut hole = d.len() - 1;
-        // Sift up with a hole: move parents down until `e` fits.
+        let mut hole = self.len;
+        self.len += 1;
         while hole > 0 {
-            let parent = (hole - 1) / 2;
-            // SAFETY: parent < hole < d.len().
-            let p = unsafe { *d.get_unchecked(parent) };
+            let parent = (hole - 1) / ARITY;
+            let p = d[parent];
             if !e.before(&p) {
                 break;
             }
-            // SAFETY: hole < d.len().
-            unsafe { *d.get_unchecked_mut(hole) = p };
+            d[hole] = p;
             hole = parent;
         }
         d[hole] = e;
     }
 
-    /// Removes the smallest entry. Floyd's variant: the hole left by the root walks down to
-    /// a leaf along the smaller children (one comparison per level), then the last entry is
-    /// sifted up from there (usually zero or one level).
+    /// Removes the smallest heap entry (Floyd's variant, see the module docs).
     #[inline]
     fn pop_heap(&mut self) -> Option<Entry> {
-        let last = self.data.pop()?;
-        let d = self.data.as_mut_slice();
-        let n = d.len();
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        let n = self.len;
+        let top = self.data[0];
+        let last = self.data[n];
+        self.data[n] = SENTINEL;
+        self.data.pop();
         if n == 0 {
-            return Some(last);
+            return Some(top);
         }
-        let top = d[0];
-        // The descent works on byte offsets (the children of the entry at offset `o` are at
-        // `2·o + 16` and `2·o + 32`): no index scaling in the loop.
-        const SIZE: usize = core::mem::size_of::<Entry>();
-        let end = n * SIZE;
-        let base = d.as_mut_ptr().cast::<u8>();
+        let d = self.data.as_mut_slice();
         let mut hole = 0;
-        let mut child = SIZE;
-        while child + SIZE < end {
-            // SAFETY: child + SIZE < end = n·SIZE, so both children are whole entries inside
-            // `d`; hole < child. Offsets are multiples of SIZE, so the pointers are aligned.
-            unsafe {
-                let left = *base.add(child).cast::<Entry>();
-                let right = *base.add(child + SIZE).cast::<Entry>();
-                let right_smaller = right.before(&left);
-                let (c, v) = if right_smaller {
-                    (child + SIZE, right)
-                } else {
-                    (child, left)
-                };
-                *base.add(hole).cast::<Entry>() = v;
-                hole = c;
+        loop {
+            let first = ARITY * hole + 1;
+            if first >= n {
+                break;
             }
-            child = 2 * hole + SIZE;
-        }
-        let mut hole = hole / SIZE;
-        let child = child / SIZE;
-        if child + 1 == n {
-            d[hole] = d[child];
-            hole = child;
+            let (c, v) = min_of_four(d, first);
+            d[hole] = v;
+            hole = c;
         }
         while hole > 0 {
-            let parent = (hole - 1) / 2;
-            // SAFETY: parent < hole < n.
-            let p = unsafe { *d.get_unchecked(parent) };
+            let parent = (hole - 1) / ARITY;
+            let p = d[parent];
             if !last.before(&p) {
                 break;
             }
-            // SAFETY: hole < n.
-            unsafe { *d.get_unchecked_mut(hole) = p };
+            d[hole] = p;
             hole = parent;
         }
         d[hole] = last;
         Some(top)
+    }
+}
+
+/// The smallest of the four entries from `first` (index and value), without branches.
+#[inline(always)]
+fn min_of_four(d: &[Entry], first: usize) -> (usize, Entry) {
+    let g: &[Entry; 4] = d[first..first + 4].try_into().expect("four children");
+    let (ia, va) = if g[1].before(&g[0]) {
+        (1, g[1])
+    } else {
+        (0, g[0])
+    };
+    let (ic, vc) = if g[3].before(&g[2]) {
+        (3, g[3])
+    } else {
+        (2, g[2])
+    };
+    if vc.before(&va) {
+        (first + ic, vc)
+    } else {
+        (first + ia, va)
     }
 }
 
