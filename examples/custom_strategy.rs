@@ -4,10 +4,12 @@
 //!    user writes, stacked onto a grid with `Layered`;
 //! 2. a user-defined search strategy (`PathSearch`): weighted A* first, then — if the budget
 //!    allows — plain A*, keeping the better path ("two-shot anytime");
-//! 3. a user-defined relay policy on a path: the turning point with the most clearance.
+//! 3. a user-defined turning rule (which path nodes may be relay points): direction changes
+//!    with enough clearance, plugged into the library's splicing replanner.
 //!
 //! Run: `cargo run --example custom_strategy`
 
+use adfa::core::replan::{Replanner, Splicing, TurningRule};
 use adfa::core::{
     BestFirst, Budget, DenseSpace, Goal, Heuristic, Layered, NodeCost, PathSearch, SearchError,
     SearchOutcome, SearchParams, Target, astar, path_cost,
@@ -60,6 +62,31 @@ impl NodeCost<Cell, f64> for WallPenalty {
     fn entry_cost(&self, c: Cell) -> Option<f64> {
         let d = self.distance[c.index()];
         Some(self.weight * f64::from(self.radius.saturating_sub(d)))
+    }
+}
+
+/// The grid with the user's layer, as the replanner sees it.
+type Walled<'g> = Layered<GridSpace<'g, f64>, WallPenalty>;
+
+/// Turning points (direction changes) with at least `min_clearance` cells to the nearest
+/// wall: a user-defined choice of relay candidates.
+struct OpenTurns {
+    min_clearance: u32,
+}
+
+impl TurningRule<Walled<'_>> for OpenTurns {
+    fn mark(&self, space: &Walled<'_>, path: &[Cell], _: &[f64], _: &[f64], out: &mut Vec<bool>) {
+        let grid = space.inner.grid();
+        let step = |a: Cell, b: Cell| {
+            let ((ax, ay), (bx, by)) = (grid.xy(a), grid.xy(b));
+            (i64::from(bx) - i64::from(ax), i64::from(by) - i64::from(ay))
+        };
+        out.clear();
+        out.resize(path.len(), false);
+        for i in 1..path.len().saturating_sub(1) {
+            out[i] = step(path[i - 1], path[i]) != step(path[i], path[i + 1])
+                && space.layer.clearance(path[i]) >= self.min_clearance;
+        }
     }
 }
 
@@ -167,35 +194,42 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let best = check.solution().ok_or("no path")?.cost;
     assert!(o.cost.unwrap_or(f64::INFINITY) <= best + 1e-9);
 
-    // A user relay policy: among the path's turning points (direction changes), the one with
-    // the most clearance (ties: the later one).
-    // TODO(lead): plug this in as the relay policy of SplicingReplanner once merged.
-    let turning: Vec<usize> = (1..path.len().saturating_sub(1))
-        .filter(|&i| {
-            let (a, b, c) = (grid.xy(path[i - 1]), grid.xy(path[i]), grid.xy(path[i + 1]));
-            let d1 = (
-                i64::from(b.0) - i64::from(a.0),
-                i64::from(b.1) - i64::from(a.1),
-            );
-            let d2 = (
-                i64::from(c.0) - i64::from(b.0),
-                i64::from(c.1) - i64::from(b.1),
-            );
-            d1 != d2
-        })
-        .collect();
-    let relay = turning
-        .iter()
-        .copied()
-        .max_by_key(|&i| (penalty.clearance(path[i]), i));
-    if let Some(i) = relay {
-        println!(
-            "relay policy: {} turning points; most open one at path index {i} {:?} (clearance {})",
-            turning.len(),
-            grid.xy(path[i]),
-            penalty.clearance(path[i])
-        );
+    // A user turning rule: relay candidates are the path's direction changes with at least
+    // `min_clearance` cells of clearance, read from the layer of the space the replanner is
+    // given. Plugged into the library's splicing replanner (DA*, MinF relay).
+    let mut da = Splicing::da(|s: &Walled<'_>, goal: Cell| Octile::new(&s.inner, goal))
+        .with_turning_rule(OpenTurns { min_clearance: 3 });
+    let first = da.plan(&layered, start, goal)?;
+    let old: Vec<Cell> = da.path().to_vec();
+    // A crate lands in the middle of the path; the map and the layer are rebuilt.
+    let mut changed_grid = grid.clone();
+    let (cx, cy) = grid.xy(old[old.len() / 2]);
+    let mut changed = Vec::new();
+    for dy in -1..=1 {
+        for dx in -1..=1 {
+            let (x, y) = (i64::from(cx) + dx, i64::from(cy) + dy);
+            if let Some(c) = grid.cell(x, y) {
+                changed_grid.set(c, false);
+                changed.push(c);
+            }
+        }
     }
+    let changed_space = GridSpace::eight(&changed_grid);
+    let changed_layered = Layered::new(changed_space, WallPenalty::new(&changed_grid, 4, 0.5));
+    let again = da.update(&changed_layered, start, &changed)?;
+    let relay = again.relay.ok_or("no relay: the path was kept")?;
+    let spliced = da.path();
+    assert!(path_cost(&changed_layered, spliced).is_some());
+    assert!(spliced.iter().all(|&c| changed_grid.is_free(c)));
+    println!(
+        "splicing:   {:?} at relay {:?} (clearance {}), cost {:.2} -> {:.2}, {} expansions",
+        again.action,
+        grid.xy(relay),
+        changed_layered.layer.clearance(relay),
+        first.cost.unwrap_or(f64::NAN),
+        again.cost.unwrap_or(f64::NAN),
+        again.stats.expanded
+    );
     Ok(())
 }
 

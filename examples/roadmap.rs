@@ -1,11 +1,14 @@
 //! Planning a rectangular robot through a polygon map on a probabilistic roadmap, then adding
-//! an obstacle and re-planning from a relay point (a turning point before the blockage).
+//! an obstacle and re-planning by splicing (DA*): the relay point is a geometric turning point
+//! before the blockage.
 //!
 //! Run: `cargo run --example roadmap`
 
+use adfa::core::replan::{Replanner, Splicing};
 use adfa::core::{Engine, SearchParams, Target, path_cost};
 use adfa::footprint::roadmap::{
-    Bounds, NodeId, Polygon, PrmConfig, Roadmap, RoadmapConfig, VisibilityConfig,
+    Bounds, DirectionChange, EuclideanTo, NodeId, Polygon, PrmConfig, Roadmap, RoadmapConfig,
+    VisibilityConfig,
 };
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -41,64 +44,59 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let goal = roadmap
         .nearest_free_node([29.0, 1.0])
         .ok_or("no goal node")?;
-    let mut engine = Engine::new();
-    let r = engine.search(
-        &roadmap,
-        start,
-        &Target(goal),
-        &roadmap.euclidean(goal),
-        &SearchParams::astar(),
-    )?;
-    let path = r.solution().ok_or("no path")?.clone();
-    let turns = roadmap.turning_points(&path.nodes, 10f64.to_radians());
+    // DA* on the roadmap: the splicing replanner with the straight-line heuristic, relay
+    // candidates at the path's geometric turning points (direction change above 10°).
+    let mut da = Splicing::da(EuclideanTo).with_turning_rule(DirectionChange {
+        min_angle: 10f64.to_radians(),
+    });
+    let first = da.plan(&roadmap, start, goal)?;
+    let path: Vec<NodeId> = da.path().to_vec();
+    let first_cost = first.cost.ok_or("no path")?;
     println!(
         "path: {} nodes, {:.2} m, {} expansions, {} turning points",
-        path.nodes.len(),
-        path.cost,
-        r.stats.expanded,
-        turns.len()
+        path.len(),
+        first_cost,
+        first.stats.expanded,
+        roadmap.turning_points(&path, 10f64.to_radians()).len()
     );
 
-    // A crate falls onto the path, halfway along.
+    // The robot walks a quarter of the way; then a crate falls onto the path, halfway along.
+    let walker = path[path.len() / 4];
     let mid = roadmap
-        .position(path.nodes[path.nodes.len() / 2])
+        .position(path[path.len() / 2])
         .ok_or("unknown node")?;
     let crate_ = Polygon::rectangle([mid[0] - 0.8, mid[1] - 0.8], [mid[0] + 0.8, mid[1] + 0.8])?;
     let (crate_id, changes) = roadmap.add_obstacle(crate_)?;
-    let keep = changes.valid_prefix(&path.nodes);
+    let ahead = &path[path.len() / 4..];
     println!(
-        "crate: {} edges and {} nodes blocked; the old path stays valid for {} of {} nodes",
+        "crate: {} edges and {} nodes blocked; the path ahead stays valid for {} of {} nodes",
         changes.blocked_edges().count(),
         changes.blocked_nodes().count(),
-        keep,
-        path.nodes.len()
+        changes.valid_prefix(ahead),
+        ahead.len()
     );
-    assert!(changes.invalidates(&path.nodes));
-    assert!(path_cost(&roadmap, &path.nodes).is_none());
+    assert!(changes.invalidates(ahead));
+    assert!(path_cost(&roadmap, ahead).is_none());
 
-    // Re-plan from a relay: the last turning point strictly inside the valid prefix (or the
-    // start), keep the old path up to it, search the rest, splice.
-    // TODO(lead): switch to SplicingReplanner once merged.
-    let relay = turns
-        .iter()
-        .copied()
-        .filter(|&i| i + 1 < keep)
-        .max()
-        .unwrap_or(0);
-    let r = engine.search(
+    // Re-plan: keep the path up to a relay point before the crate, search from there, splice.
+    let again = da.update(&roadmap, walker, &changes.touched_nodes())?;
+    let spliced = da.path();
+    let cost = again.cost.ok_or("no way around the crate")?;
+    assert_eq!(spliced.first(), Some(&walker));
+    assert_eq!(spliced.last(), Some(&goal));
+    let walked = path_cost(&roadmap, spliced).ok_or("spliced path invalid")?;
+    assert!((walked - cost).abs() <= 1e-9 * cost.max(1.0));
+    let fresh = Engine::new().search(
         &roadmap,
-        path.nodes[relay],
+        walker,
         &Target(goal),
         &roadmap.euclidean(goal),
         &SearchParams::astar(),
     )?;
-    let tail = r.solution().ok_or("no way around the crate")?;
-    let mut spliced: Vec<NodeId> = path.nodes[..relay].to_vec();
-    spliced.extend_from_slice(&tail.nodes);
-    let cost = path_cost(&roadmap, &spliced).ok_or("spliced path invalid")?;
+    let optimal = fresh.solution().ok_or("no path from the robot")?.cost;
     println!(
-        "re-planned from node {relay} of the old path: {:.2} m ({} expansions)",
-        cost, r.stats.expanded
+        "{:?} from relay {:?}: {:.2} m ({} expansions; a fresh A* from the robot: {:.2} m, {} expansions)",
+        again.action, again.relay, cost, again.stats.expanded, optimal, fresh.stats.expanded
     );
 
     // Removing the crate frees exactly what it blocked.
@@ -117,7 +115,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (s, g) = (vis.add_node([1.0, 1.0])?, vis.add_node([29.0, 1.0])?);
     vis.connect_visible(s)?;
     vis.connect_visible(g)?;
-    let r = engine.search(
+    let r = Engine::new().search(
         &vis,
         s,
         &Target(g),
@@ -130,7 +128,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         vis.node_count(),
         vis.edge_count(),
         p.cost,
-        path.cost
+        first_cost
     );
     Ok(())
 }

@@ -1,9 +1,13 @@
 //! Obstacle edits: the change set is exactly the difference in usability, removal restores
-//! the roadmap, and re-planning (and a hand-made splice from a turning point) gives valid paths.
+//! the roadmap, and re-planning (a hand-made splice from a turning point, and the splicing
+//! replanner with geometric turning points, splicing to the goal and back onto the old path)
+//! gives valid paths.
 
 use adfa_footprint::roadmap::{
-    Bounds, NodeId, Polygon, PrmConfig, Roadmap, RoadmapChange, RoadmapConfig, turning_points,
+    Bounds, DirectionChange, EuclideanTo, NodeId, Polygon, PrmConfig, Roadmap, RoadmapChange,
+    RoadmapConfig, turning_points,
 };
+use adfa_search_core::replan::{ReplanAction, Replanner, SpliceTarget, Splicing};
 use adfa_search_core::{
     DenseSpace, Engine, SearchParams, SearchSpace, Target, ZeroHeuristic, astar, costs_agree,
     path_cost,
@@ -90,8 +94,9 @@ proptest! {
 
     /// Plan, add an obstacle, re-plan: the old path is kept exactly when the change set says
     /// it is unaffected; any new path is valid on the current roadmap and optimal. A splice
-    /// from the last turning point inside the valid prefix is valid too.
-    /// TODO(lead): run the SplicingReplanner here once merged, with the same checks.
+    /// from the last turning point inside the valid prefix is valid too, and so is every path
+    /// of the splicing replanner (both splice targets), which keeps the old path exactly when
+    /// it is unaffected.
     #[test]
     fn replanning_after_an_obstacle_gives_valid_paths(seed in 0u64..50, poly in obstacle()) {
         let mut rm = base_roadmap(seed);
@@ -99,7 +104,40 @@ proptest! {
         let Some(g) = rm.nearest_free_node([19.0, 19.0]) else { return Ok(()) };
         let r = astar(&rm, s, g, rm.euclidean(g)).unwrap();
         let Some(old) = r.solution().cloned() else { return Ok(()) };
+        let turning = DirectionChange { min_angle: 5f64.to_radians() };
+        let mut to_goal = Splicing::da(EuclideanTo).with_turning_rule(turning);
+        let mut rejoin = Splicing::da(EuclideanTo)
+            .with_turning_rule(turning)
+            .with_target(SpliceTarget::Rejoin);
+        for da in [&mut to_goal, &mut rejoin] {
+            let first = da.plan(&rm, s, g).unwrap();
+            prop_assert!(costs_agree(first.cost.unwrap(), old.cost, 1e-9));
+        }
         let (_, changes) = rm.add_obstacle(poly).unwrap();
+        let touched = changes.touched_nodes();
+        for da in [&mut to_goal, &mut rejoin] {
+            if !rm.is_node_free(s) {
+                prop_assert!(da.update(&rm, s, &touched).is_err(), "a blocked robot node is refused");
+                continue;
+            }
+            let out = da.update(&rm, s, &touched).unwrap();
+            let kept = out.action == ReplanAction::Kept;
+            prop_assert_eq!(kept, !changes.invalidates(&old.nodes), "{:?}", out.action);
+            let fresh = astar(&rm, s, g, rm.euclidean(g)).unwrap();
+            match (out.cost, fresh.solution()) {
+                (Some(c), Some(p)) => {
+                    let path = da.path();
+                    prop_assert_eq!(path.first(), Some(&s));
+                    prop_assert_eq!(path.last(), Some(&g));
+                    let walked = path_cost(&rm, path);
+                    prop_assert!(walked.is_some(), "replanned path invalid");
+                    prop_assert!(costs_agree(walked.unwrap(), c, 1e-9));
+                    prop_assert!(c + 1e-9 >= p.cost, "cheaper than the optimum");
+                }
+                (None, None) => prop_assert!(da.path().is_empty()),
+                (got, want) => prop_assert!(false, "replanner {:?}, fresh A* {:?}", got, want.map(|p| p.cost)),
+            }
+        }
         let walked = path_cost(&rm, &old.nodes);
         if changes.invalidates(&old.nodes) {
             prop_assert!(walked.is_none(), "an invalidated path still walks");

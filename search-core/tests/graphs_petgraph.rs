@@ -1,8 +1,10 @@
 //! The petgraph adapter against petgraph's own algorithms on random graphs.
 
+use adfa_search_core::replan::{Replanner, SpliceTarget, Splicing};
 use adfa_search_core::{
-    Budget, DenseSpace, Engine, PathSearch, PetgraphSpace, Predecessors, SearchError, SearchParams,
-    SearchSpace, Target, ZeroHeuristic, costs_agree, path_cost,
+    AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, Engine, EpsList, Heuristic,
+    HeuristicFactory, PathSearch, PetgraphSpace, Predecessors, RestartingWeighted, SearchError,
+    SearchParams, SearchSpace, Target, ZeroHeuristic, adapters, costs_agree, path_cost,
 };
 use petgraph::csr::Csr;
 use petgraph::graph::{DiGraph, NodeIndex, UnGraph};
@@ -147,7 +149,6 @@ proptest! {
     }
 
     /// The weighted-A* bound on graphs: cost ≤ ε · optimal, and the engine reports ε.
-    /// (TODO(lead): add the anytime driver's per-iteration bound here once it is merged.)
     #[test]
     fn weighted_astar_bound_holds((pts, raw) in geometric_graph(), s in 0usize..30, t in 0usize..30, eps in 1.0..4.0f64) {
         let n = pts.len();
@@ -169,6 +170,120 @@ proptest! {
             }
             (None, None) => {}
             (a, b) => prop_assert!(false, "{:?} vs {:?}", a, b),
+        }
+    }
+
+    /// The anytime drivers on graphs, as on grids: every improvement costs at most ε × the
+    /// optimum (Dijkstra), its reported bound is never below the true ratio nor above ε, each
+    /// one lowers the cost or the bound, and the last one (ε = 1) is optimal.
+    #[test]
+    fn anytime_bounds_hold((pts, raw) in geometric_graph(), s in 0usize..30, t in 0usize..30, fine in any::<bool>()) {
+        let n = pts.len();
+        let (s, t) = (NodeIndex::new(s % n), NodeIndex::new(t % n));
+        let mut g = UnGraph::<(f64, f64), f64>::new_undirected();
+        for &p in &pts { g.add_node(p); }
+        for (a, b, c) in weighted_edges(&pts, &raw) { g.add_edge(a.into(), b.into(), c); }
+        let space = PetgraphSpace::weights(&g);
+        let h = |m: NodeIndex| dist(g[m], g[t]);
+        let opt = Engine::new().search(&space, s, &Target(t), &ZeroHeuristic, &SearchParams::astar()).unwrap();
+        let schedule = if fine { "3,2.5,2,1.5,1.25,1.1,1" } else { "2.5,1.5,1" };
+        let cfg = AnytimeConfig::new(schedule.parse::<EpsList>().unwrap());
+        let runs = [
+            AraStar::new(cfg.clone()).run(&space, s, &Target(t), &h, &Budget::unlimited()).unwrap(),
+            RestartingWeighted::new(cfg).run(&space, s, &Target(t), &h, &Budget::unlimited()).unwrap(),
+        ];
+        for r in runs {
+            let Some(best) = opt.solution() else {
+                prop_assert!(r.solution().is_none() && r.improvements.is_empty());
+                continue;
+            };
+            prop_assert!(!r.improvements.is_empty());
+            let (mut last, mut last_bound) = (f64::INFINITY, f64::INFINITY);
+            for imp in &r.improvements {
+                let ratio = if best.cost > 0.0 { imp.cost / best.cost } else { 1.0 };
+                prop_assert!(imp.cost <= imp.eps * best.cost + 1e-9, "{imp:?} vs optimum {}", best.cost);
+                prop_assert!(imp.bound + 1e-9 >= ratio, "bound {} below the true ratio {ratio}", imp.bound);
+                prop_assert!(imp.bound <= imp.eps + 1e-12 && imp.bound >= 1.0);
+                prop_assert!(imp.cost < last || (imp.cost == last && imp.bound < last_bound), "{imp:?} improves nothing");
+                (last, last_bound) = (imp.cost, imp.bound);
+            }
+            let p = r.solution().unwrap();
+            prop_assert!(costs_agree(p.cost, best.cost, 1e-9), "{} vs optimum {}", p.cost, best.cost);
+            prop_assert!(costs_agree(path_cost(&space, &p.nodes).unwrap(), p.cost, 1e-9));
+        }
+    }
+
+    /// Splicing on a petgraph graph whose edges disappear between calls (a new adapter over
+    /// the edited graph each time; node indices stay stable in a `StableGraph`): every path
+    /// is valid on the current graph, starts at the robot, ends at the goal and costs no less
+    /// than the optimum, for both splice targets.
+    #[test]
+    fn splicing_holds_on_changing_graphs((pts, raw) in geometric_graph(), s in 0usize..30, t in 0usize..30, cuts in prop::collection::vec(any::<prop::sample::Index>(), 1..4)) {
+        let n = pts.len();
+        let (s, t) = (NodeIndex::new(s % n), NodeIndex::new(t % n));
+        let mut g = Stable::default();
+        for &p in &pts { g.add_node(p); }
+        for (a, b, c) in weighted_edges(&pts, &raw) { g.add_edge(a.into(), b.into(), c); }
+        for target in [SpliceTarget::Goal, SpliceTarget::Rejoin] {
+            let mut g = g.clone();
+            let mut da = Splicing::da(EuclidToNode).with_target(target);
+            let first = da.plan(&PetgraphSpace::weights(&g), s, t).unwrap();
+            if first.cost.is_none() { continue; }
+            for cut in &cuts {
+                // Remove an edge of the current path (if it still has one).
+                let path = da.path().to_vec();
+                if path.len() < 2 { break; }
+                let i = cut.index(path.len() - 1);
+                if let Some(e) = g.find_edge(path[i], path[i + 1]) { g.remove_edge(e); }
+                let space = PetgraphSpace::weights(&g);
+                let out = da.update(&space, path[0], &[path[i], path[i + 1]]).unwrap();
+                let fresh = Engine::new().search(&space, path[0], &Target(t), &ZeroHeuristic, &SearchParams::astar()).unwrap();
+                match (out.cost, fresh.solution()) {
+                    (Some(c), Some(p)) => {
+                        let now = da.path();
+                        prop_assert_eq!(now.first(), Some(&path[0]));
+                        prop_assert_eq!(now.last(), Some(&t));
+                        let walked = path_cost(&space, now);
+                        prop_assert!(walked.is_some(), "spliced path invalid");
+                        prop_assert!(costs_agree(walked.unwrap(), c, 1e-9));
+                        prop_assert!(c + 1e-9 >= p.cost);
+                    }
+                    (None, None) => break,
+                    (a, b) => prop_assert!(false, "{:?} vs {:?}", a, b.map(|p| p.cost)),
+                }
+            }
+        }
+    }
+}
+
+type Stable = petgraph::stable_graph::StableUnGraph<(f64, f64), f64>;
+type StableSpace<'g> = PetgraphSpace<&'g Stable, adapters::Weight, f64>;
+
+/// Straight-line distance to a node, reading positions from the graph the replanner is
+/// given: a heuristic that borrows the space.
+struct EuclidToNode;
+
+struct EuclidTo<'g> {
+    graph: &'g Stable,
+    goal: (f64, f64),
+}
+
+impl Heuristic<NodeIndex, f64> for EuclidTo<'_> {
+    fn estimate(&self, m: NodeIndex) -> f64 {
+        dist(self.graph[m], self.goal)
+    }
+}
+
+impl<'g> HeuristicFactory<StableSpace<'g>> for EuclidToNode {
+    type Heuristic<'s>
+        = EuclidTo<'g>
+    where
+        'g: 's;
+    fn toward<'s>(&self, space: &'s StableSpace<'g>, goal: NodeIndex) -> EuclidTo<'g> {
+        let graph = space.graph();
+        EuclidTo {
+            graph,
+            goal: graph[goal],
         }
     }
 }

@@ -15,15 +15,21 @@ use adfa_search_core::{
 pub struct OctileTo;
 
 impl<'g> HeuristicFactory<GridSpace<'g, f64>> for OctileTo {
-    type Heuristic = Octile<f64>;
-    fn toward(&self, space: &GridSpace<'g, f64>, target: Cell) -> Octile<f64> {
+    type Heuristic<'s>
+        = Octile<f64>
+    where
+        'g: 's;
+    fn toward<'s>(&self, space: &'s GridSpace<'g, f64>, target: Cell) -> Octile<f64> {
         Octile::new(space, target)
     }
 }
 
 impl<'g, L: NodeCost<Cell, f64>> HeuristicFactory<Layered<GridSpace<'g, f64>, L>> for OctileTo {
-    type Heuristic = Octile<f64>;
-    fn toward(&self, space: &Layered<GridSpace<'g, f64>, L>, target: Cell) -> Octile<f64> {
+    type Heuristic<'s>
+        = Octile<f64>
+    where
+        Layered<GridSpace<'g, f64>, L>: 's;
+    fn toward<'s>(&self, space: &'s Layered<GridSpace<'g, f64>, L>, target: Cell) -> Octile<f64> {
         Octile::new(&space.inner, target)
     }
 }

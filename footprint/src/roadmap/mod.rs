@@ -50,7 +50,7 @@ pub use changes::{RoadmapChange, RoadmapChanges};
 pub use geometry::{Bounds, Point2, Polygon, distance};
 pub use graph::{EdgeId, Euclidean, NodeId, Roadmap, RoadmapEdge};
 pub use obstacles::ObstacleId;
-pub use relay::turning_points;
+pub use relay::{DirectionChange, EuclideanTo, turning_points};
 
 use thiserror::Error;
 

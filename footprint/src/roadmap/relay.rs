@@ -1,6 +1,9 @@
 //! Relay candidates of a geometric path: its turning points.
 
 use super::geometry::{Point2, cross, dot, sub};
+use super::{Euclidean, NodeId, Roadmap};
+use adfa_search_core::HeuristicFactory;
+use adfa_search_core::replan::TurningRule;
 
 /// Indices of the turning points of a polyline: the interior points where the direction
 /// changes by more than `min_angle` radians. Repeated points are skipped (a segment of zero
@@ -45,4 +48,36 @@ pub fn turning_points(points: &[Point2], min_angle: f64) -> Vec<usize> {
         }
     }
     out
+}
+
+/// Relay candidates of a splicing replanner on a [`Roadmap`]: the geometric turning points
+/// (direction change above `min_angle` radians, see [`turning_points`]) instead of the
+/// grid rule. Plug in with
+/// [`Splicing::with_turning_rule`](adfa_search_core::replan::Splicing::with_turning_rule).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct DirectionChange {
+    /// Smallest direction change, in radians, that makes a turning point.
+    pub min_angle: f64,
+}
+
+impl TurningRule<Roadmap> for DirectionChange {
+    fn mark(&self, roadmap: &Roadmap, path: &[NodeId], _: &[f64], _: &[f64], out: &mut Vec<bool>) {
+        out.clear();
+        out.resize(path.len(), false);
+        for i in roadmap.turning_points(path, self.min_angle) {
+            out[i] = true;
+        }
+    }
+}
+
+/// Builds the straight-line heuristic ([`Roadmap::euclidean`]) for replanners: it borrows
+/// the roadmap's positions, which a closure factory cannot express.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct EuclideanTo;
+
+impl HeuristicFactory<Roadmap> for EuclideanTo {
+    type Heuristic<'s> = Euclidean<'s>;
+    fn toward<'s>(&self, roadmap: &'s Roadmap, target: NodeId) -> Euclidean<'s> {
+        roadmap.euclidean(target)
+    }
 }

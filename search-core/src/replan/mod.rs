@@ -57,7 +57,10 @@ mod scratch;
 mod splice;
 
 pub use dstar_lite::DStarLite;
-pub use relay::{LastBefore, MinF, RelayCandidate, RelayPolicy, RelayRule, turning_points};
+pub use relay::{
+    LastBefore, MinF, RelayCandidate, RelayPolicy, RelayRule, SecondDifference, TurningRule,
+    turning_points,
+};
 pub use scratch::FromScratch;
 pub use splice::{SpliceTarget, Splicing, SuffixShortcut};
 
@@ -68,13 +71,44 @@ use thiserror::Error;
 /// D* Lite's backward search (which therefore needs a symmetric estimate, as every grid
 /// metric is).
 ///
-/// Implemented for closures and functions `Fn(&S, S::Node) -> H`. Replanners rebuild the
-/// heuristic on every call (it is cheap for grid metrics), so it may read the space.
+/// Implemented for closures and functions `Fn(&S, S::Node) -> H` whose heuristic owns its
+/// data (grid metrics copy a few numbers). A heuristic that borrows the space (node
+/// positions of a roadmap or a petgraph graph) needs the lifetime, so implement the trait on
+/// a small type instead:
+///
+/// ```
+/// use adfa_search_core::{DenseSpace, Heuristic, HeuristicFactory, SearchSpace};
+/// /// Nodes on a line at the given positions, each linked to the next.
+/// struct Line { x: Vec<f64> }
+/// impl SearchSpace for Line {
+///     type Node = usize;
+///     type Cost = f64;
+///     fn successors(&self, n: usize, out: &mut Vec<(usize, f64)>) {
+///         if n + 1 < self.x.len() { out.push((n + 1, self.x[n + 1] - self.x[n])); }
+///     }
+/// }
+/// /// Distance to the target, reading positions from the space.
+/// struct ToTarget<'s> { x: &'s [f64], target: f64 }
+/// impl Heuristic<usize, f64> for ToTarget<'_> {
+///     fn estimate(&self, n: usize) -> f64 { (self.target - self.x[n]).abs() }
+/// }
+/// struct Distance;
+/// impl HeuristicFactory<Line> for Distance {
+///     type Heuristic<'s> = ToTarget<'s>;
+///     fn toward<'s>(&self, line: &'s Line, target: usize) -> ToTarget<'s> {
+///         ToTarget { x: &line.x, target: line.x[target] }
+///     }
+/// }
+/// let line = Line { x: vec![0.0, 1.5, 4.0] };
+/// assert_eq!(Distance.toward(&line, 2).estimate(0), 4.0);
+/// ```
 pub trait HeuristicFactory<S: SearchSpace> {
-    /// The heuristic built.
-    type Heuristic: Heuristic<S::Node, S::Cost>;
+    /// The heuristic built; it may borrow the space.
+    type Heuristic<'s>: Heuristic<S::Node, S::Cost>
+    where
+        S: 's;
     /// An admissible, consistent estimate of the cost between each node and `target`.
-    fn toward(&self, space: &S, target: S::Node) -> Self::Heuristic;
+    fn toward<'s>(&self, space: &'s S, target: S::Node) -> Self::Heuristic<'s>;
 }
 
 impl<S, H, F> HeuristicFactory<S> for F
@@ -83,7 +117,10 @@ where
     H: Heuristic<S::Node, S::Cost>,
     F: Fn(&S, S::Node) -> H,
 {
-    type Heuristic = H;
+    type Heuristic<'s>
+        = H
+    where
+        S: 's;
     #[inline]
     fn toward(&self, space: &S, target: S::Node) -> H {
         self(space, target)

@@ -1,6 +1,25 @@
 //! Relay points: the path's turning points (eq. 2) and the policies choosing among them.
 
-use crate::Cost;
+use crate::{Cost, SearchSpace};
+
+/// Which nodes of a new path are turning points: the relay candidates of a splicing
+/// replanner. One method; the default rule is the paper's eq. 2 ([`SecondDifference`]).
+pub trait TurningRule<S: SearchSpace> {
+    /// Writes one flag per node of `path` into `out` (cleared first). `g` holds cumulative
+    /// costs from the path's first node and `h` the heuristic of each node.
+    fn mark(&self, space: &S, path: &[S::Node], g: &[S::Cost], h: &[S::Cost], out: &mut Vec<bool>);
+}
+
+/// The paper's turning points (eq. 2): the second difference of `g` or `h` is non-zero
+/// (see [`turning_points`]).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct SecondDifference;
+
+impl<S: SearchSpace> TurningRule<S> for SecondDifference {
+    fn mark(&self, _: &S, _: &[S::Node], g: &[S::Cost], h: &[S::Cost], out: &mut Vec<bool>) {
+        turning_points(g, h, out);
+    }
+}
 
 /// Marks the turning points of a path (the paper's eq. 2): interior node `i` is marked when
 /// the second difference of `g` or of `h` along the path is non-zero there, i.e. when the

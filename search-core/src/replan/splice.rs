@@ -1,7 +1,7 @@
 //! [`Splicing`]: the paper's DA* (DFA* on a space carrying the FA* layer).
 
 use super::marks::Marks;
-use super::relay::{MinF, RelayCandidate, RelayPolicy, turning_points};
+use super::relay::{MinF, RelayCandidate, RelayPolicy, SecondDifference, TurningRule};
 use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
 use crate::{
     BestFirst, Budget, Cost, DenseSpace, Heuristic, PathSearch, SearchSpace, SearchStats,
@@ -110,13 +110,16 @@ impl<S: DenseSpace> DenseSpace for SuffixShortcut<'_, S> {
 /// this replanner holds is valid on the space of its last call: connected, through valid
 /// nodes, with its cost summed from the space's edge costs. Spliced paths may be suboptimal.
 #[derive(Debug)]
-pub struct Splicing<N, C, P, R, F> {
+pub struct Splicing<N, C, P, R, F, T = SecondDifference> {
     /// The inner search (A* now, the anytime driver for ADFA*).
     pub search: P,
     /// The relay policy.
     pub policy: R,
     /// Builds the heuristic toward the goal (used for the searches and for eq. 2–4).
     pub heuristics: F,
+    /// Marks the turning points of a new path: its relay candidates (default: the paper's
+    /// eq. 2, [`SecondDifference`]).
+    pub turning_rule: T,
     /// Where spliced searches end.
     pub target: SpliceTarget,
     /// Budget of each inner search.
@@ -153,6 +156,7 @@ impl<N, C, P, R, F> Splicing<N, C, P, R, F> {
             search,
             policy,
             heuristics,
+            turning_rule: SecondDifference,
             target: SpliceTarget::Goal,
             budget: Budget::unlimited(),
             invalidate_on_cost_increase: true,
@@ -167,6 +171,33 @@ impl<N, C, P, R, F> Splicing<N, C, P, R, F> {
             h_buf: Vec::new(),
             to_go: Vec::new(),
             candidates: Vec::new(),
+        }
+    }
+}
+
+impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T> {
+    /// Replaces the rule marking turning points (relay candidates), e.g. a geometric
+    /// direction change on roadmaps.
+    pub fn with_turning_rule<T2>(self, turning_rule: T2) -> Splicing<N, C, P, R, F, T2> {
+        Splicing {
+            search: self.search,
+            policy: self.policy,
+            heuristics: self.heuristics,
+            turning_rule,
+            target: self.target,
+            budget: self.budget,
+            invalidate_on_cost_increase: self.invalidate_on_cost_increase,
+            goal: self.goal,
+            path: self.path,
+            step: self.step,
+            turning: self.turning,
+            marks: self.marks,
+            piece: self.piece,
+            joined: self.joined,
+            g_buf: self.g_buf,
+            h_buf: self.h_buf,
+            to_go: self.to_go,
+            candidates: self.candidates,
         }
     }
 
@@ -194,7 +225,7 @@ struct Validation {
     last_invalid: usize,
 }
 
-impl<N, C, P, R, F> Splicing<N, C, P, R, F>
+impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T>
 where
     N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
     C: Cost,
@@ -243,6 +274,7 @@ where
     where
         S: DenseSpace<Node = N, Cost = C>,
         H: Heuristic<N, C>,
+        T: TurningRule<S>,
     {
         let src = if from_joined {
             core::mem::take(&mut self.joined)
@@ -284,7 +316,13 @@ where
             self.g_buf.push(g);
             self.h_buf.push(heuristic.estimate(n));
         }
-        turning_points(&self.g_buf, &self.h_buf, &mut self.turning);
+        self.turning_rule.mark(
+            space,
+            &self.path,
+            &self.g_buf,
+            &self.h_buf,
+            &mut self.turning,
+        );
         Some(g)
     }
 
@@ -295,7 +333,7 @@ where
     }
 }
 
-impl<N, C, P, R, F> Splicing<N, C, P, R, F>
+impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T>
 where
     N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
     C: Cost,
@@ -315,6 +353,7 @@ where
         S: DenseSpace<Node = N, Cost = C>,
         P: PathSearch<S>,
         H: Heuristic<N, C>,
+        T: TurningRule<S>,
     {
         if !space.is_valid_node(goal) {
             self.clear_path();
@@ -352,9 +391,10 @@ where
     }
 }
 
-impl<S, P, R, F> Replanner<S> for Splicing<S::Node, S::Cost, P, R, F>
+impl<S, P, R, F, T> Replanner<S> for Splicing<S::Node, S::Cost, P, R, F, T>
 where
     S: DenseSpace,
+    T: TurningRule<S>,
     P: PathSearch<S> + for<'a> PathSearch<SuffixShortcut<'a, S>>,
     R: RelayPolicy<S::Cost>,
     F: HeuristicFactory<S>,
