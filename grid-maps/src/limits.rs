@@ -9,7 +9,7 @@
 //!
 //! | what | bytes per cell |
 //! |---|---|
-//! | [`GridMap`] | 1 |
+//! | [`GridMap`] (free flags and neighbour masks) | 2 |
 //! | search engine state (`Engine<Cell, f64>`) | 16 |
 //! | distance field / inflation / dilation / obstacle level layers | 4 / 5 / 6 / 7 |
 //! | footprint collision checker (`adfa_footprint::PoseChecker`) | 21 (37 for an off-centre body) |

@@ -115,7 +115,7 @@ pub struct DynamicScenario {
 impl DynamicScenario {
     /// The starting map: `width × height`, all passable, within [`Limits::default`].
     ///
-    /// This allocates one byte per padded cell. The size comes from a two-line header, so
+    /// This allocates two bytes per padded cell (see [`GridMap`]). The size comes from a two-line header, so
     /// it is checked against the limit first: see [`DynamicScenario::initial_grid_with`].
     ///
     /// # Errors

@@ -49,7 +49,7 @@ pub fn parse_map(text: &str) -> Result<GridMap, ParseError> {
 
 /// As [`parse_map`], refusing maps of more than `limits.max_cells` padded cells
 /// ([`ParseErrorKind::Grid`] with [`GridError::TooLarge`](crate::GridError::TooLarge)) before
-/// allocating. The grid takes one byte per padded cell.
+/// allocating. The grid takes two bytes per padded cell.
 ///
 /// ```
 /// use adfa_grid_maps::{Limits, movingai::parse_map_with};
