@@ -26,6 +26,18 @@ fn geometric_graph() -> impl Strategy<Value = Geometric> {
     })
 }
 
+/// The undirected petgraph graph of a [`Geometric`] sample.
+fn undirected(pts: &[(f64, f64)], raw: &[(usize, usize, f64)]) -> UnGraph<(f64, f64), f64> {
+    let mut g = UnGraph::new_undirected();
+    for &p in pts {
+        g.add_node(p);
+    }
+    for (a, b, c) in weighted_edges(pts, raw) {
+        g.add_edge(a.into(), b.into(), c);
+    }
+    g
+}
+
 fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
     ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt()
 }
@@ -153,9 +165,7 @@ proptest! {
     fn weighted_astar_bound_holds((pts, raw) in geometric_graph(), s in 0usize..30, t in 0usize..30, eps in 1.0..4.0f64) {
         let n = pts.len();
         let (s, t) = (NodeIndex::new(s % n), NodeIndex::new(t % n));
-        let mut g = UnGraph::<(f64, f64), f64>::new_undirected();
-        for &p in &pts { g.add_node(p); }
-        for (a, b, c) in weighted_edges(&pts, &raw) { g.add_edge(a.into(), b.into(), c); }
+        let g = undirected(&pts, &raw);
         let space = PetgraphSpace::weights(&g);
         let h = |m: NodeIndex| dist(g[m], g[t]);
         let mut search = adfa_search_core::BestFirst::weighted(eps);
@@ -180,9 +190,7 @@ proptest! {
     fn anytime_bounds_hold((pts, raw) in geometric_graph(), s in 0usize..30, t in 0usize..30, fine in any::<bool>()) {
         let n = pts.len();
         let (s, t) = (NodeIndex::new(s % n), NodeIndex::new(t % n));
-        let mut g = UnGraph::<(f64, f64), f64>::new_undirected();
-        for &p in &pts { g.add_node(p); }
-        for (a, b, c) in weighted_edges(&pts, &raw) { g.add_edge(a.into(), b.into(), c); }
+        let g = undirected(&pts, &raw);
         let space = PetgraphSpace::weights(&g);
         let h = |m: NodeIndex| dist(g[m], g[t]);
         let opt = Engine::new().search(&space, s, &Target(t), &ZeroHeuristic, &SearchParams::astar()).unwrap();
