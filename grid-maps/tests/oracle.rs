@@ -1,9 +1,12 @@
 //! Oracle tests: the engine's A*, weighted A* and Dijkstra against an independent reference
 //! Dijkstra written here on (x, y) coordinates, on random grids.
 
-use adfa_grid_maps::{Cell, Connectivity, GridMap, GridSpace, Manhattan, MoveCosts, Octile};
+use adfa_grid_maps::{
+    Cell, Connectivity, CornerPolicy, GridMap, GridSpace, Manhattan, MoveCosts, Octile,
+};
 use adfa_search_core::{
-    Cost, Engine, SearchParams, SearchStatus, Target, ZeroHeuristic, costs_agree, path_cost,
+    Cost, Engine, SearchParams, SearchSpace, SearchStatus, Target, ZeroHeuristic, costs_agree,
+    path_cost,
 };
 use proptest::prelude::*;
 use std::cmp::Reverse;
@@ -111,8 +114,75 @@ fn check_path<C: Cost>(space: &GridSpace<'_, C>, nodes: &[Cell], s: Cell, t: Cel
     );
 }
 
+/// The moves out of (x, y) by the rules written out on coordinates: (dx, dy, diagonal).
+fn reference_moves(
+    grid: &GridMap,
+    eight: bool,
+    corners: CornerPolicy,
+    x: i64,
+    y: i64,
+) -> Vec<(i64, i64, bool)> {
+    let mut out = Vec::new();
+    for dy in -1i64..=1 {
+        for dx in -1i64..=1 {
+            let diagonal = dx != 0 && dy != 0;
+            if (dx, dy) == (0, 0) || (diagonal && !eight) || !grid.is_free_xy(x + dx, y + dy) {
+                continue;
+            }
+            if diagonal {
+                let (a, b) = (grid.is_free_xy(x + dx, y), grid.is_free_xy(x, y + dy));
+                let ok = match corners {
+                    CornerPolicy::Never => a && b,
+                    CornerPolicy::IfOneFree => a || b,
+                    CornerPolicy::Always => true,
+                };
+                if !ok {
+                    continue;
+                }
+            }
+            out.push((x + dx, y + dy, diagonal));
+        }
+    }
+    out.sort_unstable();
+    out
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Successor generation (neighbour masks and move tables) against the rules written out
+    /// on coordinates, for every cell, both connectivities and every corner policy, on grids
+    /// edited after construction (the masks must follow every change).
+    #[test]
+    fn successors_match_the_rules((grid, _, _) in grid_strategy(), edits in prop::collection::vec((0u32..24, 0u32..24, any::<bool>()), 0..40)) {
+        let mut grid = grid;
+        for (x, y, free) in edits {
+            let _ = grid.set_free(i64::from(x), i64::from(y), free);
+        }
+        let mut out = Vec::new();
+        for corners in [CornerPolicy::Never, CornerPolicy::IfOneFree, CornerPolicy::Always] {
+            for connectivity in [Connectivity::Four, Connectivity::Eight] {
+                let space = GridSpace::new(&grid, connectivity, MoveCosts::paper()).with_corners(corners);
+                for c in grid.cells() {
+                    let (x, y) = grid.xy(c);
+                    let (x, y) = (i64::from(x), i64::from(y));
+                    out.clear();
+                    space.successors(c, &mut out);
+                    let mut got: Vec<(i64, i64, bool)> = out
+                        .iter()
+                        .map(|&(m, cost)| {
+                            let (mx, my) = grid.xy(m);
+                            (i64::from(mx), i64::from(my), cost == 14)
+                        })
+                        .collect();
+                    got.sort_unstable();
+                    let want = reference_moves(&grid, connectivity == Connectivity::Eight, corners, x, y);
+                    prop_assert_eq!(got, want, "cell ({}, {}), {:?}, {:?}", x, y, connectivity, corners);
+                }
+            }
+        }
+    }
+
 
     #[test]
     fn astar_and_dijkstra_match_reference_eight_paper_units((grid, s, t) in grid_strategy()) {
