@@ -57,12 +57,13 @@ fn load_case(dir: &std::path::Path, name: &'static str, count: usize) -> Case {
     }
 }
 
-/// Up to eight successors without allocating, for pathfinding's iterator-returning API.
+/// Up to eight successors without allocating, for pathfinding's iterator-returning API (the
+/// iterator owns its array: no allocation per expansion on pathfinding's side either).
 fn successor_array(
     space: &GridSpace<'_, u32>,
     buf: &mut Vec<(Cell, u32)>,
     n: u32,
-) -> impl Iterator<Item = (u32, u32)> {
+) -> impl Iterator<Item = (u32, u32)> + use<> {
     buf.clear();
     space.successors(Cell::from_index(n as usize), buf);
     let mut out = [(0u32, 0u32); 8];
@@ -128,7 +129,7 @@ fn bench(c: &mut Criterion) {
             let mut buf = Vec::new();
             let pf = pathfinding::prelude::astar(
                 &(s.index() as u32),
-                |&n| successor_array(&paper, &mut buf, n).collect::<Vec<_>>(),
+                |&n| successor_array(&paper, &mut buf, n),
                 |&n| h.estimate(Cell::from_index(n as usize)),
                 |&n| n == t.index() as u32,
             )
@@ -187,7 +188,7 @@ fn bench(c: &mut Criterion) {
                     let goal = t.index() as u32;
                     pathfinding::prelude::astar(
                         &(s.index() as u32),
-                        |&n| successor_array(&paper, &mut buf, n).collect::<Vec<_>>(),
+                        |&n| successor_array(&paper, &mut buf, n),
                         |&n| h.estimate(Cell::from_index(n as usize)),
                         |&n| n == goal,
                     );
