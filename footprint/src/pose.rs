@@ -434,7 +434,7 @@ impl PoseChecker {
                 ));
             }
         }
-        merge(&mut rects);
+        CellRect::merge_touching(&mut rects);
         for r in &rects {
             for cell in r.cells(grid) {
                 let base = cell.index() * self.n_classes;
@@ -444,26 +444,5 @@ impl PoseChecker {
             }
         }
         Ok(rects)
-    }
-}
-
-fn merge(rects: &mut Vec<CellRect>) {
-    let mut merged = true;
-    while merged {
-        merged = false;
-        let mut i = 0;
-        while i < rects.len() {
-            let mut j = i + 1;
-            while j < rects.len() {
-                if rects[i].touches(&rects[j]) {
-                    let r = rects.swap_remove(j);
-                    rects[i] = rects[i].union(&r);
-                    merged = true;
-                } else {
-                    j += 1;
-                }
-            }
-            i += 1;
-        }
     }
 }

@@ -294,6 +294,24 @@ impl GridMap {
         })
     }
 
+    /// Euclidean length, in cells, of the polyline through the centres of `cells`.
+    ///
+    /// ```
+    /// use adfa_grid_maps::GridMap;
+    /// let grid = GridMap::new(4, 4).unwrap();
+    /// let path = [grid.cell(0, 0).unwrap(), grid.cell(1, 1).unwrap(), grid.cell(3, 1).unwrap()];
+    /// assert!((grid.path_length(&path) - (2f64.sqrt() + 2.0)).abs() < 1e-12);
+    /// ```
+    pub fn path_length(&self, cells: &[Cell]) -> f64 {
+        cells
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (self.xy(w[0]), self.xy(w[1]));
+                (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
+            })
+            .sum()
+    }
+
     /// Number of free cells.
     pub fn free_count(&self) -> usize {
         self.free.iter().filter(|&&f| f).count()

@@ -396,18 +396,6 @@ fn cells_xy(grid: &GridMap, cells: &[Cell]) -> Vec<[u32; 2]> {
         .collect()
 }
 
-/// Euclidean length through the cell centres, in metres.
-fn length_m(grid: &GridMap, cells: &[Cell], resolution: f64) -> f64 {
-    cells
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (grid.xy(w[0]), grid.xy(w[1]));
-            (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
-        })
-        .sum::<f64>()
-        * resolution
-}
-
 fn method(args: &PlanArgs) -> Method<'_> {
     let mut budget = Budget::unlimited();
     if let Some(limit) = args.time_limit {
@@ -537,7 +525,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         if report.found {
             report.path = cells_xy(&grid, &p.path);
             if let Some(res) = args.resolution {
-                report.length_m = Some(length_m(&grid, &p.path, res));
+                report.length_m = Some(grid.path_length(&p.path) * res);
                 report.min_clearance = Some(min_clearance(&grid, &p.path, res));
             }
         }
@@ -634,7 +622,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
     };
     if report.found {
         report.path = cells_xy(&grid, &p_cells);
-        report.length_m = Some(length_m(&grid, &p_cells, res));
+        report.length_m = Some(grid.path_length(&p_cells) * res);
         report.min_clearance = Some(min_clearance(&grid, &p_cells, res));
         report.headings = headings;
     }

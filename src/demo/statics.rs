@@ -103,14 +103,7 @@ pub(crate) struct Statics {
 
 /// Euclidean length through the cell centres, in metres.
 pub(crate) fn length_m(grid: &GridMap, cells: &[Cell]) -> f64 {
-    cells
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (grid.xy(w[0]), grid.xy(w[1]));
-            (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
-        })
-        .sum::<f64>()
-        * demo_map::RESOLUTION
+    grid.path_length(cells) * demo_map::RESOLUTION
 }
 
 fn row(grid: &GridMap, algo: &str, o: &SearchOutcome<Cell, f64>, path: &[Cell]) -> StaticRow {

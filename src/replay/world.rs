@@ -128,20 +128,7 @@ impl<L: CostLayer> World<L> {
             }
             self.blobs.push(Blob { cells, born: tick });
         }
-        // Blob cells come from the map, so applying cannot fail.
-        let applied = changes.apply(&mut self.grid).unwrap_or_default();
-        let cells: Vec<Cell> = applied
-            .iter()
-            .filter_map(|c| self.grid.cell(i64::from(c.x), i64::from(c.y)))
-            .collect();
-        let mut changed = self.dedup(cells);
-        let mut extra = Vec::new();
-        self.layer.refresh(&self.grid, &changed, &mut extra);
-        if !extra.is_empty() {
-            changed.extend(extra);
-            changed = self.dedup(changed);
-        }
-        changed
+        self.apply(&changes)
     }
 
     /// Takes back the blobs that appeared on `tick` (they stay in the list, empty, so later
@@ -158,6 +145,13 @@ impl<L: CostLayer> World<L> {
                 }
             }
         }
+        self.apply(&changes)
+    }
+
+    /// Applies `changes` to the grid, refreshes the layer and returns the cells whose
+    /// passability or layer cost changed, each once.
+    fn apply(&mut self, changes: &ChangeSet) -> Vec<Cell> {
+        // Blob cells come from the map, so applying cannot fail.
         let applied = changes.apply(&mut self.grid).unwrap_or_default();
         let cells: Vec<Cell> = applied
             .iter()

@@ -362,31 +362,8 @@ fn changed_regions(changes: &[CellChange], reach: usize, full: CellRect) -> Vec<
             )
         })
         .collect();
-    merge_rects(&mut rects);
+    CellRect::merge_touching(&mut rects);
     rects
-}
-
-/// Merges overlapping or edge-adjacent rectangles until none are left (quadratic in their
-/// number, which is small: one per cluster of changes).
-pub(crate) fn merge_rects(rects: &mut Vec<CellRect>) {
-    let mut merged = true;
-    while merged {
-        merged = false;
-        let mut i = 0;
-        while i < rects.len() {
-            let mut j = i + 1;
-            while j < rects.len() {
-                if rects[i].touches(&rects[j]) {
-                    let r = rects.swap_remove(j);
-                    rects[i] = rects[i].union(&r);
-                    merged = true;
-                } else {
-                    j += 1;
-                }
-            }
-            i += 1;
-        }
-    }
 }
 
 /// The smallest distance in metres from the centre of a cell of `path` to the nearest

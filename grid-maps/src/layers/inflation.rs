@@ -76,8 +76,6 @@ pub struct Inflation<C> {
     params: InflationParams,
     field: DistanceField,
     codes: Codes<C>,
-    width: u32,
-    height: u32,
 }
 
 impl<C: Cost> Inflation<C> {
@@ -116,8 +114,6 @@ impl<C: Cost> Inflation<C> {
                 codes: vec![BLOCKED; grid.padded_len()],
                 table,
             },
-            width: grid.width(),
-            height: grid.height(),
         };
         let full = CellRect::new(0, 0, grid.width() - 1, grid.height() - 1);
         layer.recompute(grid, full, &mut Vec::new());
@@ -207,7 +203,6 @@ impl<C: Cost> CellLayer for Inflation<C> {
         for r in &regions {
             self.recompute(grid, *r, &mut changed);
         }
-        let _ = (self.width, self.height);
         Ok(LayerUpdate { regions, changed })
     }
 }

@@ -287,13 +287,13 @@ impl<C: Cost> ObstacleLevel<C> {
         }
         let (w, h) = (self.width, self.height);
         let mut ring_rects: Vec<CellRect> = field_rects.iter().map(|r| r.grown(k, w, h)).collect();
-        super::distance::merge_rects(&mut ring_rects);
+        CellRect::merge_touching(&mut ring_rects);
         for r in &ring_rects {
             self.rings_in(grid, *r);
         }
         let mut code_rects: Vec<CellRect> =
             field_rects.iter().map(|r| r.grown(k + 1, w, h)).collect();
-        super::distance::merge_rects(&mut code_rects);
+        CellRect::merge_touching(&mut code_rects);
         for r in &code_rects {
             for c in r.cells(grid) {
                 let code = self.code_of(grid, c);
@@ -400,7 +400,7 @@ impl<C: Cost> CellLayer for ObstacleLevel<C> {
             .iter()
             .map(|r| r.grown(k, self.width, self.height))
             .collect();
-        super::distance::merge_rects(&mut regions);
+        CellRect::merge_touching(&mut regions);
         Ok(LayerUpdate { regions, changed })
     }
 }

@@ -127,6 +127,36 @@ impl CellRect {
             && u64::from(o.y0) <= u64::from(self.y1) + 1
     }
 
+    /// Merges overlapping or edge-adjacent rectangles in place until none touch (quadratic
+    /// in their number, which is small: one per cluster of changes).
+    ///
+    /// ```
+    /// use adfa_grid_maps::CellRect;
+    /// let mut rects = vec![CellRect::new(0, 0, 1, 1), CellRect::new(5, 5, 6, 6), CellRect::new(2, 0, 3, 1)];
+    /// CellRect::merge_touching(&mut rects);
+    /// assert_eq!(rects, vec![CellRect::new(0, 0, 3, 1), CellRect::new(5, 5, 6, 6)]);
+    /// ```
+    pub fn merge_touching(rects: &mut Vec<CellRect>) {
+        let mut merged = true;
+        while merged {
+            merged = false;
+            let mut i = 0;
+            while i < rects.len() {
+                let mut j = i + 1;
+                while j < rects.len() {
+                    if rects[i].touches(&rects[j]) {
+                        let r = rects.swap_remove(j);
+                        rects[i] = rects[i].union(&r);
+                        merged = true;
+                    } else {
+                        j += 1;
+                    }
+                }
+                i += 1;
+            }
+        }
+    }
+
     /// The bounding rectangle of both.
     pub fn union(&self, o: &CellRect) -> Self {
         CellRect {

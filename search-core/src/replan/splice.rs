@@ -219,6 +219,25 @@ impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T> {
     }
 }
 
+/// The outcome of a successful splice (spliced paths carry no suboptimality bound).
+fn spliced<N, C>(
+    target: SpliceTarget,
+    cost: C,
+    relay: N,
+    stats: SearchStats,
+    searches: u32,
+) -> ReplanOutcome<N, C> {
+    ReplanOutcome {
+        status: SearchStatus::Found,
+        action: ReplanAction::Spliced { target },
+        cost: Some(cost),
+        relay: Some(relay),
+        bound: f64::INFINITY,
+        stats,
+        searches,
+    }
+}
+
 /// Result of validating the remaining path.
 struct Validation {
     first_invalid: Option<usize>,
@@ -501,17 +520,7 @@ where
                     self.joined.extend_from_slice(&self.piece);
                     self.joined.extend_from_slice(&self.path[j + 1..]);
                     if let Some(cost) = self.install(space, &h, true) {
-                        return Ok(ReplanOutcome {
-                            status: SearchStatus::Found,
-                            action: ReplanAction::Spliced {
-                                target: SpliceTarget::Rejoin,
-                            },
-                            cost: Some(cost),
-                            relay: Some(relay),
-                            bound: f64::INFINITY,
-                            stats,
-                            searches,
-                        });
+                        return Ok(spliced(SpliceTarget::Rejoin, cost, relay, stats, searches));
                     }
                 }
             } else if o.status == SearchStatus::NoPath {
@@ -575,23 +584,13 @@ where
                     }
                     None => self.joined.extend_from_slice(&self.piece),
                 }
-                let rejoined = tail_from.is_some();
+                let target = if tail_from.is_some() {
+                    SpliceTarget::Rejoin
+                } else {
+                    SpliceTarget::Goal
+                };
                 if let Some(cost) = self.install(space, &h, true) {
-                    return Ok(ReplanOutcome {
-                        status: SearchStatus::Found,
-                        action: ReplanAction::Spliced {
-                            target: if rejoined {
-                                SpliceTarget::Rejoin
-                            } else {
-                                SpliceTarget::Goal
-                            },
-                        },
-                        cost: Some(cost),
-                        relay: Some(relay),
-                        bound: f64::INFINITY,
-                        stats,
-                        searches,
-                    });
+                    return Ok(spliced(target, cost, relay, stats, searches));
                 }
             } else if o.status == SearchStatus::NoPath {
                 goal_unreachable_from_relay = true;
@@ -615,17 +614,7 @@ where
                 self.joined.extend_from_slice(&self.path[..relay_idx]);
                 self.joined.extend_from_slice(&self.piece);
                 if let Some(cost) = self.install(space, &h, true) {
-                    return Ok(ReplanOutcome {
-                        status: SearchStatus::Found,
-                        action: ReplanAction::Spliced {
-                            target: SpliceTarget::Goal,
-                        },
-                        cost: Some(cost),
-                        relay: Some(relay),
-                        bound: f64::INFINITY,
-                        stats,
-                        searches,
-                    });
+                    return Ok(spliced(SpliceTarget::Goal, cost, relay, stats, searches));
                 }
             } else if o.status == SearchStatus::NoPath {
                 goal_unreachable_from_relay = true;
