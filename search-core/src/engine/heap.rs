@@ -1,5 +1,5 @@
-//! The open list: a 4-ary min-heap of 16-byte entries with lazy deletion, behind a small
-//! sorted buffer for entries that are popped next anyway (see [`OpenList`]).
+//! The general open list: a 4-ary min-heap of 16-byte entries with lazy deletion, behind a small
+//! sorted buffer for entries that are popped next anyway (see [`HeapQueue`]).
 //!
 //! Entries are single `u128`s, so ordering two of them is one integer comparison. Pops use
 //! Floyd's bottom-up sift: the hole walks to a leaf along the smallest children, then the
@@ -30,9 +30,27 @@ impl Entry {
         self.0 as u32
     }
 
-    /// Whether `self` must leave the heap before `other`.
+    /// The entry with priority `f` and low bits `low` (as returned by [`Entry::low`]).
     #[inline(always)]
-    fn before(&self, other: &Self) -> bool {
+    pub fn from_parts(f: u64, low: u64) -> Self {
+        Entry((u128::from(f) << 64) | u128::from(low))
+    }
+
+    /// The priority `f` (the high 64 bits).
+    #[inline(always)]
+    pub fn f(self) -> u64 {
+        (self.0 >> 64) as u64
+    }
+
+    /// The tie-break and slot bits (the low 64): the order among entries of equal `f`.
+    #[inline(always)]
+    pub fn low(self) -> u64 {
+        self.0 as u64
+    }
+
+    /// Whether `self` must leave the open list before `other`.
+    #[inline(always)]
+    pub fn before(&self, other: &Self) -> bool {
         self.0 < other.0
     }
 }
@@ -52,7 +70,7 @@ const HOT: usize = 16;
 /// The heap array always ends with `ARITY` sentinels, so every group of children read
 /// during a pop is complete.
 #[derive(Clone, Debug)]
-pub(crate) struct OpenList {
+pub(crate) struct HeapQueue {
     /// `len` heap entries, then `ARITY` sentinels.
     data: Vec<Entry>,
     len: usize,
@@ -65,9 +83,9 @@ const ARITY: usize = 4;
 /// Above every real entry (real slots are below `u32::MAX`).
 const SENTINEL: Entry = Entry(u128::MAX);
 
-impl OpenList {
+impl HeapQueue {
     pub fn new() -> Self {
-        OpenList {
+        HeapQueue {
             data: vec![SENTINEL; ARITY],
             len: 0,
             hot: [Entry(0); HOT],
@@ -98,6 +116,20 @@ impl OpenList {
         self.len = self.data.len();
         self.data.extend([SENTINEL; ARITY]);
         self.hot_len = 0;
+        for i in (0..self.len.div_ceil(ARITY)).rev() {
+            self.sift_down(i);
+        }
+    }
+
+    /// Adds the entries `fill` appends to the current ones and restores the heap order in
+    /// O(n), reusing the heap's allocation.
+    pub fn extend_with(&mut self, fill: impl FnOnce(&mut Vec<Entry>)) {
+        self.data.truncate(self.len);
+        self.data.extend_from_slice(&self.hot[..self.hot_len]);
+        self.hot_len = 0;
+        fill(&mut self.data);
+        self.len = self.data.len();
+        self.data.extend([SENTINEL; ARITY]);
         for i in (0..self.len.div_ceil(ARITY)).rev() {
             self.sift_down(i);
         }
@@ -244,7 +276,7 @@ mod tests {
     #[test]
     fn hot_buffer_keeps_heap_order() {
         // Descending pushes: each is below the top, so the hot buffer fills and overflows.
-        let mut h = OpenList::new();
+        let mut h = HeapQueue::new();
         let mut model = Vec::new();
         for i in (0..200u32).rev() {
             let e = Entry::new(u64::from(i / 3), i % 5, i);
@@ -268,7 +300,7 @@ mod tests {
 
     #[test]
     fn set_entries_heapifies() {
-        let mut h = OpenList::new();
+        let mut h = HeapQueue::new();
         let v: Vec<Entry> = (0..500u32)
             .map(|i| Entry::new(u64::from((i * 7919) % 211), i % 3, i))
             .collect();
@@ -283,7 +315,7 @@ mod tests {
 
     #[test]
     fn pops_in_order_with_ties_toward_larger_tie() {
-        let mut h = OpenList::new();
+        let mut h = HeapQueue::new();
         let mut state = 12345u64;
         let mut items = Vec::new();
         for slot in 0..2000u32 {

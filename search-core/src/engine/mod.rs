@@ -4,15 +4,21 @@
 //! generation stamp. Stamps make "forget the last query" an increment instead of a clear, so
 //! a warm engine answers a query without touching memory it does not visit and without
 //! allocating.
+//!
+//! The open list (`open`) is a bucket queue over whole-number priorities while the search
+//! stays monotone (A* and Dijkstra with integer costs), and a 4-ary heap otherwise; both pop
+//! in the same order, so expansions never depend on which one ran.
 
+mod buckets;
 mod heap;
+mod open;
 
 use crate::{
     Budget, BudgetLimit, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError, SearchOutcome,
     SearchResult, SearchStats, SearchStatus,
 };
 pub(crate) use heap::Entry;
-use heap::OpenList;
+use open::OpenList;
 use std::time::Instant;
 
 pub use crate::outcome::Path;
@@ -152,7 +158,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     /// An empty engine; it sizes itself on first use.
     ///
     /// Memory: one slot per node of the largest space searched (16 bytes for `f64` costs on
-    /// a dense space: 16 bytes per padded grid cell), plus the open list (16 bytes per entry).
+    /// a dense space: 16 bytes per padded grid cell), plus the open list (16 bytes per heap
+    /// entry, 8 per bucketed one).
     pub fn new() -> Self {
         Engine {
             slots: Vec::new(),
@@ -517,4 +524,162 @@ pub fn check_weight(weight: f64) -> Result<(), SearchError> {
         return Err(SearchError::InvalidWeight(weight));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{ExpansionTrace, SearchSpace, Target};
+
+    /// A random 8-connected grid (side 40, about 30 % blocked) with costs `straight` /
+    /// `diagonal`; no corner rule (not needed for this test).
+    struct RandomGrid {
+        free: Vec<bool>,
+        straight: u32,
+        diagonal: u32,
+    }
+
+    const SIDE: i64 = 40;
+
+    impl RandomGrid {
+        fn new(seed: u64, straight: u32, diagonal: u32) -> Self {
+            let mut state = seed;
+            let free = (0..SIDE * SIDE)
+                .map(|_| {
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (state >> 33) % 10 >= 3
+                })
+                .collect();
+            RandomGrid {
+                free,
+                straight,
+                diagonal,
+            }
+        }
+
+        fn octile(&self, goal: usize) -> impl Fn(usize) -> u32 + '_ {
+            let (gx, gy) = (goal as i64 % SIDE, goal as i64 / SIDE);
+            move |n: usize| {
+                let (dx, dy) = ((n as i64 % SIDE - gx).abs(), (n as i64 / SIDE - gy).abs());
+                let (lo, hi) = (dx.min(dy) as u32, dx.max(dy) as u32);
+                lo * self.diagonal + (hi - lo) * self.straight
+            }
+        }
+    }
+
+    impl SearchSpace for RandomGrid {
+        type Node = usize;
+        type Cost = u32;
+        fn successors(&self, n: usize, out: &mut Vec<(usize, u32)>) {
+            let (x, y) = (n as i64 % SIDE, n as i64 / SIDE);
+            for (dx, dy) in [
+                (0, -1),
+                (0, 1),
+                (1, 0),
+                (-1, 0),
+                (1, -1),
+                (-1, -1),
+                (1, 1),
+                (-1, 1),
+            ] {
+                let (nx, ny) = (x + dx, y + dy);
+                if (0..SIDE).contains(&nx) && (0..SIDE).contains(&ny) {
+                    let m = (ny * SIDE + nx) as usize;
+                    if self.free[m] {
+                        let c = if dx != 0 && dy != 0 {
+                            self.diagonal
+                        } else {
+                            self.straight
+                        };
+                        out.push((m, c));
+                    }
+                }
+            }
+        }
+    }
+
+    impl DenseSpace for RandomGrid {
+        fn node_bound(&self) -> usize {
+            (SIDE * SIDE) as usize
+        }
+        fn index(&self, n: usize) -> usize {
+            n
+        }
+        fn node(&self, i: usize) -> usize {
+            i
+        }
+    }
+
+    /// Expansion order and cost of one search, on buckets or on the heap only.
+    fn trace(
+        grid: &RandomGrid,
+        start: usize,
+        goal: usize,
+        params: &SearchParams,
+        heap_only: bool,
+        zero_h: bool,
+    ) -> (Vec<usize>, Option<u32>, bool) {
+        let mut engine = Engine::new();
+        if heap_only {
+            engine.heap.disallow_buckets();
+        }
+        let mut observer = ExpansionTrace::default();
+        let mut path = Vec::new();
+        let octile = grid.octile(goal);
+        let h = |n: usize| if zero_h { 0 } else { octile(n) };
+        let outcome = engine
+            .search_into(
+                grid,
+                start,
+                &Target(goal),
+                &h,
+                params,
+                &mut path,
+                &mut observer,
+            )
+            .unwrap();
+        (observer.expanded, outcome.cost, engine.heap.is_bucketed())
+    }
+
+    /// The bucket queue pops in exactly the heap's order: the same expansions, one for one,
+    /// for A* and Dijkstra with the paper's costs (buckets kept to the end), weighted A*
+    /// (which leaves the buckets when a successor's `f` falls below the current one) and
+    /// costs too large for the bucket window.
+    #[test]
+    fn buckets_expand_exactly_as_the_heap() {
+        let mut stayed_on_buckets = 0;
+        let mut left_buckets = 0;
+        for seed in 0..40u64 {
+            let (straight, diagonal) = match seed % 4 {
+                0 | 1 => (10, 14),
+                2 => (100, 141),
+                _ => (1000, 1414),
+            };
+            let grid = RandomGrid::new(seed, straight, diagonal);
+            let free: Vec<usize> = (0..grid.free.len()).filter(|&i| grid.free[i]).collect();
+            let start = free[(seed as usize * 7919) % free.len()];
+            let goal = free[(seed as usize * 104_729 + 13) % free.len()];
+            for (params, zero_h) in [
+                (SearchParams::astar(), false),
+                (SearchParams::astar(), true),
+                (SearchParams::weighted(2.5), false),
+            ] {
+                let (bucket_order, bucket_cost, bucketed) =
+                    trace(&grid, start, goal, &params, false, zero_h);
+                let (heap_order, heap_cost, _) = trace(&grid, start, goal, &params, true, zero_h);
+                assert_eq!(bucket_cost, heap_cost, "seed {seed}");
+                assert_eq!(bucket_order, heap_order, "seed {seed}, {params:?}");
+                if bucketed {
+                    stayed_on_buckets += 1;
+                } else {
+                    left_buckets += 1;
+                }
+            }
+        }
+        // Both paths of the open list were exercised.
+        assert!(stayed_on_buckets > 20, "{stayed_on_buckets}");
+        assert!(left_buckets > 10, "{left_buckets}");
+    }
 }

@@ -1,0 +1,138 @@
+//! The engine's open list: a bucket queue while the search is monotone with whole-number
+//! priorities, the general heap otherwise. Both pop in exactly the same order.
+
+use super::buckets::BucketQueue;
+use super::heap::{Entry, HeapQueue};
+
+/// Open entries, popped least first in [`Entry`] order.
+///
+/// Every query starts on the [`BucketQueue`] (one bucket per `f` value: a pop is a vector
+/// pop instead of a walk down the heap). The first entry outside the bucket window (float
+/// priorities, weighted A*, an inconsistent heuristic, costs too large for the window)
+/// moves everything to the [`HeapQueue`] for the rest of the query. The order never
+/// depends on which of the two holds the entries.
+#[derive(Clone, Debug)]
+pub(crate) struct OpenList {
+    buckets: BucketQueue,
+    heap: HeapQueue,
+    bucketed: bool,
+    /// Whether a query may start on buckets (tests turn it off to compare with the heap).
+    buckets_allowed: bool,
+}
+
+impl OpenList {
+    pub fn new() -> Self {
+        OpenList {
+            buckets: BucketQueue::new(),
+            heap: HeapQueue::new(),
+            bucketed: true,
+            buckets_allowed: true,
+        }
+    }
+
+    /// Runs every later query on the heap only.
+    #[cfg(test)]
+    pub fn disallow_buckets(&mut self) {
+        self.buckets_allowed = false;
+        self.clear();
+    }
+
+    /// Whether the entries are on the bucket queue now.
+    #[cfg(test)]
+    pub fn is_bucketed(&self) -> bool {
+        self.bucketed
+    }
+
+    /// Empties the list; the next query starts on buckets again.
+    pub fn clear(&mut self) {
+        self.buckets.clear();
+        self.heap.clear();
+        self.bucketed = self.buckets_allowed;
+    }
+
+    /// Takes the entries out (in no particular order), leaving the list empty and on the heap
+    /// (the anytime drivers re-key them with a weight).
+    pub fn take_entries(&mut self) -> Vec<Entry> {
+        self.move_to_heap();
+        self.heap.take_entries()
+    }
+
+    /// Replaces the contents with `entries`, on the heap.
+    pub fn set_entries(&mut self, entries: Vec<Entry>) {
+        self.buckets.clear();
+        self.bucketed = false;
+        self.heap.set_entries(entries);
+    }
+
+    /// Adds an entry.
+    #[inline(always)]
+    pub fn push(&mut self, e: Entry) {
+        if self.bucketed {
+            match self.buckets.try_push(e) {
+                Ok(()) => return,
+                Err(_) => self.move_to_heap(),
+            }
+        }
+        self.heap.push(e);
+    }
+
+    /// Removes the least entry.
+    #[inline(always)]
+    pub fn pop(&mut self) -> Option<Entry> {
+        if self.bucketed {
+            self.buckets.pop()
+        } else {
+            self.heap.pop()
+        }
+    }
+
+    /// Moves every bucketed entry to the heap, for the rest of the query.
+    #[cold]
+    fn move_to_heap(&mut self) {
+        if self.bucketed {
+            self.bucketed = false;
+            let buckets = &mut self.buckets;
+            self.heap.extend_with(|v| buckets.drain_into(v));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Non-monotone pushes (below the least f, far above it) switch to the heap mid-way; the
+    /// order stays the sorted order.
+    #[test]
+    fn order_survives_the_switch_to_the_heap() {
+        for far in [false, true] {
+            let mut open = OpenList::new();
+            let mut model: Vec<Entry> = Vec::new();
+            let mut state = 7u64;
+            for step in 0..3000u32 {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let base = model.iter().min().map_or(500, |e| e.f());
+                let f = match (step, far) {
+                    (1500, false) => base - 3,
+                    (1500, true) => base + 10_000,
+                    _ => base + (state >> 60),
+                };
+                let e = Entry::new(f, (state >> 17) as u32 % 9, step);
+                open.push(e);
+                model.push(e);
+                if step % 2 == 1 {
+                    model.sort();
+                    assert_eq!(open.pop(), Some(model.remove(0)), "step {step}");
+                }
+            }
+            assert!(!open.bucketed, "the odd push moved the list to the heap");
+            model.sort();
+            for want in model {
+                assert_eq!(open.pop(), Some(want));
+            }
+            assert_eq!(open.pop(), None);
+        }
+    }
+}
