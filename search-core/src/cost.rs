@@ -37,6 +37,12 @@ pub trait Cost:
     /// `a.key() < b.key()` iff `a < b` for valid costs (floats: IEEE total order).
     fn key(self) -> u64;
 
+    /// Low bits of [`Cost::key`] that the engine's bucket queue ignores: open entries whose
+    /// keys agree above these bits share a bucket. 0 (the default) gives every value its own
+    /// bucket (integers); floats keep 12 bits of mantissa, so a bucket spans about 1/4096 of
+    /// the value. Only speed depends on it, never the order of expansions.
+    const BUCKET_SHIFT: u32 = 0;
+
     /// A 32-bit image of the cost for breaking ties between equal priorities: monotone
     /// (`a ≤ b` ⇒ `a.tie_key() ≤ b.tie_key()`) but possibly coarser than the cost.
     fn tie_key(self) -> u32;
@@ -115,8 +121,9 @@ macro_rules! impl_cost_int {
 impl_cost_int!(i32, i64);
 
 macro_rules! impl_cost_float {
-    ($($t:ty => $bits:ty, $sbits:ty),*) => {$(
+    ($($t:ty => $bits:ty, $sbits:ty, $shift:expr),*) => {$(
         impl Cost for $t {
+            const BUCKET_SHIFT: u32 = $shift;
             #[inline(always)]
             fn key(self) -> u64 {
                 // IEEE total order (as `total_cmp`), mapped to an unsigned integer.
@@ -145,7 +152,7 @@ macro_rules! impl_cost_float {
         }
     )*};
 }
-impl_cost_float!(f64 => u64, i64, f32 => u32, i32);
+impl_cost_float!(f64 => u64, i64, 40, f32 => u32, i32, 11);
 
 #[cfg(test)]
 mod tests {

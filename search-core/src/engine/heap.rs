@@ -101,6 +101,25 @@ impl HeapQueue {
         self.hot_len = 0;
     }
 
+    /// Number of entries held.
+    #[cfg(test)]
+    pub fn len(&self) -> usize {
+        self.len + self.hot_len
+    }
+
+    /// Whether no entry is held.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0 && self.hot_len == 0
+    }
+
+    /// Moves the entries to the end of `out` (in no particular order), leaving the list empty.
+    pub fn drain_into(&mut self, out: &mut Vec<Entry>) {
+        out.extend_from_slice(&self.data[..self.len]);
+        out.extend_from_slice(&self.hot[..self.hot_len]);
+        self.clear();
+    }
+
     /// Takes the entries out (in no particular order), leaving the list empty.
     pub fn take_entries(&mut self) -> Vec<Entry> {
         let mut all = core::mem::take(&mut self.data);

@@ -165,7 +165,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             slots: Vec::new(),
             current: 2,
             query_base: 2,
-            heap: OpenList::new(),
+            heap: OpenList::new(C::BUCKET_SHIFT),
             successors: Vec::new(),
             inconsistent: Vec::new(),
             start_slot: 0,
@@ -532,17 +532,17 @@ mod tests {
     use crate::{ExpansionTrace, SearchSpace, Target};
 
     /// A random 8-connected grid (side 40, about 30 % blocked) with costs `straight` /
-    /// `diagonal`; no corner rule (not needed for this test).
-    struct RandomGrid {
+    /// `diagonal` of type `C`; no corner rule (not needed for this test).
+    struct RandomGrid<C> {
         free: Vec<bool>,
-        straight: u32,
-        diagonal: u32,
+        straight: C,
+        diagonal: C,
     }
 
     const SIDE: i64 = 40;
 
-    impl RandomGrid {
-        fn new(seed: u64, straight: u32, diagonal: u32) -> Self {
+    impl<C: Cost> RandomGrid<C> {
+        fn new(seed: u64, straight: C, diagonal: C) -> Self {
             let mut state = seed;
             let free = (0..SIDE * SIDE)
                 .map(|_| {
@@ -559,20 +559,20 @@ mod tests {
             }
         }
 
-        fn octile(&self, goal: usize) -> impl Fn(usize) -> u32 + '_ {
+        fn octile(&self, goal: usize) -> impl Fn(usize) -> C + '_ {
             let (gx, gy) = (goal as i64 % SIDE, goal as i64 / SIDE);
             move |n: usize| {
                 let (dx, dy) = ((n as i64 % SIDE - gx).abs(), (n as i64 / SIDE - gy).abs());
                 let (lo, hi) = (dx.min(dy) as u32, dx.max(dy) as u32);
-                lo * self.diagonal + (hi - lo) * self.straight
+                self.diagonal.times(lo) + self.straight.times(hi - lo)
             }
         }
     }
 
-    impl SearchSpace for RandomGrid {
+    impl<C: Cost> SearchSpace for RandomGrid<C> {
         type Node = usize;
-        type Cost = u32;
-        fn successors(&self, n: usize, out: &mut Vec<(usize, u32)>) {
+        type Cost = C;
+        fn successors(&self, n: usize, out: &mut Vec<(usize, C)>) {
             let (x, y) = (n as i64 % SIDE, n as i64 / SIDE);
             for (dx, dy) in [
                 (0, -1),
@@ -600,7 +600,7 @@ mod tests {
         }
     }
 
-    impl DenseSpace for RandomGrid {
+    impl<C: Cost> DenseSpace for RandomGrid<C> {
         fn node_bound(&self) -> usize {
             (SIDE * SIDE) as usize
         }
@@ -612,15 +612,15 @@ mod tests {
         }
     }
 
-    /// Expansion order and cost of one search, on buckets or on the heap only.
-    fn trace(
-        grid: &RandomGrid,
-        start: usize,
-        goal: usize,
+    /// Expansion order and cost of one search, on buckets or on the heap only, and whether
+    /// the search ended on buckets.
+    fn trace<C: Cost>(
+        grid: &RandomGrid<C>,
+        (start, goal): (usize, usize),
         params: &SearchParams,
         heap_only: bool,
         zero_h: bool,
-    ) -> (Vec<usize>, Option<u32>, bool) {
+    ) -> (Vec<usize>, Option<C>, bool) {
         let mut engine = Engine::new();
         if heap_only {
             engine.heap.disallow_buckets();
@@ -628,7 +628,7 @@ mod tests {
         let mut observer = ExpansionTrace::default();
         let mut path = Vec::new();
         let octile = grid.octile(goal);
-        let h = |n: usize| if zero_h { 0 } else { octile(n) };
+        let h = |n: usize| if zero_h { C::zero() } else { octile(n) };
         let outcome = engine
             .search_into(
                 grid,
@@ -643,43 +643,51 @@ mod tests {
         (observer.expanded, outcome.cost, engine.heap.is_bucketed())
     }
 
-    /// The bucket queue pops in exactly the heap's order: the same expansions, one for one,
-    /// for A* and Dijkstra with the paper's costs (buckets kept to the end), weighted A*
-    /// (which leaves the buckets when a successor's `f` falls below the current one) and
-    /// costs too large for the bucket window.
-    #[test]
-    fn buckets_expand_exactly_as_the_heap() {
-        let mut stayed_on_buckets = 0;
-        let mut left_buckets = 0;
-        for seed in 0..40u64 {
-            let (straight, diagonal) = match seed % 4 {
-                0 | 1 => (10, 14),
-                2 => (100, 141),
-                _ => (1000, 1414),
-            };
-            let grid = RandomGrid::new(seed, straight, diagonal);
-            let free: Vec<usize> = (0..grid.free.len()).filter(|&i| grid.free[i]).collect();
-            let start = free[(seed as usize * 7919) % free.len()];
-            let goal = free[(seed as usize * 104_729 + 13) % free.len()];
-            for (params, zero_h) in [
-                (SearchParams::astar(), false),
-                (SearchParams::astar(), true),
-                (SearchParams::weighted(2.5), false),
-            ] {
-                let (bucket_order, bucket_cost, bucketed) =
-                    trace(&grid, start, goal, &params, false, zero_h);
-                let (heap_order, heap_cost, _) = trace(&grid, start, goal, &params, true, zero_h);
-                assert_eq!(bucket_cost, heap_cost, "seed {seed}");
-                assert_eq!(bucket_order, heap_order, "seed {seed}, {params:?}");
-                if bucketed {
-                    stayed_on_buckets += 1;
-                } else {
-                    left_buckets += 1;
-                }
+    /// Runs A*, Dijkstra and weighted A* on buckets and on the heap; returns how many of
+    /// the bucket runs stayed on buckets and how many fell back to the heap.
+    fn compare_on<C: Cost>(seed: u64, straight: C, diagonal: C) -> (u32, u32) {
+        let grid = RandomGrid::new(seed, straight, diagonal);
+        let free: Vec<usize> = (0..grid.free.len()).filter(|&i| grid.free[i]).collect();
+        let start = free[(seed as usize * 7919) % free.len()];
+        let goal = free[(seed as usize * 104_729 + 13) % free.len()];
+        let (mut stayed, mut left) = (0, 0);
+        for (params, zero_h) in [
+            (SearchParams::astar(), false),
+            (SearchParams::astar(), true),
+            (SearchParams::weighted(2.5), false),
+        ] {
+            let (bucket_order, bucket_cost, bucketed) =
+                trace(&grid, (start, goal), &params, false, zero_h);
+            let (heap_order, heap_cost, _) = trace(&grid, (start, goal), &params, true, zero_h);
+            assert_eq!(bucket_cost, heap_cost, "seed {seed}");
+            assert_eq!(bucket_order, heap_order, "seed {seed}, {params:?}");
+            if bucketed {
+                stayed += 1;
+            } else {
+                left += 1;
             }
         }
+        (stayed, left)
+    }
+
+    /// The bucket queue pops in exactly the heap's order: the same expansions, one for one,
+    /// for A* and Dijkstra (which stay on buckets), weighted A* (which leaves them when a
+    /// successor's `f` falls below the current bucket) and costs too large for the window.
+    #[test]
+    fn buckets_expand_exactly_as_the_heap() {
+        let (mut stayed, mut left) = (0, 0);
+        for seed in 0..40u64 {
+            let (s, l) = match seed % 4 {
+                0 => compare_on(seed, 10u32, 14),
+                1 => compare_on(seed, 1.0f64, core::f64::consts::SQRT_2),
+                2 => compare_on(seed, 100u32, 141),
+                _ => compare_on(seed, 1000u32, 1414),
+            };
+            stayed += s;
+            left += l;
+        }
         // Both paths of the open list were exercised.
-        assert!(stayed_on_buckets > 20, "{stayed_on_buckets}");
-        assert!(left_buckets > 10, "{left_buckets}");
+        assert!(stayed > 20, "{stayed}");
+        assert!(left > 10, "{left}");
     }
 }

@@ -1,19 +1,31 @@
-//! The engine's open list: a bucket queue while the search is monotone with whole-number
-//! priorities, the general heap otherwise. Both pop in exactly the same order.
+//! The engine's open list: a bucket queue while the search is monotone, the general heap
+//! otherwise. Both pop in exactly the same order.
 
-use super::buckets::BucketQueue;
+use super::buckets::{ExactBuckets, RangeBuckets};
 use super::heap::{Entry, HeapQueue};
+
+/// The bucket queue for one cost type.
+// One per engine, and never moved on the hot path: a box would only add an indirection.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug)]
+enum Buckets {
+    /// Integer keys: a bucket per value.
+    Exact(ExactBuckets),
+    /// Float keys: a bucket per range of values.
+    Range(RangeBuckets),
+}
 
 /// Open entries, popped least first in [`Entry`] order.
 ///
-/// Every query starts on the [`BucketQueue`] (one bucket per `f` value: a pop is a vector
-/// pop instead of a walk down the heap). The first entry outside the bucket window (float
-/// priorities, weighted A*, an inconsistent heuristic, costs too large for the window)
-/// moves everything to the [`HeapQueue`] for the rest of the query. The order never
-/// depends on which of the two holds the entries.
+/// Every query starts on a bucket queue ([`ExactBuckets`] for integer costs, whose pop is a
+/// vector pop; [`RangeBuckets`] for floats, whose pop walks the heap of one bucket). The
+/// first entry outside the bucket window (weighted A*, an inconsistent heuristic, costs too
+/// large for the window, float priorities too close to zero) moves everything to the
+/// [`HeapQueue`] for the rest of the query. The order never depends on which one holds the
+/// entries.
 #[derive(Clone, Debug)]
 pub(crate) struct OpenList {
-    buckets: BucketQueue,
+    buckets: Buckets,
     heap: HeapQueue,
     bucketed: bool,
     /// Whether a query may start on buckets (tests turn it off to compare with the heap).
@@ -21,9 +33,16 @@ pub(crate) struct OpenList {
 }
 
 impl OpenList {
-    pub fn new() -> Self {
+    /// An empty list whose bucket queue groups keys by their bits above `shift`
+    /// ([`Cost::BUCKET_SHIFT`](crate::Cost::BUCKET_SHIFT)).
+    pub fn new(shift: u32) -> Self {
+        let buckets = if shift == 0 {
+            Buckets::Exact(ExactBuckets::new())
+        } else {
+            Buckets::Range(RangeBuckets::new(shift))
+        };
         OpenList {
-            buckets: BucketQueue::new(),
+            buckets,
             heap: HeapQueue::new(),
             bucketed: true,
             buckets_allowed: true,
@@ -45,7 +64,10 @@ impl OpenList {
 
     /// Empties the list; the next query starts on buckets again.
     pub fn clear(&mut self) {
-        self.buckets.clear();
+        match &mut self.buckets {
+            Buckets::Exact(b) => b.clear(),
+            Buckets::Range(b) => b.clear(),
+        }
         self.heap.clear();
         self.bucketed = self.buckets_allowed;
     }
@@ -59,8 +81,8 @@ impl OpenList {
 
     /// Replaces the contents with `entries`, on the heap.
     pub fn set_entries(&mut self, entries: Vec<Entry>) {
-        self.buckets.clear();
-        self.bucketed = false;
+        self.move_to_heap();
+        self.heap.clear();
         self.heap.set_entries(entries);
     }
 
@@ -68,7 +90,11 @@ impl OpenList {
     #[inline(always)]
     pub fn push(&mut self, e: Entry) {
         if self.bucketed {
-            match self.buckets.try_push(e) {
+            let pushed = match &mut self.buckets {
+                Buckets::Exact(b) => b.try_push(e),
+                Buckets::Range(b) => b.try_push(e),
+            };
+            match pushed {
                 Ok(()) => return,
                 Err(_) => self.move_to_heap(),
             }
@@ -80,7 +106,10 @@ impl OpenList {
     #[inline(always)]
     pub fn pop(&mut self) -> Option<Entry> {
         if self.bucketed {
-            self.buckets.pop()
+            match &mut self.buckets {
+                Buckets::Exact(b) => b.pop(),
+                Buckets::Range(b) => b.pop(),
+            }
         } else {
             self.heap.pop()
         }
@@ -92,7 +121,10 @@ impl OpenList {
         if self.bucketed {
             self.bucketed = false;
             let buckets = &mut self.buckets;
-            self.heap.extend_with(|v| buckets.drain_into(v));
+            self.heap.extend_with(|v| match buckets {
+                Buckets::Exact(b) => b.drain_into(v),
+                Buckets::Range(b) => b.drain_into(v),
+            });
         }
     }
 }
@@ -105,8 +137,8 @@ mod tests {
     /// order stays the sorted order.
     #[test]
     fn order_survives_the_switch_to_the_heap() {
-        for far in [false, true] {
-            let mut open = OpenList::new();
+        for (far, shift) in [(false, 0), (true, 0), (false, 2), (true, 2)] {
+            let mut open = OpenList::new(shift);
             let mut model: Vec<Entry> = Vec::new();
             let mut state = 7u64;
             for step in 0..3000u32 {
@@ -115,7 +147,7 @@ mod tests {
                     .wrapping_add(1442695040888963407);
                 let base = model.iter().min().map_or(500, |e| e.f());
                 let f = match (step, far) {
-                    (1500, false) => base - 3,
+                    (1500, false) => base - 8,
                     (1500, true) => base + 10_000,
                     _ => base + (state >> 60),
                 };

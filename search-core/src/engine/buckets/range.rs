@@ -1,0 +1,110 @@
+//! [`RangeBuckets`]: a bucket per range of priorities (float keys), the current one a heap.
+
+use super::{MASK, Marks, WINDOW};
+use crate::engine::heap::{Entry, HeapQueue};
+
+/// Open entries grouped into buckets by `f.key() >> shift`, for as long as every entry
+/// pushed falls in `current .. current + WINDOW` (the caller falls back to the heap
+/// otherwise).
+///
+/// The current bucket (the least) lives in a small [`HeapQueue`]; later buckets are plain
+/// vectors, appended to, and heapified in O(n) when they become current. Every entry of a
+/// bucket is below every entry of a later one, so the pop order is exactly the entry order.
+/// A pop walks a heap of one bucket instead of the whole open list.
+#[derive(Clone, Debug)]
+pub(crate) struct RangeBuckets {
+    current_heap: HeapQueue,
+    /// Bucket `b % WINDOW` holds the entries of bucket number `b`, for `b` after `current`.
+    later: Box<[Vec<Entry>; WINDOW]>,
+    /// Non-empty buckets of `later`.
+    marks: Marks,
+    /// Number of the current bucket; every entry's bucket is in `current .. current + WINDOW`.
+    current: u64,
+    shift: u32,
+}
+
+impl RangeBuckets {
+    /// An empty queue grouping keys by their bits above `shift`.
+    pub fn new(shift: u32) -> Self {
+        RangeBuckets {
+            current_heap: HeapQueue::new(),
+            later: Box::new(core::array::from_fn(|_| Vec::new())),
+            marks: Marks::default(),
+            current: 0,
+            shift,
+        }
+    }
+
+    /// Whether no entry is held.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.current_heap.is_empty() && !self.marks.any()
+    }
+
+    /// Number of entries held (walks the buckets).
+    #[cfg(test)]
+    pub fn len(&self) -> usize {
+        self.current_heap.len() + self.later.iter().map(Vec::len).sum::<usize>()
+    }
+
+    pub fn clear(&mut self) {
+        self.current_heap.clear();
+        let later = &mut self.later;
+        self.marks.take_each(|i| later[i].clear());
+    }
+
+    /// Moves every entry to the end of `out` (in no particular order), leaving the queue empty.
+    pub fn drain_into(&mut self, out: &mut Vec<Entry>) {
+        self.current_heap.drain_into(out);
+        let later = &mut self.later;
+        self.marks.take_each(|i| out.append(&mut later[i]));
+    }
+
+    /// Adds `e` if its bucket fits the window; gives it back otherwise (nothing changed).
+    #[inline(always)]
+    pub fn try_push(&mut self, e: Entry) -> Result<(), Entry> {
+        let bucket = e.f() >> self.shift;
+        let mut ahead = bucket.wrapping_sub(self.current);
+        if ahead >= WINDOW as u64 {
+            if !self.is_empty() {
+                return Err(e);
+            }
+            // Empty: any bucket opens a new window. (An empty queue keeps the bucket of the
+            // last pop, the floor for the successors of the node just popped.)
+            self.current = bucket;
+            ahead = 0;
+        }
+        if ahead == 0 {
+            self.current_heap.push(e);
+        } else {
+            let i = (bucket & MASK) as usize;
+            self.later[i].push(e);
+            self.marks.set(i);
+        }
+        Ok(())
+    }
+
+    /// Removes the least entry.
+    #[inline(always)]
+    pub fn pop(&mut self) -> Option<Entry> {
+        if let Some(e) = self.current_heap.pop() {
+            return Some(e);
+        }
+        if !self.marks.any() {
+            return None;
+        }
+        self.advance();
+        self.current_heap.pop()
+    }
+
+    /// Makes the next non-empty bucket current (the current one is empty).
+    #[cold]
+    fn advance(&mut self) {
+        let i = (self.current & MASK) as usize;
+        self.current += self.marks.steps_to_next(i);
+        let j = (self.current & MASK) as usize;
+        self.marks.unset(j);
+        let bucket = &mut self.later[j];
+        self.current_heap.extend_with(|v| v.append(bucket));
+    }
+}
