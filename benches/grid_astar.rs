@@ -112,9 +112,10 @@ fn bench(c: &mut Criterion) {
 
         // Equal costs first: the comparison is only meaningful if all three agree.
         let mut expansions = 0u64;
+        let mut paper_expansions = 0u64;
         for &(s, t) in &case.queries {
             let h = Octile::new(&paper, t);
-            let ours = engine
+            let outcome = engine
                 .search_into(
                     &paper,
                     s,
@@ -124,8 +125,9 @@ fn bench(c: &mut Criterion) {
                     &mut path,
                     &mut (),
                 )
-                .unwrap()
-                .cost;
+                .unwrap();
+            paper_expansions += outcome.stats.expanded;
+            let ours = outcome.cost;
             let mut buf = Vec::new();
             let pf = pathfinding::prelude::astar(
                 &(s.index() as u32),
@@ -158,6 +160,12 @@ fn bench(c: &mut Criterion) {
                 .unwrap();
             expansions += o.stats.expanded;
         }
+        eprintln!(
+            "{}: {} queries; adfa expands {paper_expansions} nodes with 10-14 costs, \
+             {expansions} with f64 costs (expansions/s = these / the medians below)",
+            case.name,
+            case.queries.len()
+        );
 
         let mut group = c.benchmark_group(format!("astar/{}", case.name));
         group.sample_size(10);

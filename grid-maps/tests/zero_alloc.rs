@@ -1,7 +1,7 @@
 //! A warm engine answers queries without touching the allocator (counting global allocator).
 
-use adfa_grid_maps::{GridMap, GridSpace, Octile};
-use adfa_search_core::{Engine, SearchParams, Target, ZeroHeuristic};
+use adfa_grid_maps::{Connectivity, GridMap, GridSpace, MoveCosts, Octile};
+use adfa_search_core::{Engine, Heuristic, SearchParams, Target, ZeroHeuristic};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -80,9 +80,35 @@ fn warm_queries_allocate_nothing() {
             assert!(o.status.is_found());
         }
     };
+    // The paper's integer costs run on the integer bucket queue, f64 on the float one.
+    let paper = GridSpace::new(&grid, Connectivity::Eight, MoveCosts::paper());
+    let mut paper_engine = Engine::new();
+    let run_paper = |engine: &mut Engine<_, u32>, path: &mut Vec<_>| {
+        for &((sx, sy), (gx, gy)) in &queries {
+            let (s, g) = (grid.cell(sx, sy).unwrap(), grid.cell(gx, gy).unwrap());
+            for zero_h in [false, true] {
+                let h = Octile::new(&paper, g);
+                let h = |c| if zero_h { 0 } else { h.estimate(c) };
+                let o = engine
+                    .search_into(
+                        &paper,
+                        s,
+                        &Target(g),
+                        &h,
+                        &SearchParams::astar(),
+                        path,
+                        &mut (),
+                    )
+                    .unwrap();
+                assert!(o.status.is_found());
+            }
+        }
+    };
     run(&mut engine, &mut path); // warm-up: buffers grow to the largest query
+    run_paper(&mut paper_engine, &mut path);
     let before = allocations();
     run(&mut engine, &mut path);
+    run_paper(&mut paper_engine, &mut path);
     let after = allocations();
     assert_eq!(
         after - before,

@@ -16,7 +16,7 @@
 /// One open-list entry packed into a `u128`: priority `f` (high 64 bits), the complement of
 /// the tie-break key (larger tie first: the deepest node wins among equal `f`), then the slot
 /// (a deterministic last resort). One integer comparison orders two entries.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
 pub(crate) struct Entry(u128);
 
 impl Entry {

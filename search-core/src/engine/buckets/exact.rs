@@ -1,6 +1,6 @@
 //! [`ExactBuckets`]: one bucket per whole-number priority, the current one kept sorted.
 
-use super::{MASK, Marks, WINDOW};
+use super::{MASK, WINDOW, later::LaterBuckets};
 use crate::engine::heap::Entry;
 
 /// Open entries bucketed by `f` (integer keys), for as long as every entry pushed has an `f`
@@ -15,12 +15,13 @@ use crate::engine::heap::Entry;
 /// pops from a heap).
 #[derive(Clone, Debug)]
 pub(crate) struct ExactBuckets {
-    /// Bucket `f % WINDOW` holds the entries of priority `f`, stored as the complement of
-    /// their low 64 bits ([`Entry::low`]: tie and slot), so that ascending `u64` order is
-    /// popping order read from the end.
-    buckets: Box<[Vec<u64>; WINDOW]>,
-    /// Non-empty buckets other than the current one.
-    later: Marks,
+    /// The current bucket: its entries stored as the complement of their low 64 bits
+    /// ([`Entry::low`]: tie and slot), sorted ascending, so that popping order is read from
+    /// the end.
+    current: Vec<u64>,
+    /// Bucket `f % WINDOW` holds the entries of priority `f` (in the same form), for `f`
+    /// after `current_f`.
+    later: LaterBuckets<u64>,
     /// `f` of the current bucket; every entry has `f` in `current_f .. current_f + WINDOW`.
     current_f: u64,
 }
@@ -28,41 +29,40 @@ pub(crate) struct ExactBuckets {
 impl ExactBuckets {
     pub fn new() -> Self {
         ExactBuckets {
-            buckets: Box::new(core::array::from_fn(|_| Vec::new())),
-            later: Marks::default(),
+            current: Vec::new(),
+            later: LaterBuckets::new(),
             current_f: 0,
         }
-    }
-
-    fn current(&self) -> &Vec<u64> {
-        &self.buckets[(self.current_f & MASK) as usize]
     }
 
     /// Whether no entry is held.
     #[inline]
     pub fn is_empty(&self) -> bool {
-        self.current().is_empty() && !self.later.any()
+        self.current.is_empty() && !self.later.any()
     }
 
     /// Number of entries held (walks the buckets).
     #[cfg(test)]
     pub fn len(&self) -> usize {
-        self.buckets.iter().map(Vec::len).sum()
+        self.current.len() + self.later.len()
     }
 
     pub fn clear(&mut self) {
-        self.later.set((self.current_f & MASK) as usize);
-        let buckets = &mut self.buckets;
-        self.later.take_each(|i| buckets[i].clear());
+        self.current.clear();
+        self.later.take_all(|_, _| {});
     }
 
     /// Moves every entry to the end of `out` (in no particular order), leaving the queue empty.
     pub fn drain_into(&mut self, out: &mut Vec<Entry>) {
-        self.later.set((self.current_f & MASK) as usize);
-        let (buckets, current_f) = (&mut self.buckets, self.current_f);
-        self.later.take_each(|i| {
+        let current_f = self.current_f;
+        out.extend(
+            self.current
+                .drain(..)
+                .map(|v| Entry::from_parts(current_f, !v)),
+        );
+        self.later.take_all(|i, items| {
             let f = current_f + ((i as u64).wrapping_sub(current_f) & MASK);
-            out.extend(buckets[i].drain(..).map(|v| Entry::from_parts(f, !v)));
+            out.extend(items.iter().map(|&v| Entry::from_parts(f, !v)));
         });
     }
 
@@ -80,12 +80,11 @@ impl ExactBuckets {
             self.current_f = f;
             ahead = 0;
         }
-        let i = (f & MASK) as usize;
-        let b = &mut self.buckets[i];
         let v = !e.low();
-        b.push(v);
         if ahead == 0 {
             // Keep the current bucket sorted: usually `e` is the new least (largest `v`).
+            let b = &mut self.current;
+            b.push(v);
             let mut k = b.len() - 1;
             while k > 0 && b[k - 1] > v {
                 b[k] = b[k - 1];
@@ -93,7 +92,7 @@ impl ExactBuckets {
             }
             b[k] = v;
         } else {
-            self.later.set(i);
+            self.later.push((f & MASK) as usize, v);
         }
         Ok(())
     }
@@ -101,26 +100,25 @@ impl ExactBuckets {
     /// Removes the least entry.
     #[inline(always)]
     pub fn pop(&mut self) -> Option<Entry> {
-        let i = (self.current_f & MASK) as usize;
-        if let Some(v) = self.buckets[i].pop() {
+        if let Some(v) = self.current.pop() {
             return Some(Entry::from_parts(self.current_f, !v));
         }
         if !self.later.any() {
             return None;
         }
-        self.advance(i);
-        let j = (self.current_f & MASK) as usize;
-        self.buckets[j]
+        self.advance();
+        self.current
             .pop()
             .map(|v| Entry::from_parts(self.current_f, !v))
     }
 
-    /// Makes the next non-empty bucket after `i` (the empty current one) current.
+    /// Makes the next non-empty bucket current (the current one is empty).
     #[cold]
-    fn advance(&mut self, i: usize) {
+    fn advance(&mut self) {
+        let i = (self.current_f & MASK) as usize;
         self.current_f += self.later.steps_to_next(i);
         let j = (self.current_f & MASK) as usize;
-        self.later.unset(j);
-        self.buckets[j].sort_unstable();
+        self.later.take(j, &mut self.current);
+        self.current.sort_unstable();
     }
 }

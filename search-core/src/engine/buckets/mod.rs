@@ -11,6 +11,7 @@
 //! `WINDOW` or more above it); the open list then moves everything to the heap.
 
 mod exact;
+mod later;
 mod range;
 
 pub(crate) use exact::ExactBuckets;

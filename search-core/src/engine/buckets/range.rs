@@ -1,6 +1,6 @@
 //! [`RangeBuckets`]: a bucket per range of priorities (float keys), the current one a heap.
 
-use super::{MASK, Marks, WINDOW};
+use super::{MASK, WINDOW, later::LaterBuckets};
 use crate::engine::heap::{Entry, HeapQueue};
 
 /// Open entries grouped into buckets by `f.key() >> shift`, for as long as every entry
@@ -15,9 +15,7 @@ use crate::engine::heap::{Entry, HeapQueue};
 pub(crate) struct RangeBuckets {
     current_heap: HeapQueue,
     /// Bucket `b % WINDOW` holds the entries of bucket number `b`, for `b` after `current`.
-    later: Box<[Vec<Entry>; WINDOW]>,
-    /// Non-empty buckets of `later`.
-    marks: Marks,
+    later: LaterBuckets<Entry>,
     /// Number of the current bucket; every entry's bucket is in `current .. current + WINDOW`.
     current: u64,
     shift: u32,
@@ -28,8 +26,7 @@ impl RangeBuckets {
     pub fn new(shift: u32) -> Self {
         RangeBuckets {
             current_heap: HeapQueue::new(),
-            later: Box::new(core::array::from_fn(|_| Vec::new())),
-            marks: Marks::default(),
+            later: LaterBuckets::new(),
             current: 0,
             shift,
         }
@@ -38,26 +35,24 @@ impl RangeBuckets {
     /// Whether no entry is held.
     #[inline]
     pub fn is_empty(&self) -> bool {
-        self.current_heap.is_empty() && !self.marks.any()
+        self.current_heap.is_empty() && !self.later.any()
     }
 
     /// Number of entries held (walks the buckets).
     #[cfg(test)]
     pub fn len(&self) -> usize {
-        self.current_heap.len() + self.later.iter().map(Vec::len).sum::<usize>()
+        self.current_heap.len() + self.later.len()
     }
 
     pub fn clear(&mut self) {
         self.current_heap.clear();
-        let later = &mut self.later;
-        self.marks.take_each(|i| later[i].clear());
+        self.later.take_all(|_, _| {});
     }
 
     /// Moves every entry to the end of `out` (in no particular order), leaving the queue empty.
     pub fn drain_into(&mut self, out: &mut Vec<Entry>) {
         self.current_heap.drain_into(out);
-        let later = &mut self.later;
-        self.marks.take_each(|i| out.append(&mut later[i]));
+        self.later.take_all(|_, items| out.extend_from_slice(items));
     }
 
     /// Adds `e` if its bucket fits the window; gives it back otherwise (nothing changed).
@@ -78,8 +73,7 @@ impl RangeBuckets {
             self.current_heap.push(e);
         } else {
             let i = (bucket & MASK) as usize;
-            self.later[i].push(e);
-            self.marks.set(i);
+            self.later.push(i, e);
         }
         Ok(())
     }
@@ -90,7 +84,7 @@ impl RangeBuckets {
         if let Some(e) = self.current_heap.pop() {
             return Some(e);
         }
-        if !self.marks.any() {
+        if !self.later.any() {
             return None;
         }
         self.advance();
@@ -101,10 +95,9 @@ impl RangeBuckets {
     #[cold]
     fn advance(&mut self) {
         let i = (self.current & MASK) as usize;
-        self.current += self.marks.steps_to_next(i);
+        self.current += self.later.steps_to_next(i);
         let j = (self.current & MASK) as usize;
-        self.marks.unset(j);
-        let bucket = &mut self.later[j];
-        self.current_heap.extend_with(|v| v.append(bucket));
+        let later = &mut self.later;
+        self.current_heap.extend_with(|v| later.take(j, v));
     }
 }
