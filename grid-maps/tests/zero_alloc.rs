@@ -1,15 +1,15 @@
 //! A warm engine answers queries without touching the allocator (counting global allocator).
 
-use adfa_grid_maps::{Connectivity, GridMap, GridSpace, MoveCosts, Octile};
-use adfa_search_core::{Engine, Heuristic, SearchParams, Target, ZeroHeuristic};
+use adfa_grid_maps::{Cell, Connectivity, GridMap, GridSpace, MoveCosts, Octile};
+use adfa_search_core::{Cost, Engine, Heuristic, SearchParams, Target};
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use std::cell::Cell as Counter;
 
 /// Counts the allocations of the current thread only (the test harness allocates on others).
 struct Counting;
 
 thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+    static ALLOCATIONS: Counter<usize> = const { Counter::new(0) };
 }
 
 fn count() {
@@ -37,78 +37,56 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// Three queries across a wall, each with the octile heuristic and with none (Dijkstra).
+fn run_queries<C: Cost>(
+    space: &GridSpace<'_, C>,
+    engine: &mut Engine<Cell, C>,
+    path: &mut Vec<Cell>,
+) {
+    let grid = space.grid();
+    for ((sx, sy), (gx, gy)) in [
+        ((1, 1), (118, 88)),
+        ((118, 1), (2, 80)),
+        ((10, 45), (110, 45)),
+    ] {
+        let (s, g) = (grid.cell(sx, sy).unwrap(), grid.cell(gx, gy).unwrap());
+        let octile = Octile::new(space, g);
+        for zero_h in [false, true] {
+            let h = |c| {
+                if zero_h {
+                    C::zero()
+                } else {
+                    octile.estimate(c)
+                }
+            };
+            let params = SearchParams::astar();
+            let o = engine
+                .search_into(space, s, &Target(g), &h, &params, path, &mut ())
+                .unwrap();
+            assert!(o.status.is_found());
+        }
+    }
+}
+
 #[test]
 fn warm_queries_allocate_nothing() {
     let mut grid = GridMap::new(120, 90).unwrap();
     for y in 5..85 {
         grid.set_free(60, y, false).unwrap();
     }
-    let space = GridSpace::eight(&grid);
-    let queries = [
-        ((1, 1), (118, 88)),
-        ((118, 1), (2, 80)),
-        ((10, 45), (110, 45)),
-    ];
-    let mut engine = Engine::new();
-    let mut path = Vec::new();
-    let run = |engine: &mut Engine<_, f64>, path: &mut Vec<_>| {
-        for &((sx, sy), (gx, gy)) in &queries {
-            let (s, g) = (grid.cell(sx, sy).unwrap(), grid.cell(gx, gy).unwrap());
-            let o = engine
-                .search_into(
-                    &space,
-                    s,
-                    &Target(g),
-                    &Octile::new(&space, g),
-                    &SearchParams::astar(),
-                    path,
-                    &mut (),
-                )
-                .unwrap();
-            assert!(o.status.is_found());
-            let o = engine
-                .search_into(
-                    &space,
-                    s,
-                    &Target(g),
-                    &ZeroHeuristic,
-                    &SearchParams::astar(),
-                    path,
-                    &mut (),
-                )
-                .unwrap();
-            assert!(o.status.is_found());
-        }
-    };
-    // The paper's integer costs run on the integer bucket queue, f64 on the float one.
+    // f64 costs run on the float bucket queue, the paper's integer costs on the integer one
+    // (Dijkstra with f64 falls back to the heap at its first push).
+    let unit = GridSpace::eight(&grid);
     let paper = GridSpace::new(&grid, Connectivity::Eight, MoveCosts::paper());
-    let mut paper_engine = Engine::new();
-    let run_paper = |engine: &mut Engine<_, u32>, path: &mut Vec<_>| {
-        for &((sx, sy), (gx, gy)) in &queries {
-            let (s, g) = (grid.cell(sx, sy).unwrap(), grid.cell(gx, gy).unwrap());
-            for zero_h in [false, true] {
-                let h = Octile::new(&paper, g);
-                let h = |c| if zero_h { 0 } else { h.estimate(c) };
-                let o = engine
-                    .search_into(
-                        &paper,
-                        s,
-                        &Target(g),
-                        &h,
-                        &SearchParams::astar(),
-                        path,
-                        &mut (),
-                    )
-                    .unwrap();
-                assert!(o.status.is_found());
-            }
-        }
+    let (mut unit_engine, mut paper_engine) = (Engine::new(), Engine::new());
+    let mut path = Vec::new();
+    let mut run = |path: &mut Vec<Cell>| {
+        run_queries(&unit, &mut unit_engine, path);
+        run_queries(&paper, &mut paper_engine, path);
     };
-    run(&mut engine, &mut path); // warm-up: buffers grow to the largest query
-    run_paper(&mut paper_engine, &mut path);
+    run(&mut path); // warm-up: buffers grow to the largest query
     let before = allocations();
-    run(&mut engine, &mut path);
-    run_paper(&mut paper_engine, &mut path);
+    run(&mut path);
     let after = allocations();
     assert_eq!(
         after - before,
