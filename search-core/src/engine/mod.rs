@@ -5,9 +5,11 @@
 //! a warm engine answers a query without touching memory it does not visit and without
 //! allocating.
 //!
-//! The open list (`open`) is a bucket queue over whole-number priorities while the search
-//! stays monotone (A* and Dijkstra with integer costs), and a 4-ary heap otherwise; both pop
-//! in the same order, so expansions never depend on which one ran.
+//! The open list (`open`) is a bucket queue while the search stays monotone (A* with a
+//! consistent heuristic, Dijkstra with integer costs): a bucket per value of `f` for integer
+//! costs, per narrow range of `f` for floats. Anything else (weighted A*, an inconsistent
+//! heuristic, edge costs too large for the bucket window) moves it to a 4-ary heap. All of
+//! them pop in the same order, so expansions never depend on which one ran.
 
 mod buckets;
 mod heap;
@@ -158,8 +160,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     /// An empty engine; it sizes itself on first use.
     ///
     /// Memory: one slot per node of the largest space searched (16 bytes for `f64` costs on
-    /// a dense space: 16 bytes per padded grid cell), plus the open list (16 bytes per heap
-    /// entry, 8 per bucketed one).
+    /// a dense space: 16 bytes per padded grid cell), plus the open list (16 bytes per entry, 8
+    /// for integer costs while on buckets).
     pub fn new() -> Self {
         Engine {
             slots: Vec::new(),
