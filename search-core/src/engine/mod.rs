@@ -304,9 +304,15 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         let cur = self.current;
         let closed = cur + 1;
         let base = self.query_base;
+        let reopens = params.closed == ClosedPolicy::Reopen;
         let mut succ = core::mem::take(&mut self.successors);
         let end = loop {
-            let Some(entry) = self.heap.pop() else {
+            // Without reopening, a closed node stays closed for the rest of the iteration, so
+            // the bucket queues may drop its stale entries in bulk (exactly the ones skipped
+            // below).
+            let slots = &self.slots;
+            let popped = self.heap.pop(|j| reopens || slots[j as usize].stamp == cur);
+            let Some(entry) = popped else {
                 break LoopEnd::Exhausted;
             };
             let slot = entry.slot();
@@ -657,6 +663,10 @@ mod tests {
             (SearchParams::astar(), false),
             (SearchParams::astar(), true),
             (SearchParams::weighted(2.5), false),
+            (
+                SearchParams::weighted(1.5).with_closed(ClosedPolicy::Reopen),
+                false,
+            ),
         ] {
             let (bucket_order, bucket_cost, bucketed) =
                 trace(&grid, (start, goal), &params, false, zero_h);

@@ -102,13 +102,15 @@ impl OpenList {
         self.heap.push(e);
     }
 
-    /// Removes the least entry.
+    /// Removes the least entry. The bucket queues may drop entries whose slot fails `live`
+    /// unseen (the caller would skip them as stale), the heap never does: `live` must stay
+    /// false for a slot once it is false.
     #[inline(always)]
-    pub fn pop(&mut self) -> Option<Entry> {
+    pub fn pop(&mut self, live: impl Fn(u32) -> bool) -> Option<Entry> {
         if self.bucketed {
             match &mut self.buckets {
-                Buckets::Exact(b) => b.pop(),
-                Buckets::Range(b) => b.pop(),
+                Buckets::Exact(b) => b.pop(live),
+                Buckets::Range(b) => b.pop(live),
             }
         } else {
             self.heap.pop()
@@ -156,15 +158,15 @@ mod tests {
                 model.push(e);
                 if step % 2 == 1 {
                     model.sort();
-                    assert_eq!(open.pop(), Some(model.remove(0)), "step {step}");
+                    assert_eq!(open.pop(|_| true), Some(model.remove(0)), "step {step}");
                 }
             }
             assert!(!open.bucketed, "the odd push moved the list to the heap");
             model.sort();
             for want in model {
-                assert_eq!(open.pop(), Some(want));
+                assert_eq!(open.pop(|_| true), Some(want));
             }
-            assert_eq!(open.pop(), None);
+            assert_eq!(open.pop(|_| true), None);
         }
     }
 }

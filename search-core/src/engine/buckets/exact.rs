@@ -1,6 +1,6 @@
 //! [`ExactBuckets`]: one bucket per whole-number priority, the current one kept sorted.
 
-use super::{MASK, WINDOW, later::LaterBuckets};
+use super::{MASK, WINDOW, later::LaterBuckets, retain_live};
 use crate::engine::heap::Entry;
 
 /// Open entries bucketed by `f` (integer keys), for as long as every entry pushed has an `f`
@@ -97,28 +97,30 @@ impl ExactBuckets {
         Ok(())
     }
 
-    /// Removes the least entry.
+    /// Removes the least entry. Entries of a bucket whose slot fails `live` when the bucket
+    /// becomes current are dropped unseen (stale entries of closed nodes).
     #[inline(always)]
-    pub fn pop(&mut self) -> Option<Entry> {
-        if let Some(v) = self.current.pop() {
-            return Some(Entry::from_parts(self.current_f, !v));
+    pub fn pop(&mut self, live: impl Fn(u32) -> bool) -> Option<Entry> {
+        loop {
+            if let Some(v) = self.current.pop() {
+                return Some(Entry::from_parts(self.current_f, !v));
+            }
+            if !self.later.any() {
+                return None;
+            }
+            self.advance(&live);
         }
-        if !self.later.any() {
-            return None;
-        }
-        self.advance();
-        self.current
-            .pop()
-            .map(|v| Entry::from_parts(self.current_f, !v))
     }
 
     /// Makes the next non-empty bucket current (the current one is empty).
     #[cold]
-    fn advance(&mut self) {
+    fn advance(&mut self, live: &impl Fn(u32) -> bool) {
         let i = (self.current_f & MASK) as usize;
         self.current_f += self.later.steps_to_next(i);
         let j = (self.current_f & MASK) as usize;
         self.later.take(j, &mut self.current);
+        // The low 32 bits of a stored value are the complemented slot.
+        retain_live(&mut self.current, |v| live(!(v as u32)));
         self.current.sort_unstable();
     }
 }

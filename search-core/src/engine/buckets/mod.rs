@@ -26,6 +26,25 @@ const WORDS: usize = 8;
 pub(crate) const WINDOW: usize = 64 * WORDS;
 const MASK: u64 = WINDOW as u64 - 1;
 
+/// Keeps the values of `v` that pass `keep`, in order, without a branch per value (about
+/// one in five fails on a grid, unpredictably).
+#[inline]
+fn retain_live<T: Copy>(v: &mut Vec<T>, keep: impl Fn(T) -> bool) {
+    retain_live_from(v, 0, keep);
+}
+
+/// [`retain_live`] on `v[from..]`.
+#[inline]
+fn retain_live_from<T: Copy>(v: &mut Vec<T>, from: usize, keep: impl Fn(T) -> bool) {
+    let mut k = from;
+    for i in from..v.len() {
+        let x = v[i];
+        v[k] = x;
+        k += usize::from(keep(x));
+    }
+    v.truncate(k);
+}
+
 /// Which of the [`WINDOW`] buckets after the current one hold entries.
 #[derive(Clone, Debug, Default)]
 struct Marks([u64; WORDS]);
@@ -96,7 +115,7 @@ mod tests {
                     <$t>::try_push(self, e)
                 }
                 fn pop(&mut self) -> Option<Entry> {
-                    <$t>::pop(self)
+                    <$t>::pop(self, |_| true)
                 }
                 fn len(&self) -> usize {
                     <$t>::len(self)
@@ -189,6 +208,37 @@ mod tests {
             q.try_push(Entry::new(7, 0, 3)).unwrap();
             assert_eq!(q.pop(), Some(Entry::new(7, 0, 3)));
         }
+    }
+
+    /// Entries failing `live` when their bucket becomes current never come out; the rest
+    /// keep their order (a bucket made only of dead entries is skipped).
+    #[test]
+    fn dead_entries_are_dropped_when_their_bucket_becomes_current() {
+        let live = |slot: u32| slot % 3 != 0;
+        let mut exact = ExactBuckets::new();
+        let mut range = RangeBuckets::new(2);
+        let mut want = Vec::new();
+        for slot in 0..300u32 {
+            // f 100 holds slots 0, 3, 6, … only: all dead.
+            let f = if slot % 3 == 0 && slot < 30 {
+                100
+            } else {
+                101 + u64::from(slot % 40)
+            };
+            let e = Entry::new(f << 2, slot % 7, slot);
+            exact.try_push(Entry::new(f, slot % 7, slot)).unwrap();
+            range.try_push(e).unwrap();
+            if live(slot) {
+                want.push(e);
+            }
+        }
+        want.sort();
+        // Keys 4·f for the range queue (2 ignored bits) order the entries as f does.
+        let slots = |popped: Vec<Entry>| popped.iter().map(|e| e.slot()).collect::<Vec<_>>();
+        let from_exact = slots(core::iter::from_fn(|| exact.pop(live)).collect());
+        let from_range = slots(core::iter::from_fn(|| range.pop(live)).collect());
+        assert_eq!(from_range, slots(want.clone()));
+        assert_eq!(from_exact, slots(want));
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! [`RangeBuckets`]: a bucket per range of priorities (float keys), the current one a heap.
 
-use super::{MASK, WINDOW, later::LaterBuckets};
+use super::{MASK, WINDOW, later::LaterBuckets, retain_live_from};
 use crate::engine::heap::{Entry, HeapQueue};
 
 /// Open entries grouped into buckets by `f.key() >> shift`, for as long as every entry
@@ -78,26 +78,32 @@ impl RangeBuckets {
         Ok(())
     }
 
-    /// Removes the least entry.
+    /// Removes the least entry. Entries of a bucket whose slot fails `live` when the bucket
+    /// becomes current are dropped unseen (stale entries of closed nodes).
     #[inline(always)]
-    pub fn pop(&mut self) -> Option<Entry> {
-        if let Some(e) = self.current_heap.pop() {
-            return Some(e);
+    pub fn pop(&mut self, live: impl Fn(u32) -> bool) -> Option<Entry> {
+        loop {
+            if let Some(e) = self.current_heap.pop() {
+                return Some(e);
+            }
+            if !self.later.any() {
+                return None;
+            }
+            self.advance(&live);
         }
-        if !self.later.any() {
-            return None;
-        }
-        self.advance();
-        self.current_heap.pop()
     }
 
     /// Makes the next non-empty bucket current (the current one is empty).
     #[cold]
-    fn advance(&mut self) {
+    fn advance(&mut self, live: &impl Fn(u32) -> bool) {
         let i = (self.current & MASK) as usize;
         self.current += self.later.steps_to_next(i);
         let j = (self.current & MASK) as usize;
         let later = &mut self.later;
-        self.current_heap.extend_with(|v| later.take(j, v));
+        self.current_heap.extend_with(|v| {
+            let from = v.len();
+            later.take(j, v);
+            retain_live_from(v, from, |e| live(e.slot()));
+        });
     }
 }
