@@ -234,6 +234,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         self.heap.clear();
     }
 
+    /// The slot of `node`: always below `self.slots.len()` (the slots grow, up to the
+    /// space's bound, when the index lies past them), so callers may index without a check.
     #[inline(always)]
     fn slot_of<S: DenseSpace<Node = N, Cost = C>>(
         &mut self,
@@ -365,7 +367,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                     }
                 };
                 let ng = s.g.add_saturating(c);
-                let t = &mut self.slots[j as usize];
+                // SAFETY: `slot_of` returns an index below `self.slots.len()`.
+                let t = unsafe { self.slots.get_unchecked_mut(j as usize) };
                 let stamp = t.stamp;
                 // One hard-to-predict branch per successor instead of three: `seen` covers
                 // every stamp of this query (earlier iterations, open, closed), whose `g` is
