@@ -7,10 +7,11 @@ use crate::engine::heap::{Entry, HeapQueue};
 /// pushed falls in `current .. current + WINDOW` (the caller falls back to the heap
 /// otherwise).
 ///
-/// The current bucket (the least) lives in a small [`HeapQueue`]; later buckets are plain
-/// vectors, appended to, and heapified in O(n) when they become current. Every entry of a
-/// bucket is below every entry of a later one, so the pop order is exactly the entry order.
-/// A pop walks a heap of one bucket instead of the whole open list.
+/// The current bucket (the least) lives in a small [`HeapQueue`]; later buckets are block
+/// lists (`LaterBuckets`), appended to, and heapified in O(n) when they become current
+/// (after dropping the entries of closed nodes). Every entry of a bucket is below every entry
+/// of a later one, so the pop order is exactly the entry order. A pop walks a heap of one
+/// bucket instead of the whole open list.
 #[derive(Clone, Debug)]
 pub(crate) struct RangeBuckets {
     current_heap: HeapQueue,
