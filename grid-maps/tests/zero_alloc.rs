@@ -101,3 +101,36 @@ fn slot_is_sixteen_bytes_for_f64() {
     assert_eq!(Engine::<adfa_grid_maps::Cell, f64>::bytes_per_node(), 16);
     assert_eq!(Engine::<adfa_grid_maps::Cell, u32>::bytes_per_node(), 12);
 }
+
+#[test]
+fn warm_ara_star_allocates_nothing() {
+    use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, PaperSchedule};
+    let mut grid = GridMap::new(120, 90).unwrap();
+    for y in 5..85 {
+        grid.set_free(60, y, false).unwrap();
+    }
+    let space = GridSpace::eight(&grid);
+    let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(118, 88).unwrap());
+    let h = Octile::new(&space, g);
+    let mut ara = AraStar::new(AnytimeConfig::new(PaperSchedule));
+    let mut path = Vec::new();
+    let mut run = |path: &mut Vec<Cell>| {
+        let o = ara
+            .search_anytime(
+                &space,
+                s,
+                &Target(g),
+                &h,
+                &Budget::unlimited(),
+                path,
+                |_, _| {},
+            )
+            .unwrap();
+        assert!(o.cost.is_some());
+    };
+    run(&mut path);
+    let before = allocations();
+    run(&mut path);
+    let n = allocations() - before;
+    assert_eq!(n, 0, "a warm ARA* query allocated {n} times");
+}

@@ -76,6 +76,9 @@ pub(crate) struct HeapQueue {
     len: usize,
     hot: [Entry; HOT],
     hot_len: usize,
+    /// The allocation `set_entries` replaced, taken back by the next `take_entries`, so an
+    /// anytime search moving its entries out and in allocates nothing once warm.
+    spare: Vec<Entry>,
 }
 
 /// Children per heap node.
@@ -90,6 +93,7 @@ impl HeapQueue {
             len: 0,
             hot: [Entry(0); HOT],
             hot_len: 0,
+            spare: Vec::new(),
         }
     }
 
@@ -122,7 +126,8 @@ impl HeapQueue {
 
     /// Takes the entries out (in no particular order), leaving the list empty.
     pub fn take_entries(&mut self) -> Vec<Entry> {
-        let mut all = core::mem::take(&mut self.data);
+        let spare = core::mem::take(&mut self.spare);
+        let mut all = core::mem::replace(&mut self.data, spare);
         all.truncate(self.len);
         all.extend_from_slice(&self.hot[..self.hot_len]);
         self.clear();
@@ -131,7 +136,7 @@ impl HeapQueue {
 
     /// Replaces the contents with `entries`, heapified in O(n) (bottom-up).
     pub fn set_entries(&mut self, entries: Vec<Entry>) {
-        self.data = entries;
+        self.spare = core::mem::replace(&mut self.data, entries);
         self.len = self.data.len();
         self.data.extend([SENTINEL; ARITY]);
         self.hot_len = 0;
