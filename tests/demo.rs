@@ -15,104 +15,17 @@ fn temp_dir(tag: &str) -> PathBuf {
     ))
 }
 
-/// A small XML well-formedness check: every tag closed in order, attributes quoted, `&` only
-/// in entities, exactly one root element. Returns the root element's name.
+/// XML well-formedness (every tag closed in order, attributes quoted, `&` only in entities,
+/// exactly one root element), checked by `roxmltree` (a `<!DOCTYPE>` allowed, for the HTML
+/// page). Returns the root element's name.
 fn check_xml(text: &str) -> Result<String, String> {
-    let b = text.as_bytes();
-    let mut i = 0;
-    let mut stack: Vec<String> = Vec::new();
-    let mut root: Option<String> = None;
-    let entity_ok = |rest: &str| {
-        let end = rest.find(';').unwrap_or(usize::MAX);
-        end < 10 && {
-            let name = &rest[1..end];
-            matches!(name, "amp" | "lt" | "gt" | "quot" | "apos")
-                || name.starts_with("#x") && name.len() > 2
-                || name.starts_with('#') && name[1..].chars().all(|c| c.is_ascii_digit())
-        }
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..roxmltree::ParsingOptions::default()
     };
-    while i < b.len() {
-        if b[i] == b'<' {
-            let rest = &text[i..];
-            if rest.starts_with("<?") {
-                i += rest.find("?>").ok_or("unclosed <?")? + 2;
-                continue;
-            }
-            if rest.starts_with("<!--") {
-                i += rest.find("-->").ok_or("unclosed comment")? + 3;
-                continue;
-            }
-            if rest.starts_with("<!") {
-                i += rest.find('>').ok_or("unclosed <!")? + 1;
-                continue;
-            }
-            // Find the end of the tag, skipping quoted attribute values.
-            let mut j = i + 1;
-            let mut quote = None;
-            while j < b.len() {
-                match (quote, b[j]) {
-                    (None, b'"' | b'\'') => quote = Some(b[j]),
-                    (Some(q), c) if c == q => quote = None,
-                    (None, b'>') => break,
-                    (None, b'<') => return Err(format!("'<' inside a tag at {j}")),
-                    _ => {}
-                }
-                j += 1;
-            }
-            if j >= b.len() {
-                return Err("unclosed tag".into());
-            }
-            let inner = &text[i + 1..j];
-            if let Some(name) = inner.strip_prefix('/') {
-                let open = stack.pop().ok_or_else(|| format!("stray </{name}>"))?;
-                if open != name.trim() {
-                    return Err(format!("<{open}> closed by </{name}>"));
-                }
-            } else {
-                let self_closing = inner.ends_with('/');
-                let body = inner.trim_end_matches('/');
-                let name: String = body.chars().take_while(|c| !c.is_whitespace()).collect();
-                if name.is_empty() {
-                    return Err(format!("empty tag name at {i}"));
-                }
-                // Attributes: name="value" pairs.
-                let mut attrs = body[name.len()..].trim();
-                while !attrs.is_empty() {
-                    let eq = attrs
-                        .find('=')
-                        .ok_or_else(|| format!("attribute without value in <{name}>"))?;
-                    let q = attrs[eq + 1..].chars().next().ok_or("no value")?;
-                    if q != '"' && q != '\'' {
-                        return Err(format!("unquoted attribute in <{name}>"));
-                    }
-                    let end = attrs[eq + 2..].find(q).ok_or("unclosed attribute")? + eq + 2;
-                    attrs = attrs[end + 1..].trim_start();
-                }
-                if stack.is_empty() {
-                    if root.is_some() {
-                        return Err("two root elements".into());
-                    }
-                    root = Some(name.clone());
-                }
-                if !self_closing {
-                    stack.push(name);
-                }
-            }
-            i = j + 1;
-        } else {
-            if b[i] == b'&' && !entity_ok(&text[i..]) {
-                return Err(format!("bare '&' at {i}"));
-            }
-            if stack.is_empty() && !b[i].is_ascii_whitespace() {
-                return Err(format!("text outside the root at {i}"));
-            }
-            i += 1;
-        }
-    }
-    if let Some(open) = stack.pop() {
-        return Err(format!("<{open}> never closed"));
-    }
-    root.ok_or_else(|| "no root element".into())
+    roxmltree::Document::parse_with_options(text, options)
+        .map(|doc| doc.root_element().tag_name().name().to_string())
+        .map_err(|e| e.to_string())
 }
 
 #[test]
