@@ -6,7 +6,8 @@ use adfa_search_core::{Cost, Heuristic};
 /// Column/row differences between a cell and the goal, computed on padded ids.
 ///
 /// The row is found by multiplying with a precomputed reciprocal instead of dividing by the
-/// stride (a 32-bit division costs 10–30 cycles; the heuristic runs for every generated node).
+/// stride (the heuristic runs for every generated node, and a multiply is cheaper than a
+/// division).
 #[derive(Copy, Clone, Debug)]
 struct GoalOffset {
     stride: u32,

@@ -124,11 +124,13 @@ fn row(grid: &GridMap, algo: &str, o: &SearchOutcome<Cell, f64>, path: &[Cell]) 
     }
 }
 
-fn astar<S, G, H>(
+/// One search with a fresh engine: its outcome and path.
+fn plan<S, G, H>(
     space: &S,
     start: Cell,
     goal: &G,
     h: &H,
+    params: &SearchParams,
 ) -> Result<(SearchOutcome<Cell, f64>, Vec<Cell>), DemoError>
 where
     S: DenseSpace<Node = Cell, Cost = f64>,
@@ -137,15 +139,7 @@ where
 {
     let mut engine = Engine::new();
     let mut path = Vec::new();
-    let o = engine.search_into(
-        space,
-        start,
-        goal,
-        h,
-        &SearchParams::astar(),
-        &mut path,
-        &mut (),
-    )?;
+    let o = engine.search_into(space, start, goal, h, params, &mut path, &mut ())?;
     Ok((o, path))
 }
 
@@ -154,28 +148,20 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
     let mut rows = Vec::new();
     // A*: a point robot on the raw map.
     let raw = GridSpace::eight(grid);
-    let (o, astar_path) = astar(&raw, start, &Target(goal), &Octile::new(&raw, goal))?;
+    let astar = SearchParams::astar();
+    let (o, astar_path) = plan(&raw, start, &Target(goal), &Octile::new(&raw, goal), &astar)?;
     rows.push(row(grid, "A* (point robot)", &o, &astar_path));
     // FA*: the map dilated by the inscribed radius, plus the paper's level.
     let inner = GridSpace::eight(&fa.dilated);
     let fa_space = Layered::new(inner, &fa.level);
     let h = Octile::new(&inner, goal);
-    let (o, fa_path) = astar(&fa_space, start, &Target(goal), &h)?;
+    let (o, fa_path) = plan(&fa_space, start, &Target(goal), &h, &astar)?;
     rows.push(row(grid, "FA* (dilated + level)", &o, &fa_path));
     // Weighted FA* at the paper's ε values (Fig. 6): each a separate search.
     let mut eps_paths = Vec::new();
     for eps in [2.5, 1.5] {
-        let mut engine = Engine::new();
-        let mut path = Vec::new();
-        let o = engine.search_into(
-            &fa_space,
-            start,
-            &Target(goal),
-            &h,
-            &SearchParams::weighted(eps),
-            &mut path,
-            &mut (),
-        )?;
+        let weighted = SearchParams::weighted(eps);
+        let (o, path) = plan(&fa_space, start, &Target(goal), &h, &weighted)?;
         let r = row(grid, &format!("FA* eps={eps} (weighted)"), &o, &path);
         eps_paths.push((eps, r.clone(), path));
         rows.push(r);
@@ -187,13 +173,18 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
     let fgrid = FootprintGrid::new(grid, &checker, MoveCosts::unit())
         .map_err(|e| DemoError::Setup(e.to_string()))?;
     let exact_space = Layered::new(fgrid, &fa.level);
-    let (o, exact_path) = if exact_space.is_valid_node(start) {
-        astar(&exact_space, start, &Target(goal), &fgrid.octile(goal))?
-    } else {
+    if !exact_space.is_valid_node(start) {
         return Err(DemoError::Setup(
             "the body collides at the demo start".into(),
         ));
-    };
+    }
+    let (o, exact_path) = plan(
+        &exact_space,
+        start,
+        &Target(goal),
+        &fgrid.octile(goal),
+        &astar,
+    )?;
     rows.push(row(grid, "A* (exact footprint)", &o, &exact_path));
     // ADFA* on one query: ARA* over the FA* space, ε = 2.5, 1.5, 1.
     let mut ara = AraStar::new(AnytimeConfig::new(EpsList::paper()));
@@ -232,10 +223,8 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
 
 pub(crate) fn save(svg: SvgMap, dir: &Path, name: &str) -> Result<String, DemoError> {
     let file = dir.join(name);
-    svg.save(&file).map_err(|source| DemoError::Io {
-        path: file.clone(),
-        source,
-    })?;
+    svg.save(&file)
+        .map_err(|source| DemoError::Io { path: file, source })?;
     Ok(name.to_string())
 }
 

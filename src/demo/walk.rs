@@ -10,6 +10,8 @@ use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{Cell, GridMap, GridSpace, SvgMap};
 use adfa_search_core::replan::MinF;
 use adfa_search_core::{BestFirst, ReplanAction, Replanner, SpliceTarget, Splicing};
+use serde::Serialize;
+use std::path::Path;
 
 /// DA* over the plain grid.
 type Da = Splicing<Cell, f64, BestFirst<Cell, f64>, MinF, OctileTo>;
@@ -17,8 +19,6 @@ type Da = Splicing<Cell, f64, BestFirst<Cell, f64>, MinF, OctileTo>;
 fn path_of(da: &Da) -> &[Cell] {
     <Da as Replanner<GridSpace<'_, f64>>>::path(da)
 }
-use serde::Serialize;
-use std::path::Path;
 
 /// Radius in cells of an appearing obstacle (on the real map).
 const BLOB_RADIUS: i64 = 2;

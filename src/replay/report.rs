@@ -50,7 +50,6 @@ pub struct AlgoTotals {
 }
 
 impl AlgoTotals {
-    /// Mean cost ratio, when there was at least one comparison.
     /// Adds the totals of another run (e.g. one query) to these.
     pub fn merge(&mut self, o: &AlgoTotals) {
         self.replans += o.replans;

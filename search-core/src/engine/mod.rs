@@ -654,8 +654,9 @@ mod tests {
         (observer.expanded, outcome.cost, engine.heap.is_bucketed())
     }
 
-    /// Runs A*, Dijkstra and weighted A* on buckets and on the heap; returns how many of
-    /// the bucket runs stayed on buckets and how many fell back to the heap.
+    /// Runs A*, Dijkstra, weighted A* and weighted A* with reopening on buckets and on the
+    /// heap; returns how many of the bucket runs stayed on buckets and how many fell back to
+    /// the heap.
     fn compare_on<C: Cost>(seed: u64, straight: C, diagonal: C) -> (u32, u32) {
         let grid = RandomGrid::new(seed, straight, diagonal);
         let free: Vec<usize> = (0..grid.free.len()).filter(|&i| grid.free[i]).collect();
