@@ -299,6 +299,38 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         H: Heuristic<N, C>,
         O: Observer<N, C>,
     {
+        // A* and Dijkstra get a loop without the weighting: for integer costs it is a float
+        // multiply and two conversions on the way to every push.
+        if params.weight == 1.0 {
+            self.run_loop_weighted::<false, _, _, _, _>(
+                space, goal, heuristic, params, observer, stats, best,
+            )
+        } else {
+            self.run_loop_weighted::<true, _, _, _, _>(
+                space, goal, heuristic, params, observer, stats, best,
+            )
+        }
+    }
+
+    /// [`run_loop`](Self::run_loop) with `f = g + ε·h` when `WEIGHTED`, `g + h` otherwise.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn run_loop_weighted<const WEIGHTED: bool, S, G, H, O>(
+        &mut self,
+        space: &S,
+        goal: &G,
+        heuristic: &H,
+        params: &SearchParams,
+        observer: &mut O,
+        stats: &mut SearchStats,
+        best: &mut Option<(C, u32)>,
+    ) -> Result<LoopEnd, SearchError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, C>,
+        O: Observer<N, C>,
+    {
         let weight = params.weight;
         let max_expansions = params.budget.max_expansions.unwrap_or(u64::MAX);
         let clocked = params.budget.deadline.is_some() || params.budget.cancel.is_some();
@@ -395,7 +427,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 t.stamp = cur;
                 t.g = ng;
                 t.parent = slot;
-                let f = ng.add_saturating(heuristic.estimate(m).weighted(weight));
+                let h = heuristic.estimate(m);
+                let f = ng.add_saturating(if WEIGHTED { h.weighted(weight) } else { h });
                 self.heap.push(Entry::new(f.key(), ng.tie_key(), j));
                 stats.generated += 1;
                 observer.on_generate(m, node, ng);
