@@ -191,12 +191,11 @@ impl<'g, C: Cost> GridSpace<'g, C> {
     }
 }
 
-impl<C: Cost> SearchSpace for GridSpace<'_, C> {
-    type Node = Cell;
-    type Cost = C;
-
-    #[inline]
-    fn successors(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
+impl<C: Cost> GridSpace<'_, C> {
+    /// Appends the moves out of `node`: the allowed ones only, or (`PAD`) every move of the
+    /// connectivity with each blocked one written as the self-loop `(node, cost)`.
+    #[inline(always)]
+    fn write_moves<const PAD: bool>(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
         let masks = self.grid.raw_neighbours();
         let i = node.index();
         let w = self.grid.stride();
@@ -211,7 +210,8 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
         let (st, d) = (self.costs.straight, self.costs.diagonal);
         // Branch-free: every candidate is written, and the count advances only for allowed
         // moves (obstacle patterns are unpredictable: branching here mispredicts often on
-        // random maps).
+        // random maps). Padded, a blocked candidate becomes the self-loop and the count
+        // always advances.
         out.reserve(8);
         let len = out.len();
         let spare: &mut [MaybeUninit<(Cell, C)>; 8] = (&mut out.spare_capacity_mut()[..8])
@@ -219,8 +219,15 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
             .expect("reserved eight");
         let mut k = 0usize;
         let mut put = |cell: usize, cost: C, bit: u8| {
-            spare[k & 7].write((Cell(cell as u32), cost));
-            k += usize::from((moves >> bit) & 1);
+            let allowed = (moves >> bit) & 1;
+            if PAD {
+                let to = if allowed != 0 { cell } else { i };
+                spare[k & 7].write((Cell(to as u32), cost));
+                k += 1;
+            } else {
+                spare[k & 7].write((Cell(cell as u32), cost));
+                k += usize::from(allowed);
+            }
         };
         put(i - w, st, 0);
         put(i + w, st, 1);
@@ -230,9 +237,28 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
         put(i - w - 1, d, 5);
         put(i + w + 1, d, 6);
         put(i + w - 1, d, 7);
+        if PAD && self.connectivity == Connectivity::Four {
+            k = 4; // the straight moves come first
+        }
         // SAFETY: `put` wrote the spare slots 0..k (k ≤ 8 ≤ the reserved capacity) before
         // advancing past them, so the first `len + k` elements are initialised.
         unsafe { out.set_len(len + k) };
+    }
+}
+
+impl<C: Cost> SearchSpace for GridSpace<'_, C> {
+    type Node = Cell;
+    type Cost = C;
+
+    #[inline]
+    fn successors(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
+        self.write_moves::<false>(node, out);
+    }
+
+    /// Always 8 entries (4 when 4-connected) for a map cell: blocked moves are self-loops.
+    #[inline]
+    fn successors_padded(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
+        self.write_moves::<true>(node, out);
     }
 
     fn edge_cost(&self, from: Cell, to: Cell) -> Option<C> {
@@ -272,6 +298,25 @@ impl<C: Cost> DenseSpace for GridSpace<'_, C> {
     #[inline(always)]
     fn node(&self, index: usize) -> Cell {
         Cell(index as u32)
+    }
+    /// Prefetches the cell's neighbour mask and names the cells around it (the slots of a
+    /// row's three neighbours share one or two cache lines).
+    #[inline(always)]
+    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+        if let Some(mask) = self.grid.raw_neighbours().get(index) {
+            adfa_search_core::prefetch(mask);
+        }
+        let w = self.grid.stride();
+        for i in [
+            index.wrapping_sub(w + 1),
+            index.wrapping_sub(w - 1),
+            index.wrapping_sub(1),
+            index.wrapping_add(1),
+            index.wrapping_add(w - 1),
+            index.wrapping_add(w + 1),
+        ] {
+            slot(i);
+        }
     }
 }
 

@@ -6,7 +6,7 @@ use adfa_grid_maps::layers::{
     LevelParams, ObstacleLevel, min_clearance,
 };
 use adfa_grid_maps::{Cell, ChangeSet, GridMap, GridSpace, MoveCosts, Octile};
-use adfa_search_core::{Layered, NodeCost, astar, dijkstra, path_cost};
+use adfa_search_core::{Layered, NodeCost, SearchSpace, astar, dijkstra, path_cost};
 use proptest::prelude::*;
 
 fn parse(rows: &[&str]) -> GridMap {
@@ -205,6 +205,26 @@ proptest! {
                 prop_assert!(level.field().distance(c) >= radius as f32);
             }
             prop_assert!(path_cost(&space, &p.nodes).is_some());
+        }
+    }
+
+    /// FA*'s space as the engine reads it: the padded list keeps its length, and without its
+    /// self-loops it is the layered successor list (impassable cells dropped, level costs
+    /// added), move for move.
+    #[test]
+    fn layered_padded_successors_are_the_successors_plus_self_loops(seed in 0u64..10_000, radius in 0.0f64..2.6) {
+        let g = random_grid(seed, 24, 18, 20);
+        let level = ObstacleLevel::<u32>::new(&g, LevelParams::paper(radius)).unwrap();
+        let space = Layered::new(GridSpace::new(&g, adfa_grid_maps::Connectivity::Eight, MoveCosts::paper()), &level);
+        let (mut plain, mut padded) = (Vec::new(), Vec::new());
+        for c in g.cells() {
+            plain.clear();
+            padded.clear();
+            space.successors(c, &mut plain);
+            space.successors_padded(c, &mut padded);
+            prop_assert_eq!(padded.len(), 8);
+            let real: Vec<(Cell, u32)> = padded.iter().copied().filter(|&(m, _)| m != c).collect();
+            prop_assert_eq!(&real, &plain);
         }
     }
 

@@ -160,6 +160,7 @@ proptest! {
             let _ = grid.set_free(i64::from(x), i64::from(y), free);
         }
         let mut out = Vec::new();
+        let mut padded = Vec::new();
         for corners in [CornerPolicy::Never, CornerPolicy::IfOneFree, CornerPolicy::Always] {
             for connectivity in [Connectivity::Four, Connectivity::Eight] {
                 let space = GridSpace::new(&grid, connectivity, MoveCosts::paper()).with_corners(corners);
@@ -178,6 +179,14 @@ proptest! {
                     got.sort_unstable();
                     let want = reference_moves(&grid, connectivity == Connectivity::Eight, corners, x, y);
                     prop_assert_eq!(got, want, "cell ({}, {}), {:?}, {:?}", x, y, connectivity, corners);
+                    // The engine's padded list: a fixed length, the same moves in the same
+                    // order once its self-loops are left out.
+                    padded.clear();
+                    space.successors_padded(c, &mut padded);
+                    let moves = if connectivity == Connectivity::Eight { 8 } else { 4 };
+                    prop_assert_eq!(padded.len(), moves);
+                    let real: Vec<(Cell, u32)> = padded.iter().copied().filter(|&(m, _)| m != c).collect();
+                    prop_assert_eq!(&real, &out);
                 }
             }
         }

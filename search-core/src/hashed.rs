@@ -69,6 +69,10 @@ impl<S: SearchSpace> SearchSpace for HashIndexed<S> {
     fn successors(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
         self.inner.successors(node, out)
     }
+    #[inline]
+    fn successors_padded(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
+        self.inner.successors_padded(node, out)
+    }
     fn edge_cost(&self, from: Self::Node, to: Self::Node) -> Option<Self::Cost> {
         self.inner.edge_cost(from, to)
     }

@@ -66,6 +66,21 @@ impl<S: SearchSpace, L: NodeCost<S::Node, S::Cost>> SearchSpace for Layered<S, L
         out.truncate(keep);
     }
 
+    /// The inner space's padded list with the layer's costs; moves into nodes the layer
+    /// makes impassable become self-loops too (the list keeps its length).
+    #[inline]
+    fn successors_padded(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
+        let first = out.len();
+        self.inner.successors_padded(node, out);
+        for e in &mut out[first..] {
+            let (m, c) = *e;
+            *e = match self.layer.entry_cost(m) {
+                Some(extra) => (m, c.add_saturating(extra)),
+                None => (node, c),
+            };
+        }
+    }
+
     fn edge_cost(&self, from: Self::Node, to: Self::Node) -> Option<Self::Cost> {
         let extra = self.layer.entry_cost(to)?;
         Some(self.inner.edge_cost(from, to)?.add_saturating(extra))
@@ -90,6 +105,10 @@ impl<S: DenseSpace, L: NodeCost<S::Node, S::Cost>> DenseSpace for Layered<S, L> 
     #[inline(always)]
     fn node(&self, index: usize) -> Self::Node {
         self.inner.node(index)
+    }
+    #[inline(always)]
+    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+        self.inner.prefetch_successors(index, slot)
     }
 }
 

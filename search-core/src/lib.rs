@@ -45,6 +45,7 @@ pub mod layered;
 pub mod observer;
 pub mod outcome;
 pub mod paths;
+pub mod prefetch;
 pub mod replan;
 pub mod search;
 pub mod space;
@@ -68,6 +69,7 @@ pub use layered::{Layered, NodeCost};
 pub use observer::{ExpansionTrace, Observer};
 pub use outcome::{Path, SearchOutcome, SearchResult, SearchStats, SearchStatus};
 pub use paths::{costs_agree, path_cost};
+pub use prefetch::prefetch;
 pub use replan::{
     DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner,
     SpliceTarget, Splicing,

@@ -35,6 +35,21 @@ pub trait SearchSpace {
     /// Appends every `(successor, edge cost)` of `node` to `out`.
     fn successors(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>);
 
+    /// What the search engine reads: the [`successors`](SearchSpace::successors) of `node`,
+    /// in any order, plus any number of self-loops `(node, cost)`.
+    ///
+    /// A best-first search never takes a self-loop (the node is closed when its successors
+    /// are read, and a loop cannot lower its cost), so a space whose out-degree is bounded
+    /// may pad the list to a fixed length, writing blocked moves as self-loops instead of
+    /// leaving them out. The engine's loop over the list then has the same trip count at
+    /// every node, and the processor predicts its exit (measured faster on grids,
+    /// which do this). The default is `successors`; spaces that wrap another should forward
+    /// it.
+    #[inline]
+    fn successors_padded(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
+        self.successors(node, out)
+    }
+
     /// The cost of the cheapest edge `from → to`, or `None` when there is no such edge.
     ///
     /// The default scans [`SearchSpace::successors`]; spaces with direct edge lookup override it.
@@ -69,6 +84,18 @@ pub trait DenseSpace: SearchSpace {
     fn index(&self, node: Self::Node) -> usize;
     /// The node with this dense index (the inverse of [`DenseSpace::index`]).
     fn node(&self, index: usize) -> Self::Node;
+
+    /// Gets ready to expand the node at `index` soon: a space may [`prefetch`](crate::prefetch)
+    /// what it will read to list the node's successors, and calls `slot` with dense indices
+    /// of (or next to) those successors, for the engine to prefetch their search state.
+    ///
+    /// The engine calls it with the node it expects to pop next, one expansion ahead, so the
+    /// memory reads of two expansions overlap. Only a hint: indices out of range are ignored,
+    /// and the default does nothing. A grid names the cells around the node.
+    #[inline(always)]
+    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+        let _ = (index, slot);
+    }
 }
 
 /// A space that can also enumerate the edges *entering* a node, for backward searches
@@ -84,6 +111,10 @@ impl<S: SearchSpace + ?Sized> SearchSpace for &S {
     #[inline]
     fn successors(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
         (**self).successors(node, out)
+    }
+    #[inline]
+    fn successors_padded(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
+        (**self).successors_padded(node, out)
     }
     fn edge_cost(&self, from: Self::Node, to: Self::Node) -> Option<Self::Cost> {
         (**self).edge_cost(from, to)
@@ -105,6 +136,10 @@ impl<S: DenseSpace + ?Sized> DenseSpace for &S {
     #[inline]
     fn node(&self, index: usize) -> Self::Node {
         (**self).node(index)
+    }
+    #[inline(always)]
+    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+        (**self).prefetch_successors(index, slot)
     }
 }
 

@@ -182,6 +182,18 @@ impl HeapQueue {
         self.hot_len += 1;
     }
 
+    /// The slot of the least entry, without removing it (`u32::MAX` when empty).
+    #[inline(always)]
+    pub fn peek_slot(&self) -> u32 {
+        if self.hot_len > 0 {
+            let h = self.hot[self.hot_len - 1];
+            if h.before(&self.data[0]) {
+                return h.slot();
+            }
+        }
+        self.data[0].slot()
+    }
+
     /// Removes the smallest entry.
     #[inline]
     pub fn pop(&mut self) -> Option<Entry> {

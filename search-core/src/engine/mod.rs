@@ -368,6 +368,15 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             }
             self.slots[slot as usize].stamp = closed;
             stats.expanded += 1;
+            // Start loading what the next expansion reads while this one runs.
+            if let Some(next) = self.heap.peek_slot() {
+                let slots = &self.slots;
+                space.prefetch_successors(next as usize, &mut |i| {
+                    if let Some(s) = slots.get(i) {
+                        crate::prefetch(s);
+                    }
+                });
+            }
             let node = space.node(slot as usize);
             observer.on_expand(node, s.g);
             if goal.is_goal(node) {
@@ -381,7 +390,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 }
             }
             succ.clear();
-            space.successors(node, &mut succ);
+            space.successors_padded(node, &mut succ);
             for &(m, c) in succ.iter() {
                 if !c.is_valid_edge() {
                     self.successors = succ;
@@ -665,6 +674,20 @@ mod tests {
         heap_only: bool,
         zero_h: bool,
     ) -> (Vec<usize>, Option<C>, bool) {
+        let (order, cost, _, bucketed) =
+            trace_on(grid, grid, (start, goal), params, heap_only, zero_h);
+        (order, cost, bucketed)
+    }
+
+    /// [`trace`] on any space over the grid's nodes, also giving the generated count.
+    fn trace_on<C: Cost, S: DenseSpace<Node = usize, Cost = C>>(
+        space: &S,
+        grid: &RandomGrid<C>,
+        (start, goal): (usize, usize),
+        params: &SearchParams,
+        heap_only: bool,
+        zero_h: bool,
+    ) -> (Vec<usize>, Option<C>, u64, bool) {
         let mut engine = Engine::new();
         if heap_only {
             engine.heap.disallow_buckets();
@@ -675,7 +698,7 @@ mod tests {
         let h = |n: usize| if zero_h { C::zero() } else { octile(n) };
         let outcome = engine
             .search_into(
-                grid,
+                space,
                 start,
                 &Target(goal),
                 &h,
@@ -684,7 +707,12 @@ mod tests {
                 &mut observer,
             )
             .unwrap();
-        (observer.expanded, outcome.cost, engine.heap.is_bucketed())
+        (
+            observer.expanded,
+            outcome.cost,
+            outcome.stats.generated,
+            engine.heap.is_bucketed(),
+        )
     }
 
     /// Runs A*, Dijkstra, weighted A* and weighted A* with reopening on buckets and on the
@@ -738,5 +766,75 @@ mod tests {
         // Both paths of the open list were exercised.
         assert!(stayed > 20, "{stayed}");
         assert!(left > 10, "{left}");
+    }
+
+    /// The grid, read through `successors_padded` with self-loops (cost 0 and the straight
+    /// cost) mixed in, and a prefetch hint naming indices in and out of range.
+    struct SelfLooped<'a, C>(&'a RandomGrid<C>);
+
+    impl<C: Cost> SearchSpace for SelfLooped<'_, C> {
+        type Node = usize;
+        type Cost = C;
+        fn successors(&self, n: usize, out: &mut Vec<(usize, C)>) {
+            self.0.successors(n, out);
+        }
+        fn successors_padded(&self, n: usize, out: &mut Vec<(usize, C)>) {
+            out.push((n, C::zero()));
+            self.0.successors(n, out);
+            out.push((n, self.0.straight));
+            if n % 3 == 0 {
+                out.insert(out.len() / 2, (n, self.0.diagonal));
+            }
+        }
+    }
+
+    impl<C: Cost> DenseSpace for SelfLooped<'_, C> {
+        fn node_bound(&self) -> usize {
+            self.0.node_bound()
+        }
+        fn index(&self, n: usize) -> usize {
+            n
+        }
+        fn node(&self, i: usize) -> usize {
+            i
+        }
+        fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+            for i in [
+                index.wrapping_sub(41),
+                index + 1,
+                usize::MAX,
+                self.node_bound(),
+            ] {
+                slot(i);
+            }
+        }
+    }
+
+    /// Self-loops in the padded successor list change nothing: the same expansions in the
+    /// same order, the same cost, the same generated count, for every closed-node policy.
+    #[test]
+    fn self_loops_in_padded_successors_are_never_taken() {
+        for seed in 0..12u64 {
+            let grid = RandomGrid::new(seed, 10u32, 14);
+            let free: Vec<usize> = (0..grid.free.len()).filter(|&i| grid.free[i]).collect();
+            let ends = (
+                free[seed as usize * 31 % free.len()],
+                free[free.len() - 1 - seed as usize],
+            );
+            for params in [
+                SearchParams::astar(),
+                SearchParams::weighted(2.5),
+                SearchParams::weighted(1.5).with_closed(ClosedPolicy::Reopen),
+                SearchParams::weighted(2.0).with_closed(ClosedPolicy::Inconsistent),
+            ] {
+                for heap_only in [false, true] {
+                    let plain = trace_on(&grid, &grid, ends, &params, heap_only, false);
+                    let looped =
+                        trace_on(&SelfLooped(&grid), &grid, ends, &params, heap_only, false);
+                    assert_eq!(plain, looped, "seed {seed}, {params:?}");
+                    assert!(plain.1.is_some(), "seed {seed}: the ends are connected");
+                }
+            }
+        }
     }
 }

@@ -117,6 +117,17 @@ impl OpenList {
         }
     }
 
+    #[inline(always)]
+    pub fn peek_slot(&self) -> Option<u32> {
+        if !self.bucketed {
+            return Some(self.heap.peek_slot());
+        }
+        match &self.buckets {
+            Buckets::Exact(b) => b.peek_slot(),
+            Buckets::Range(b) => b.peek_slot(),
+        }
+    }
+
     /// Moves every bucketed entry to the heap, for the rest of the query.
     #[cold]
     fn move_to_heap(&mut self) {

@@ -58,6 +58,13 @@ impl<S: DenseSpace> SearchSpace for SuffixShortcut<'_, S> {
             out.push((self.goal, c));
         }
     }
+    #[inline]
+    fn successors_padded(&self, node: S::Node, out: &mut Vec<(S::Node, S::Cost)>) {
+        self.inner.successors_padded(node, out);
+        if let Some(c) = self.shortcut(node) {
+            out.push((self.goal, c));
+        }
+    }
     fn edge_cost(&self, from: S::Node, to: S::Node) -> Option<S::Cost> {
         let real = self.inner.edge_cost(from, to);
         let short = if to == self.goal {
@@ -87,6 +94,10 @@ impl<S: DenseSpace> DenseSpace for SuffixShortcut<'_, S> {
     #[inline(always)]
     fn node(&self, index: usize) -> S::Node {
         self.inner.node(index)
+    }
+    #[inline(always)]
+    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+        self.inner.prefetch_successors(index, slot)
     }
 }
 

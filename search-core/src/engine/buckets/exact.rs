@@ -97,6 +97,11 @@ impl ExactBuckets {
         Ok(())
     }
 
+    #[inline(always)]
+    pub fn peek_slot(&self) -> Option<u32> {
+        self.current.last().map(|&v| !(v as u32))
+    }
+
     /// Removes the least entry. Entries of a bucket whose slot fails `live` when the bucket
     /// becomes current are dropped unseen (stale entries of closed nodes).
     #[inline(always)]

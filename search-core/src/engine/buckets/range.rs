@@ -79,6 +79,13 @@ impl RangeBuckets {
         Ok(())
     }
 
+    /// The slot of the entry the next pop returns if nothing is pushed first (`None` if
+    /// that is in a later bucket: the hint is only for the current one).
+    #[inline(always)]
+    pub fn peek_slot(&self) -> Option<u32> {
+        Some(self.current_heap.peek_slot())
+    }
+
     /// Removes the least entry. Entries of a bucket whose slot fails `live` when the bucket
     /// becomes current are dropped unseen (stale entries of closed nodes).
     #[inline(always)]
