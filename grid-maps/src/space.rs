@@ -256,7 +256,7 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
     }
 
     /// Always 8 entries (4 when 4-connected) for a map cell: blocked moves are self-loops.
-    #[inline]
+    #[inline(always)]
     fn successors_padded(&self, node: Cell, out: &mut Vec<(Cell, C)>) {
         self.write_moves::<true>(node, out);
     }
@@ -303,9 +303,7 @@ impl<C: Cost> DenseSpace for GridSpace<'_, C> {
     /// row's three neighbours share one or two cache lines).
     #[inline(always)]
     fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
-        if let Some(mask) = self.grid.raw_neighbours().get(index) {
-            adfa_search_core::prefetch(mask);
-        }
+        adfa_search_core::prefetch(self.grid.raw_neighbours().as_ptr().wrapping_add(index));
         let w = self.grid.stride();
         for i in [
             index.wrapping_sub(w + 1),

@@ -90,7 +90,7 @@ pub trait DenseSpace: SearchSpace {
     /// of (or next to) those successors, for the engine to prefetch their search state.
     ///
     /// The engine calls it with the node it expects to pop next, one expansion ahead, so the
-    /// memory reads of two expansions overlap. Only a hint: indices out of range are ignored,
+    /// memory reads of two expansions overlap. Only a hint: indices out of range are harmless,
     /// and the default does nothing. A grid names the cells around the node.
     #[inline(always)]
     fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {

@@ -370,11 +370,9 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             stats.expanded += 1;
             // Start loading what the next expansion reads while this one runs.
             if let Some(next) = self.heap.peek_slot() {
-                let slots = &self.slots;
+                let slots = self.slots.as_ptr();
                 space.prefetch_successors(next as usize, &mut |i| {
-                    if let Some(s) = slots.get(i) {
-                        crate::prefetch(s);
-                    }
+                    crate::prefetch(slots.wrapping_add(i));
                 });
             }
             let node = space.node(slot as usize);
