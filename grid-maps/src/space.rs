@@ -2,7 +2,6 @@
 
 use crate::{Cell, GridMap};
 use adfa_search_core::{Cost, DenseSpace, Predecessors, SearchSpace};
-use core::mem::MaybeUninit;
 
 /// Which neighbours a cell has.
 #[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, Default)]
@@ -214,20 +213,16 @@ impl<C: Cost> GridSpace<'_, C> {
         // always advances.
         out.reserve(8);
         let len = out.len();
-        let spare: &mut [MaybeUninit<(Cell, C)>; 8] = (&mut out.spare_capacity_mut()[..8])
-            .try_into()
-            .expect("reserved eight");
+        // SAFETY: `reserve(8)` left room for eight elements after `len`.
+        let spare = unsafe { out.as_mut_ptr().add(len) };
         let mut k = 0usize;
         let mut put = |cell: usize, cost: C, bit: u8| {
             let allowed = (moves >> bit) & 1;
-            if PAD {
-                let to = if allowed != 0 { cell } else { i };
-                spare[k & 7].write((Cell(to as u32), cost));
-                k += 1;
-            } else {
-                spare[k & 7].write((Cell(cell as u32), cost));
-                k += usize::from(allowed);
-            }
+            let to = if PAD && allowed == 0 { i } else { cell };
+            // SAFETY: k < 8 here (eight calls, each advancing it by at most one, this one
+            // after the write), inside the reserved room.
+            unsafe { spare.add(k).write((Cell(to as u32), cost)) };
+            k += if PAD { 1 } else { usize::from(allowed) };
         };
         put(i - w, st, 0);
         put(i + w, st, 1);
@@ -240,7 +235,7 @@ impl<C: Cost> GridSpace<'_, C> {
         if PAD && self.connectivity == Connectivity::Four {
             k = 4; // the straight moves come first
         }
-        // SAFETY: `put` wrote the spare slots 0..k (k ≤ 8 ≤ the reserved capacity) before
+        // SAFETY: `put` wrote the slots `len..len + k` (k ≤ 8, the reserved room) before
         // advancing past them, so the first `len + k` elements are initialised.
         unsafe { out.set_len(len + k) };
     }

@@ -157,6 +157,9 @@ const STAMP_LIMIT: u32 = u32::MAX - 1024;
 const NO_PARENT: u32 = u32::MAX;
 
 impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
+    /// Whether this cost type's keys go to the exact (integer) bucket queue.
+    const EXACT: bool = C::BUCKET_SHIFT == 0;
+
     /// An empty engine; it sizes itself on first use.
     ///
     /// Memory: one slot per node of the largest space searched (16 bytes for `f64` costs on
@@ -274,7 +277,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         s.parent = NO_PARENT;
         s.stamp = cur;
         let f = g.add_saturating(heuristic.estimate(node).weighted(weight));
-        self.heap.push(Entry::new(f.key(), g.tie_key(), slot));
+        self.heap
+            .push(Entry::new(f.key(), g.tie_key(), slot), Self::EXACT);
         Ok(slot)
     }
 
@@ -345,7 +349,9 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             // the bucket queues may drop its stale entries in bulk (exactly the ones skipped
             // below).
             let slots = &self.slots;
-            let popped = self.heap.pop(|j| reopens || slots[j as usize].stamp == cur);
+            let popped = self
+                .heap
+                .pop(|j| reopens || slots[j as usize].stamp == cur, Self::EXACT);
             let Some(entry) = popped else {
                 break LoopEnd::Exhausted;
             };
@@ -357,19 +363,19 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 continue;
             }
             if stats.expanded >= max_expansions {
-                self.heap.push(entry); // keep it for a later run
+                self.heap.push(entry, Self::EXACT); // keep it for a later run
                 break LoopEnd::Budget(BudgetLimit::Expansions);
             }
             if clocked && stats.expanded % crate::budget::CHECK_INTERVAL == 0 {
                 if let Some(limit) = params.budget.interrupted() {
-                    self.heap.push(entry);
+                    self.heap.push(entry, Self::EXACT);
                     break LoopEnd::Budget(limit);
                 }
             }
             self.slots[slot as usize].stamp = closed;
             stats.expanded += 1;
             // Start loading what the next expansion reads while this one runs.
-            if let Some(next) = self.heap.peek_slot() {
+            if let Some(next) = self.heap.peek_slot(Self::EXACT) {
                 let slots = self.slots.as_ptr();
                 space.prefetch_successors(next as usize, &mut |i| {
                     crate::prefetch(slots.wrapping_add(i));
@@ -436,7 +442,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 t.parent = slot;
                 let h = heuristic.estimate(m);
                 let f = ng.add_saturating(if WEIGHTED { h.weighted(weight) } else { h });
-                self.heap.push(Entry::new(f.key(), ng.tie_key(), j));
+                self.heap
+                    .push(Entry::new(f.key(), ng.tie_key(), j), Self::EXACT);
                 stats.generated += 1;
                 observer.on_generate(m, node, ng);
             }

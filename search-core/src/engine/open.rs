@@ -4,17 +4,6 @@
 use super::buckets::{ExactBuckets, RangeBuckets};
 use super::heap::{Entry, HeapQueue};
 
-/// The bucket queue for one cost type.
-// One per engine, and never moved on the hot path: a box would only add an indirection.
-#[allow(clippy::large_enum_variant)]
-#[derive(Clone, Debug)]
-enum Buckets {
-    /// Integer keys: a bucket per value.
-    Exact(ExactBuckets),
-    /// Float keys: a bucket per range of values.
-    Range(RangeBuckets),
-}
-
 /// Open entries, popped least first in [`Entry`] order.
 ///
 /// Every query starts on a bucket queue ([`ExactBuckets`] for integer costs, whose pop is a
@@ -23,9 +12,14 @@ enum Buckets {
 /// large for the window, float priorities too close to zero) moves everything to the
 /// [`HeapQueue`] for the rest of the query. The order never depends on which one holds the
 /// entries.
+///
+/// Both bucket queues are kept and each call says which one the cost type uses (`exact`:
+/// [`Cost::BUCKET_SHIFT`](crate::Cost::BUCKET_SHIFT) is 0), a constant in the engine, so
+/// the choice costs nothing at run time; the other one stays empty.
 #[derive(Clone, Debug)]
 pub(crate) struct OpenList {
-    buckets: Buckets,
+    exact: ExactBuckets,
+    range: RangeBuckets,
     heap: HeapQueue,
     bucketed: bool,
     /// Whether a query may start on buckets (tests turn it off to compare with the heap).
@@ -33,16 +27,12 @@ pub(crate) struct OpenList {
 }
 
 impl OpenList {
-    /// An empty list whose bucket queue groups keys by their bits above `shift`
+    /// An empty list whose float bucket queue groups keys by their bits above `shift`
     /// ([`Cost::BUCKET_SHIFT`](crate::Cost::BUCKET_SHIFT)).
     pub fn new(shift: u32) -> Self {
-        let buckets = if shift == 0 {
-            Buckets::Exact(ExactBuckets::new())
-        } else {
-            Buckets::Range(RangeBuckets::new(shift))
-        };
         OpenList {
-            buckets,
+            exact: ExactBuckets::new(),
+            range: RangeBuckets::new(shift),
             heap: HeapQueue::new(),
             bucketed: true,
             buckets_allowed: true,
@@ -64,10 +54,8 @@ impl OpenList {
 
     /// Empties the list; the next query starts on buckets again.
     pub fn clear(&mut self) {
-        match &mut self.buckets {
-            Buckets::Exact(b) => b.clear(),
-            Buckets::Range(b) => b.clear(),
-        }
+        self.exact.clear();
+        self.range.clear();
         self.heap.clear();
         self.bucketed = self.buckets_allowed;
     }
@@ -88,11 +76,12 @@ impl OpenList {
 
     /// Adds an entry.
     #[inline(always)]
-    pub fn push(&mut self, e: Entry) {
+    pub fn push(&mut self, e: Entry, exact: bool) {
         if self.bucketed {
-            let pushed = match &mut self.buckets {
-                Buckets::Exact(b) => b.try_push(e),
-                Buckets::Range(b) => b.try_push(e),
+            let pushed = if exact {
+                self.exact.try_push(e)
+            } else {
+                self.range.try_push(e)
             };
             match pushed {
                 Ok(()) => return,
@@ -106,25 +95,25 @@ impl OpenList {
     /// unseen (the caller would skip them as stale), the heap never does: `live` must stay
     /// false for a slot once it is false.
     #[inline(always)]
-    pub fn pop(&mut self, live: impl Fn(u32) -> bool) -> Option<Entry> {
-        if self.bucketed {
-            match &mut self.buckets {
-                Buckets::Exact(b) => b.pop(live),
-                Buckets::Range(b) => b.pop(live),
-            }
-        } else {
+    pub fn pop(&mut self, live: impl Fn(u32) -> bool, exact: bool) -> Option<Entry> {
+        if !self.bucketed {
             self.heap.pop()
+        } else if exact {
+            self.exact.pop(live)
+        } else {
+            self.range.pop(live)
         }
     }
 
+    /// The slot the next pop probably returns (a prefetch hint).
     #[inline(always)]
-    pub fn peek_slot(&self) -> Option<u32> {
+    pub fn peek_slot(&self, exact: bool) -> Option<u32> {
         if !self.bucketed {
-            return Some(self.heap.peek_slot());
-        }
-        match &self.buckets {
-            Buckets::Exact(b) => b.peek_slot(),
-            Buckets::Range(b) => b.peek_slot(),
+            Some(self.heap.peek_slot())
+        } else if exact {
+            self.exact.peek_slot()
+        } else {
+            self.range.peek_slot()
         }
     }
 
@@ -133,10 +122,10 @@ impl OpenList {
     fn move_to_heap(&mut self) {
         if self.bucketed {
             self.bucketed = false;
-            let buckets = &mut self.buckets;
-            self.heap.extend_with(|v| match buckets {
-                Buckets::Exact(b) => b.drain_into(v),
-                Buckets::Range(b) => b.drain_into(v),
+            let (exact, range) = (&mut self.exact, &mut self.range);
+            self.heap.extend_with(|v| {
+                exact.drain_into(v);
+                range.drain_into(v);
             });
         }
     }
@@ -165,19 +154,23 @@ mod tests {
                     _ => base + (state >> 60),
                 };
                 let e = Entry::new(f, (state >> 17) as u32 % 9, step);
-                open.push(e);
+                open.push(e, shift == 0);
                 model.push(e);
                 if step % 2 == 1 {
                     model.sort();
-                    assert_eq!(open.pop(|_| true), Some(model.remove(0)), "step {step}");
+                    assert_eq!(
+                        open.pop(|_| true, shift == 0),
+                        Some(model.remove(0)),
+                        "step {step}"
+                    );
                 }
             }
             assert!(!open.bucketed, "the odd push moved the list to the heap");
             model.sort();
             for want in model {
-                assert_eq!(open.pop(|_| true), Some(want));
+                assert_eq!(open.pop(|_| true, shift == 0), Some(want));
             }
-            assert_eq!(open.pop(|_| true), None);
+            assert_eq!(open.pop(|_| true, shift == 0), None);
         }
     }
 }
