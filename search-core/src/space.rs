@@ -85,7 +85,7 @@ pub trait DenseSpace: SearchSpace {
     /// The node with this dense index (the inverse of [`DenseSpace::index`]).
     fn node(&self, index: usize) -> Self::Node;
 
-    /// Gets ready to expand the node at `index` soon: a space may [`prefetch`](crate::prefetch)
+    /// Gets ready to expand the node at `index` soon: a space may [`prefetch`](fn@crate::prefetch)
     /// what it will read to list the node's successors, and calls `slot` with dense indices
     /// of (or next to) those successors, for the engine to prefetch their search state.
     ///

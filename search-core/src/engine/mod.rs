@@ -10,6 +10,13 @@
 //! costs, per narrow range of `f` for floats. Anything else (weighted A*, an inconsistent
 //! heuristic, edge costs too large for the bucket window) moves it to a 4-ary heap. All of
 //! them pop in the same order, so expansions never depend on which one ran.
+//!
+//! The loop reads each node's successors through
+//! [`SearchSpace::successors_padded`](crate::SearchSpace::successors_padded) (a space may
+//! pad the list with self-loops, which are never taken, to give the loop one trip count), and
+//! before expanding a node it asks the space to
+//! [prefetch](crate::DenseSpace::prefetch_successors) around the node the open list will
+//! return next, so the cache misses of consecutive expansions overlap.
 
 mod buckets;
 mod heap;
