@@ -37,6 +37,23 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// A 120 × 90 grid with a wall down the middle (open at both ends).
+fn walled_grid() -> GridMap {
+    let mut grid = GridMap::new(120, 90).unwrap();
+    for y in 5..85 {
+        grid.set_free(60, y, false).unwrap();
+    }
+    grid
+}
+
+/// Allocations made by a second run of `run` (the first warms the buffers up).
+fn warm_allocations(mut run: impl FnMut()) -> usize {
+    run();
+    let before = allocations();
+    run();
+    allocations() - before
+}
+
 /// Three queries across a wall, each with the octile heuristic and with none (Dijkstra).
 fn run_queries<C: Cost>(
     space: &GridSpace<'_, C>,
@@ -70,30 +87,18 @@ fn run_queries<C: Cost>(
 
 #[test]
 fn warm_queries_allocate_nothing() {
-    let mut grid = GridMap::new(120, 90).unwrap();
-    for y in 5..85 {
-        grid.set_free(60, y, false).unwrap();
-    }
+    let grid = walled_grid();
     // f64 costs run on the float bucket queue, the paper's integer costs on the integer one
     // (Dijkstra with f64 falls back to the heap at its first push).
     let unit = GridSpace::eight(&grid);
     let paper = GridSpace::new(&grid, Connectivity::Eight, MoveCosts::paper());
     let (mut unit_engine, mut paper_engine) = (Engine::new(), Engine::new());
     let mut path = Vec::new();
-    let mut run = |path: &mut Vec<Cell>| {
-        run_queries(&unit, &mut unit_engine, path);
-        run_queries(&paper, &mut paper_engine, path);
-    };
-    run(&mut path); // warm-up: buffers grow to the largest query
-    let before = allocations();
-    run(&mut path);
-    let after = allocations();
-    assert_eq!(
-        after - before,
-        0,
-        "warm queries allocated {} times",
-        after - before
-    );
+    let n = warm_allocations(|| {
+        run_queries(&unit, &mut unit_engine, &mut path);
+        run_queries(&paper, &mut paper_engine, &mut path);
+    });
+    assert_eq!(n, 0, "warm queries allocated {n} times");
 }
 
 #[test]
@@ -105,16 +110,13 @@ fn slot_is_sixteen_bytes_for_f64() {
 #[test]
 fn warm_ara_star_allocates_nothing() {
     use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, PaperSchedule};
-    let mut grid = GridMap::new(120, 90).unwrap();
-    for y in 5..85 {
-        grid.set_free(60, y, false).unwrap();
-    }
+    let grid = walled_grid();
     let space = GridSpace::eight(&grid);
     let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(118, 88).unwrap());
     let h = Octile::new(&space, g);
     let mut ara = AraStar::new(AnytimeConfig::new(PaperSchedule));
     let mut path = Vec::new();
-    let mut run = |path: &mut Vec<Cell>| {
+    let n = warm_allocations(|| {
         let o = ara
             .search_anytime(
                 &space,
@@ -122,15 +124,11 @@ fn warm_ara_star_allocates_nothing() {
                 &Target(g),
                 &h,
                 &Budget::unlimited(),
-                path,
+                &mut path,
                 |_, _| {},
             )
             .unwrap();
         assert!(o.cost.is_some());
-    };
-    run(&mut path);
-    let before = allocations();
-    run(&mut path);
-    let n = allocations() - before;
+    });
     assert_eq!(n, 0, "a warm ARA* query allocated {n} times");
 }

@@ -29,7 +29,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     {
         let cur = self.current;
         let slots = &self.slots;
-        let mut entries = self.heap.take_entries();
+        let mut entries = self.open.take_entries();
         // Live entries are those of open nodes (duplicates of one node are dropped when the
         // next iteration reinserts it).
         entries.retain(|e| slots[e.slot() as usize].stamp == cur);
@@ -91,14 +91,14 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             *e = Entry::new(f.key(), s.g.tie_key(), e.slot());
             true
         });
-        self.heap.set_entries(entries);
+        self.open.set_entries(entries);
     }
 
     /// Gives the gathered buffer back to the heap, empty (the search is over).
     pub(crate) fn drop_gathered(&mut self, gathered: Gathered) {
         let mut entries = gathered.entries;
         entries.clear();
-        self.heap.set_entries(entries);
+        self.open.set_entries(entries);
     }
 }
 

@@ -137,12 +137,8 @@ impl HeapQueue {
     /// Replaces the contents with `entries`, heapified in O(n) (bottom-up).
     pub fn set_entries(&mut self, entries: Vec<Entry>) {
         self.spare = core::mem::replace(&mut self.data, entries);
-        self.len = self.data.len();
-        self.data.extend([SENTINEL; ARITY]);
         self.hot_len = 0;
-        for i in (0..self.len.div_ceil(ARITY)).rev() {
-            self.sift_down(i);
-        }
+        self.heapify();
     }
 
     /// Adds the entries `fill` appends to the current ones and restores the heap order in
@@ -152,6 +148,12 @@ impl HeapQueue {
         self.data.extend_from_slice(&self.hot[..self.hot_len]);
         self.hot_len = 0;
         fill(&mut self.data);
+        self.heapify();
+    }
+
+    /// Makes every entry of `data` (no sentinels yet, hot buffer empty) the heap: appends
+    /// the sentinels and restores the order bottom-up, in O(n).
+    fn heapify(&mut self) {
         self.len = self.data.len();
         self.data.extend([SENTINEL; ARITY]);
         for i in (0..self.len.div_ceil(ARITY)).rev() {
@@ -182,16 +184,15 @@ impl HeapQueue {
         self.hot_len += 1;
     }
 
-    /// The slot of the least entry, without removing it (`u32::MAX` when empty).
+    /// The slot of the least entry, without removing it.
     #[inline(always)]
-    pub fn peek_slot(&self) -> u32 {
-        if self.hot_len > 0 {
-            let h = self.hot[self.hot_len - 1];
-            if h.before(&self.data[0]) {
-                return h.slot();
-            }
-        }
-        self.data[0].slot()
+    pub fn peek_slot(&self) -> Option<u32> {
+        let top = match self.hot_len {
+            0 => self.data[0],
+            n if self.hot[n - 1].before(&self.data[0]) => self.hot[n - 1],
+            _ => self.data[0],
+        };
+        (top != SENTINEL).then(|| top.slot())
     }
 
     /// Removes the smallest entry.

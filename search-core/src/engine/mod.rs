@@ -147,7 +147,8 @@ pub struct Engine<N, C: Cost> {
     /// Stamps in `query_base..current` belong to earlier iterations of this query: their `g`
     /// is valid, they are neither open nor closed now.
     pub(crate) query_base: u32,
-    pub(crate) heap: OpenList,
+    /// The open list (buckets while the search is monotone, a heap otherwise).
+    pub(crate) open: OpenList,
     pub(crate) successors: Vec<(N, C)>,
     pub(crate) inconsistent: Vec<u32>,
     pub(crate) start_slot: u32,
@@ -177,7 +178,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             slots: Vec::new(),
             current: 2,
             query_base: 2,
-            heap: OpenList::new(C::BUCKET_SHIFT),
+            open: OpenList::new(C::BUCKET_SHIFT),
             successors: Vec::new(),
             inconsistent: Vec::new(),
             start_slot: 0,
@@ -219,7 +220,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         }
         self.current += 2;
         self.query_base = self.current;
-        self.heap.clear();
+        self.open.clear();
         self.inconsistent.clear();
         self.reserve_slots(bound.min(u32::MAX as usize - 1));
     }
@@ -241,7 +242,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             self.current = 2;
         }
         self.current += 2;
-        self.heap.clear();
+        self.open.clear();
     }
 
     /// The slot of `node`: always below `self.slots.len()` (the slots grow, up to the
@@ -284,7 +285,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         s.parent = NO_PARENT;
         s.stamp = cur;
         let f = g.add_saturating(heuristic.estimate(node).weighted(weight));
-        self.heap
+        self.open
             .push(Entry::new(f.key(), g.tie_key(), slot), Self::EXACT);
         Ok(slot)
     }
@@ -357,7 +358,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             // below).
             let slots = &self.slots;
             let popped = self
-                .heap
+                .open
                 .pop(|j| reopens || slots[j as usize].stamp == cur, Self::EXACT);
             let Some(entry) = popped else {
                 break LoopEnd::Exhausted;
@@ -370,19 +371,19 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 continue;
             }
             if stats.expanded >= max_expansions {
-                self.heap.push(entry, Self::EXACT); // keep it for a later run
+                self.open.push(entry, Self::EXACT); // keep it for a later run
                 break LoopEnd::Budget(BudgetLimit::Expansions);
             }
             if clocked && stats.expanded % crate::budget::CHECK_INTERVAL == 0 {
                 if let Some(limit) = params.budget.interrupted() {
-                    self.heap.push(entry, Self::EXACT);
+                    self.open.push(entry, Self::EXACT);
                     break LoopEnd::Budget(limit);
                 }
             }
             self.slots[slot as usize].stamp = closed;
             stats.expanded += 1;
             // Start loading what the next expansion reads while this one runs.
-            if let Some(next) = self.heap.peek_slot(Self::EXACT) {
+            if let Some(next) = self.open.peek_slot(Self::EXACT) {
                 let slots = self.slots.as_ptr();
                 space.prefetch_successors(next as usize, &mut |i| {
                     crate::prefetch(slots.wrapping_add(i));
@@ -449,7 +450,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 t.parent = slot;
                 let h = heuristic.estimate(m);
                 let f = ng.add_saturating(if WEIGHTED { h.weighted(weight) } else { h });
-                self.heap
+                self.open
                     .push(Entry::new(f.key(), ng.tie_key(), j), Self::EXACT);
                 stats.generated += 1;
                 observer.on_generate(m, node, ng);
@@ -677,21 +678,9 @@ mod tests {
         }
     }
 
-    /// Expansion order and cost of one search, on buckets or on the heap only, and whether
-    /// the search ended on buckets.
-    fn trace<C: Cost>(
-        grid: &RandomGrid<C>,
-        (start, goal): (usize, usize),
-        params: &SearchParams,
-        heap_only: bool,
-        zero_h: bool,
-    ) -> (Vec<usize>, Option<C>, bool) {
-        let (order, cost, _, bucketed) =
-            trace_on(grid, grid, (start, goal), params, heap_only, zero_h);
-        (order, cost, bucketed)
-    }
-
-    /// [`trace`] on any space over the grid's nodes, also giving the generated count.
+    /// Expansion order, cost and generated count of one search on `space` (the grid or a
+    /// space over its nodes), on buckets or on the heap only, and whether the search ended on
+    /// buckets.
     fn trace_on<C: Cost, S: DenseSpace<Node = usize, Cost = C>>(
         space: &S,
         grid: &RandomGrid<C>,
@@ -702,7 +691,7 @@ mod tests {
     ) -> (Vec<usize>, Option<C>, u64, bool) {
         let mut engine = Engine::new();
         if heap_only {
-            engine.heap.disallow_buckets();
+            engine.open.disallow_buckets();
         }
         let mut observer = ExpansionTrace::default();
         let mut path = Vec::new();
@@ -723,7 +712,7 @@ mod tests {
             observer.expanded,
             outcome.cost,
             outcome.stats.generated,
-            engine.heap.is_bucketed(),
+            engine.open.is_bucketed(),
         )
     }
 
@@ -745,9 +734,10 @@ mod tests {
                 false,
             ),
         ] {
-            let (bucket_order, bucket_cost, bucketed) =
-                trace(&grid, (start, goal), &params, false, zero_h);
-            let (heap_order, heap_cost, _) = trace(&grid, (start, goal), &params, true, zero_h);
+            let (bucket_order, bucket_cost, _, bucketed) =
+                trace_on(&grid, &grid, (start, goal), &params, false, zero_h);
+            let (heap_order, heap_cost, _, _) =
+                trace_on(&grid, &grid, (start, goal), &params, true, zero_h);
             assert_eq!(bucket_cost, heap_cost, "seed {seed}");
             assert_eq!(bucket_order, heap_order, "seed {seed}, {params:?}");
             if bucketed {

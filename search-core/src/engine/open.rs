@@ -109,7 +109,7 @@ impl OpenList {
     #[inline(always)]
     pub fn peek_slot(&self, exact: bool) -> Option<u32> {
         if !self.bucketed {
-            Some(self.heap.peek_slot())
+            self.heap.peek_slot()
         } else if exact {
             self.exact.peek_slot()
         } else {

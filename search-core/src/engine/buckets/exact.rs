@@ -97,6 +97,8 @@ impl ExactBuckets {
         Ok(())
     }
 
+    /// The slot of the entry the next pop returns if nothing is pushed first (`None` if
+    /// that is in a later bucket: the hint is only for the current one).
     #[inline(always)]
     pub fn peek_slot(&self) -> Option<u32> {
         self.current.last().map(|&v| !(v as u32))
@@ -125,7 +127,7 @@ impl ExactBuckets {
         let j = (self.current_f & MASK) as usize;
         self.later.take(j, &mut self.current);
         // The low 32 bits of a stored value are the complemented slot.
-        retain_live(&mut self.current, |v| live(!(v as u32)));
+        retain_live(&mut self.current, 0, |v| live(!(v as u32)));
         self.current.sort_unstable();
     }
 }

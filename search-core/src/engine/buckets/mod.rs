@@ -26,16 +26,10 @@ const WORDS: usize = 8;
 pub(crate) const WINDOW: usize = 64 * WORDS;
 const MASK: u64 = WINDOW as u64 - 1;
 
-/// Keeps the values of `v` that pass `keep`, in order, without a branch per value (about
-/// one in five fails on a grid, unpredictably).
+/// Keeps the values of `v[from..]` that pass `keep`, in order, without a branch per value
+/// (about one in five fails on a grid, unpredictably).
 #[inline]
-fn retain_live<T: Copy>(v: &mut Vec<T>, keep: impl Fn(T) -> bool) {
-    retain_live_from(v, 0, keep);
-}
-
-/// [`retain_live`] on `v[from..]`.
-#[inline]
-fn retain_live_from<T: Copy>(v: &mut Vec<T>, from: usize, keep: impl Fn(T) -> bool) {
+fn retain_live<T: Copy>(v: &mut Vec<T>, from: usize, keep: impl Fn(T) -> bool) {
     let mut k = from;
     for i in from..v.len() {
         let x = v[i];

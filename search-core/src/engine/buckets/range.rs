@@ -1,6 +1,6 @@
 //! [`RangeBuckets`]: a bucket per range of priorities (float keys), the current one a heap.
 
-use super::{MASK, WINDOW, later::LaterBuckets, retain_live_from};
+use super::{MASK, WINDOW, later::LaterBuckets, retain_live};
 use crate::engine::heap::{Entry, HeapQueue};
 
 /// Open entries grouped into buckets by `f.key() >> shift`, for as long as every entry
@@ -83,7 +83,7 @@ impl RangeBuckets {
     /// that is in a later bucket: the hint is only for the current one).
     #[inline(always)]
     pub fn peek_slot(&self) -> Option<u32> {
-        Some(self.current_heap.peek_slot())
+        self.current_heap.peek_slot()
     }
 
     /// Removes the least entry. Entries of a bucket whose slot fails `live` when the bucket
@@ -111,7 +111,7 @@ impl RangeBuckets {
         self.current_heap.extend_with(|v| {
             let from = v.len();
             later.take(j, v);
-            retain_live_from(v, from, |e| live(e.slot()));
+            retain_live(v, from, |e| live(e.slot()));
         });
     }
 }
