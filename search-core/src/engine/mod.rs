@@ -102,6 +102,38 @@ pub(crate) struct Slot<C> {
     pub stamp: u32,
 }
 
+/// Grows `slots` to at least `nodes` entries (new ones unseen).
+fn reserve_slots<C: Cost>(slots: &mut Vec<Slot<C>>, nodes: usize) {
+    if slots.len() < nodes {
+        slots.resize(
+            nodes,
+            Slot {
+                g: C::zero(),
+                parent: NO_PARENT,
+                stamp: 0,
+            },
+        );
+    }
+}
+
+/// Grows `slots` past index `i` (doubling, up to the space's bound), or says why `i` is
+/// not a slot.
+#[cold]
+#[inline(never)]
+fn grow_slots_for<S: DenseSpace>(
+    slots: &mut Vec<Slot<S::Cost>>,
+    space: &S,
+    i: usize,
+) -> Result<(), SearchError> {
+    let bound = space.node_bound();
+    if i >= bound || i >= u32::MAX as usize - 1 {
+        return Err(SearchError::IndexOutOfBounds { index: i, bound });
+    }
+    let grow = (i + 1).max(slots.len() * 2).min(bound);
+    reserve_slots(slots, grow);
+    Ok(())
+}
+
 /// Why the inner loop stopped.
 #[derive(Copy, Clone, PartialEq, Eq, Debug)]
 pub(crate) enum LoopEnd {
@@ -198,16 +230,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     }
 
     fn reserve_slots(&mut self, nodes: usize) {
-        if self.slots.len() < nodes {
-            self.slots.resize(
-                nodes,
-                Slot {
-                    g: C::zero(),
-                    parent: NO_PARENT,
-                    stamp: 0,
-                },
-            );
-        }
+        reserve_slots(&mut self.slots, nodes);
     }
 
     /// Starts a new query: every slot becomes "unseen" without being touched.
@@ -255,12 +278,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     ) -> Result<u32, SearchError> {
         let i = space.index(node);
         if i >= self.slots.len() {
-            let bound = space.node_bound();
-            if i >= bound || i >= u32::MAX as usize - 1 {
-                return Err(SearchError::IndexOutOfBounds { index: i, bound });
-            }
-            let grow = (i + 1).max(self.slots.len() * 2).min(bound);
-            self.reserve_slots(grow);
+            grow_slots_for(&mut self.slots, space, i)?;
         }
         Ok(i as u32)
     }
@@ -403,6 +421,10 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             }
             succ.clear();
             space.successors_padded(node, &mut succ);
+            // The slots through a local slice: its pointer and length stay in registers
+            // (through `self.slots` they were reloaded for every successor, as the open
+            // list's writes might alias them). Re-taken after the rare growth.
+            let mut slot_view = self.slots.as_mut_slice();
             for &(m, c) in succ.iter() {
                 if !c.is_valid_edge() {
                     self.successors = succ;
@@ -412,16 +434,18 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                         cost: format!("{c}"),
                     });
                 }
-                let j = match self.slot_of(space, m) {
-                    Ok(j) => j,
-                    Err(e) => {
+                let i = space.index(m);
+                if i >= slot_view.len() {
+                    if let Err(e) = grow_slots_for(&mut self.slots, space, i) {
                         self.successors = succ;
                         return Err(e);
                     }
-                };
+                    slot_view = self.slots.as_mut_slice();
+                }
+                let j = i as u32;
                 let ng = s.g.add_saturating(c);
-                // SAFETY: `slot_of` returns an index below `self.slots.len()`.
-                let t = unsafe { self.slots.get_unchecked_mut(j as usize) };
+                // SAFETY: `i < slot_view.len()`, checked (and grown to) just above.
+                let t = unsafe { slot_view.get_unchecked_mut(i) };
                 let stamp = t.stamp;
                 // One hard-to-predict branch per successor instead of three: `seen` covers
                 // every stamp of this query (earlier iterations, open, closed), whose `g` is
