@@ -134,6 +134,36 @@ fn grow_slots_for<S: DenseSpace>(
     Ok(())
 }
 
+/// A cheaper path to the expanded node in slot `j` (only inconsistent heuristics or ε > 1
+/// get here): applies the closed-node policy and says whether to put the node back on the
+/// open list.
+#[cold]
+#[inline(never)]
+fn reopen_closed<C: Cost>(
+    policy: ClosedPolicy,
+    t: &mut Slot<C>,
+    g: C,
+    parent: u32,
+    j: u32,
+    inconsistent: &mut Vec<u32>,
+    stats: &mut SearchStats,
+) -> bool {
+    match policy {
+        ClosedPolicy::Ignore => false,
+        ClosedPolicy::Reopen => {
+            stats.reopened += 1;
+            true
+        }
+        ClosedPolicy::Inconsistent => {
+            stats.reopened += 1;
+            t.g = g;
+            t.parent = parent;
+            inconsistent.push(j);
+            false
+        }
+    }
+}
+
 /// Why the inner loop stopped.
 #[derive(Copy, Clone, PartialEq, Eq, Debug)]
 pub(crate) enum LoopEnd {
@@ -454,20 +484,10 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 if !(!seen | (ng < t.g)) {
                     continue;
                 }
-                if stamp == closed {
-                    // A cheaper path to an expanded node: only inconsistent heuristics or
-                    // ε > 1 get here.
-                    match params.closed {
-                        ClosedPolicy::Ignore => continue,
-                        ClosedPolicy::Reopen => stats.reopened += 1,
-                        ClosedPolicy::Inconsistent => {
-                            stats.reopened += 1;
-                            t.g = ng;
-                            t.parent = slot;
-                            self.inconsistent.push(j);
-                            continue;
-                        }
-                    }
+                if stamp == closed
+                    && !reopen_closed(params.closed, t, ng, slot, j, &mut self.inconsistent, stats)
+                {
+                    continue;
                 }
                 t.stamp = cur;
                 t.g = ng;
