@@ -205,6 +205,8 @@ pub(crate) enum LoopEnd {
 pub struct Engine<N, C: Cost> {
     pub(crate) slots: Vec<Slot<C>>,
     /// Stamp of nodes open (seen) in the current iteration; `current + 1` marks closed ones.
+    /// No slot's stamp exceeds `current + 1` (stamps only grow, and the wrap-around resets
+    /// them all), so `stamp >= query_base` says "seen in this query".
     pub(crate) current: u32,
     /// Stamps in `query_base..current` belong to earlier iterations of this query: their `g`
     /// is valid, they are neither open nor closed now.
@@ -479,8 +481,13 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 let stamp = t.stamp;
                 // One hard-to-predict branch per successor instead of three: `seen` covers
                 // every stamp of this query (earlier iterations, open, closed), whose `g` is
-                // valid; an unseen node always improves. `|` on bools does not branch.
-                let seen = stamp.wrapping_sub(base) <= closed - base;
+                // valid; an unseen node always improves. `|` on bools does not branch. (No
+                // stamp exceeds `closed`, so one comparison covers the range.)
+                debug_assert!(
+                    stamp <= closed,
+                    "stamp {stamp} above the closed mark {closed}"
+                );
+                let seen = stamp >= base;
                 if !(!seen | (ng < t.g)) {
                     continue;
                 }
