@@ -208,6 +208,23 @@ impl HeapQueue {
         self.pop_heap()
     }
 
+    /// [`HeapQueue::pop`] with the heap walk always inlined: the float buckets' pop, where
+    /// it is the hot path (measured: 3 % fewer instructions on f64 grid searches). A copy
+    /// rather than a shared helper: `pop` itself must stay as it is, because the integer
+    /// engine's loop inlines the heap fallback differently when `pop` changes shape (15 M
+    /// more instructions on the same searches, register spills).
+    #[inline(always)]
+    pub fn pop_inline(&mut self) -> Option<Entry> {
+        if self.hot_len > 0 {
+            let h = self.hot[self.hot_len - 1];
+            if h.before(&self.data[0]) {
+                self.hot_len -= 1;
+                return Some(h);
+            }
+        }
+        self.pop_heap_inline()
+    }
+
     fn sift_down(&mut self, mut hole: usize) {
         let n = self.len;
         let d = self.data.as_mut_slice();
@@ -248,6 +265,12 @@ impl HeapQueue {
     /// Removes the smallest heap entry (Floyd's variant, see the module docs).
     #[inline]
     fn pop_heap(&mut self) -> Option<Entry> {
+        self.pop_heap_inline()
+    }
+
+    /// [`HeapQueue::pop_heap`], always inlined.
+    #[inline(always)]
+    fn pop_heap_inline(&mut self) -> Option<Entry> {
         if self.len == 0 {
             return None;
         }

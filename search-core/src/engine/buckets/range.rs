@@ -91,7 +91,7 @@ impl RangeBuckets {
     #[inline(always)]
     pub fn pop(&mut self, live: impl Fn(u32) -> bool) -> Option<Entry> {
         loop {
-            if let Some(e) = self.current_heap.pop() {
+            if let Some(e) = self.current_heap.pop_inline() {
                 return Some(e);
             }
             if !self.later.any() {
