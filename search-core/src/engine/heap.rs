@@ -211,8 +211,8 @@ impl HeapQueue {
     /// [`HeapQueue::pop`] with the heap walk always inlined: the float buckets' pop, where
     /// it is the hot path (measured: 3 % fewer instructions on f64 grid searches). A copy
     /// rather than a shared helper: `pop` itself must stay as it is, because the integer
-    /// engine's loop inlines the heap fallback differently when `pop` changes shape (15 M
-    /// more instructions on the same searches, register spills).
+    /// engine's loop inlines the heap fallback differently when `pop` changes shape (15–22 M
+    /// more instructions, 3–4 %, on the same searches: register spills).
     #[inline(always)]
     pub fn pop_inline(&mut self) -> Option<Entry> {
         if self.hot_len > 0 {
