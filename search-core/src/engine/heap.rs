@@ -212,7 +212,7 @@ impl HeapQueue {
     /// it is the hot path (measured: 3 % fewer instructions on f64 grid searches). A copy
     /// rather than a shared helper: `pop` itself must stay as it is, because the integer
     /// engine's loop inlines the heap fallback differently when `pop` changes shape (15–22 M
-    /// more instructions, 3–4 %, on the same searches: register spills).
+    /// more instructions, 3–4.5 %, on the same searches: register spills).
     #[inline(always)]
     pub fn pop_inline(&mut self) -> Option<Entry> {
         if self.hot_len > 0 {

@@ -453,9 +453,10 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             }
             succ.clear();
             space.successors_padded(node, &mut succ);
-            // The slots through a local slice: its pointer and length stay in registers
-            // (through `self.slots` they were reloaded for every successor, as the open
-            // list's writes might alias them). Re-taken after the rare growth.
+            // The slots through a local slice: its pointer and length are read once per
+            // expansion (through `self.slots` they were reloaded from the engine for every
+            // successor, as the open list's writes might alias them). Re-taken after the
+            // rare growth.
             let mut slot_view = self.slots.as_mut_slice();
             for &(m, c) in succ.iter() {
                 if !c.is_valid_edge() {
