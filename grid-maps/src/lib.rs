@@ -1,6 +1,7 @@
 //! Occupancy grids for adfa: 4/8-connected search spaces, grid heuristics, cost layers
 //! (distance transform, dilation, the paper's obstacle level, inflation), change sets, SVG
-//! rendering and the Moving AI benchmark formats.
+//! rendering, the Moving AI benchmark formats and ROS map_server maps (feature `ros`, on by
+//! default).
 #![deny(missing_docs)]
 
 pub mod changes;
@@ -11,6 +12,8 @@ pub mod layers;
 pub mod limits;
 pub mod movingai;
 pub mod render;
+#[cfg(feature = "ros")]
+pub mod ros;
 pub mod space;
 
 pub use changes::{CellChange, ChangeSet};
