@@ -1,10 +1,11 @@
-//! The `adfa` command line: `demo`, `plan`, `scen` (and, as the issues land, `replay`).
+//! The `adfa` command line: `demo`, `plan`, `scen`, `replay` and `map`.
 //!
 //! Every command returns an exit code: 0 success, 1 a check failed (benchmark mismatches),
 //! 2 bad input. Errors are printed as one line on stderr, never as a panic.
 
 mod args;
 mod demo;
+mod map;
 mod plan;
 mod replay;
 mod scen;
@@ -85,6 +86,8 @@ enum Command {
     Scen(scen::ScenArgs),
     /// Replay the paper's dynamic experiment: a robot walks while obstacles appear.
     Replay(replay::ReplayArgs),
+    /// Inspect a map, or convert between ROS map_server YAML and Moving AI `.map`.
+    Map(map::MapArgs),
 }
 
 /// A clap error as one line: its message lines up to the usage, joined, without tips.
@@ -134,6 +137,7 @@ where
         Command::Plan(a) => plan::run(a, &limits),
         Command::Scen(a) => scen::run(a, &limits),
         Command::Replay(a) => replay::run(a, &limits),
+        Command::Map(a) => map::run(a, &limits),
     };
     match result {
         Ok(code) => code,

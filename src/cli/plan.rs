@@ -1,14 +1,14 @@
 //! `adfa plan`: one query on a Moving AI map (point robot, FA* layers, rectangular footprint,
 //! (x, y, θ) lattice) or on a JSON graph.
 
-use super::args::{free_cell, parse_duration, parse_eps, parse_schedule, parse_xy};
+use super::args::{parse_duration, parse_eps, parse_schedule, parse_xy};
+use super::map::{UnknownArg, WorldPoint, parse_world};
 use super::{CliError, CliResult};
 use crate::graph_file;
 use adfa_footprint::{
     CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, OnCell,
     PoseChecker,
 };
-use adfa_grid_maps::movingai::read_map_with;
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
     Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
@@ -61,15 +61,26 @@ pub enum BodyCheck {
 /// Arguments of `adfa plan`.
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// Moving AI `.map` file.
+    /// Moving AI `.map` file, or ROS map_server `.yaml` (its image beside it).
     #[arg(long, required_unless_present = "graph", conflicts_with = "graph")]
     map: Option<PathBuf>,
     /// Start cell as X,Y (column, row; 0,0 is top-left).
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present = "graph")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present_any = ["graph", "start_m"])]
     start: Option<(i64, i64)>,
     /// Goal cell as X,Y.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present = "graph")]
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_xy, required_unless_present_any = ["graph", "goal_m"])]
     goal: Option<(i64, i64)>,
+    /// Start in the map frame as X,Y[,THETA] (metres, radians; ROS YAML maps). THETA sets the
+    /// --lattice start heading (nearest of 16).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_world, conflicts_with = "start")]
+    start_m: Option<WorldPoint>,
+    /// Goal in the map frame as X,Y[,THETA] (metres, radians). With --lattice, THETA is
+    /// checked for collision; the goal is reached at any heading.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_world, conflicts_with = "goal")]
+    goal_m: Option<WorldPoint>,
+    /// What unknown cells of a ROS map are: obstacles (default) or free.
+    #[arg(long, value_enum, default_value_t = UnknownArg::Obstacle)]
+    unknown: UnknownArg,
     /// JSON graph file (see the README) instead of a map.
     #[arg(long, requires_all = ["start_node", "goal_node"])]
     graph: Option<PathBuf>,
@@ -97,10 +108,11 @@ pub struct PlanArgs {
     /// With --time-limit on `ara`/`adfa`: produce a first solution even after the deadline.
     #[arg(long)]
     at_least_one: bool,
-    /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3); needs --resolution.
-    #[arg(long, allow_hyphen_values = true, requires = "resolution")]
+    /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3); needs --resolution (or a ROS
+    /// map, whose YAML gives it).
+    #[arg(long, allow_hyphen_values = true)]
     footprint: Option<String>,
-    /// Cell size in metres.
+    /// Cell size in metres (ROS maps: taken from the YAML).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_positive)]
     resolution: Option<f64>,
     /// Cost layer around obstacles (with --footprint).
@@ -187,7 +199,11 @@ pub struct PlanReport {
     /// Lattice headings (0..16) along the path.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub headings: Option<Vec<u8>>,
-    /// Geometric length of the path in metres (with --resolution).
+    /// The path in the map frame (ROS maps): cell centres `[x, y]` in metres, one per `path`
+    /// cell; with --lattice `[x, y, θ]` (θ in radians), one per pose like `headings`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub path_m: Option<Vec<Vec<f64>>>,
+    /// Geometric length of the path in metres (with --resolution or a ROS map).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub length_m: Option<f64>,
     /// Smallest distance in metres from a path cell centre to an obstacle cell.
@@ -455,17 +471,20 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         .map
         .as_ref()
         .ok_or_else(|| CliError::new("--map is required"))?;
-    let grid = read_map_with(map, limits)?;
-    let start_xy = args
-        .start
-        .ok_or_else(|| CliError::new("--start is required"))?;
-    let goal_xy = args
-        .goal
-        .ok_or_else(|| CliError::new("--goal is required"))?;
-    let start = free_cell(&grid, start_xy, "start")?;
+    let loaded = super::map::load_map(map, limits, args.unknown)?;
+    let start_pt = super::map::endpoint(&loaded, args.start, args.start_m, "start")?;
+    let goal_pt = super::map::endpoint(&loaded, args.goal, args.goal_m, "goal")?;
+    let resolution = super::map::resolution(args.resolution, &loaded)?;
+    let robot = loaded.robot.as_ref();
+    let grid = &loaded.grid;
+    let (start_xy, goal_xy) = (start_pt.xy, goal_pt.xy);
+    let cell_of = |(x, y): (i64, i64)| {
+        grid.cell(x, y)
+            .ok_or_else(|| CliError::new(format!("cell ({x},{y}) is outside the map")))
+    };
+    let (start, goal) = (cell_of(start_xy)?, cell_of(goal_xy)?);
     let label = format!("({},{})", start_xy.0, start_xy.1);
     let method = method(args);
-    let goal = free_cell(&grid, goal_xy, "goal")?;
     let Some(fp_text) = &args.footprint else {
         if args.lattice {
             return Err(CliError::new("--lattice needs --footprint"));
@@ -523,13 +542,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         };
         let mut report = base_report(&p, args.algo);
         if report.found {
-            report.path = cells_xy(&grid, &p.path);
-            if let Some(res) = args.resolution {
+            report.path = cells_xy(grid, &p.path);
+            report.path_m = robot.map(|r| super::map::path_m(r, &report.path, None));
+            if let Some(res) = resolution {
                 report.length_m = Some(grid.path_length(&p.path) * res);
-                report.min_clearance = Some(min_clearance(&grid, &p.path, res));
+                report.min_clearance = Some(min_clearance(grid, &p.path, res));
             }
         }
-        write_svg(args, &grid, None, &p.path, start_xy, goal_xy)?;
+        write_svg(args, grid, robot, None, &p.path, start_xy, goal_xy)?;
         return Ok(report);
     };
     if args.connectivity == 4 {
@@ -537,13 +557,13 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
             "footprint planning is 8-connected (or --lattice)",
         ));
     }
-    let res = args
-        .resolution
-        .ok_or_else(|| CliError::new("--footprint needs --resolution"))?;
+    let res = resolution
+        .ok_or_else(|| CliError::new("--footprint needs --resolution (or a ROS YAML map)"))?;
     let fp = Footprint::parse(fp_text, res).map_err(|e| CliError::new(e.to_string()))?;
     fp.check_fits(&grid)
         .map_err(|e| CliError::new(e.to_string()))?;
     let layer = build_layer(&grid, &fp, args)?;
+    let mut pose_path_m = None;
     let (p_cells, mut report, headings) = if args.lattice {
         let poses = grid.padded_len() as u64 * adfa_footprint::HEADINGS as u64;
         if poses > limits.max_cells {
@@ -558,12 +578,40 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
             .map_err(|e| CliError::new(e.to_string()))?;
         let space = Layered::new(lattice, OnCell(&layer));
-        let heading = start_heading(&grid, &checker, start, goal).ok_or_else(|| {
-            CliError::new(format!(
-                "start ({},{}) is in collision at every heading",
-                start_xy.0, start_xy.1
-            ))
-        })?;
+        let heading = match start_pt.grid_theta {
+            Some(t) => {
+                let h = nearest_heading(t);
+                if !checker.pose_free(start, h) {
+                    return Err(CliError::new(format!(
+                        "start ({},{}) is in collision at heading {h} (of 16) nearest the given THETA",
+                        start_xy.0, start_xy.1
+                    )));
+                }
+                h as u8
+            }
+            None => start_heading(grid, &checker, start, goal).ok_or_else(|| {
+                CliError::new(format!(
+                    "start ({},{}) is in collision at every heading",
+                    start_xy.0, start_xy.1
+                ))
+            })?,
+        };
+        let goal_free = match goal_pt.grid_theta {
+            Some(t) => checker.pose_free(goal, nearest_heading(t)),
+            None => (0..adfa_footprint::HEADINGS).any(|h| checker.pose_free(goal, h)),
+        };
+        if !goal_free {
+            return Err(CliError::new(format!(
+                "goal ({},{}) is not a valid position: the body collides there{}",
+                goal_xy.0,
+                goal_xy.1,
+                if goal_pt.grid_theta.is_some() {
+                    " at the given THETA"
+                } else {
+                    " at every heading"
+                }
+            )));
+        }
         let s = LatticePose {
             cell: start,
             heading,
@@ -579,6 +627,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         let mut cells: Vec<Cell> = p.path.iter().map(|q| q.cell).collect();
         cells.dedup();
         let headings = p.path.iter().map(|q| q.heading).collect::<Vec<_>>();
+        if let Some(r) = robot {
+            let pose_cells = cells_xy(grid, &p.path.iter().map(|q| q.cell).collect::<Vec<_>>());
+            let angles: Vec<f64> = headings
+                .iter()
+                .map(|&h| adfa_footprint::heading_angle(usize::from(h)))
+                .collect();
+            pose_path_m = Some(super::map::path_m(r, &pose_cells, Some(&angles)));
+        }
         (cells, report, Some(headings))
     } else if args.body == BodyCheck::Dilated {
         let dilated = match &layer {
@@ -611,6 +667,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         let fgrid = FootprintGrid::new(&grid, &checker, MoveCosts::unit())
             .map_err(|e| CliError::new(e.to_string()))?;
         let space = Layered::new(fgrid, &layer);
+        for (cell, xy, what) in [(start, start_xy, "start"), (goal, goal_xy, "goal")] {
+            if !adfa_search_core::SearchSpace::is_valid_node(&space, cell) {
+                return Err(CliError::new(format!(
+                    "{what} ({},{}) is not a valid position: the body collides there, or the cost layer makes it impassable",
+                    xy.0, xy.1
+                )));
+            }
+        }
         let p = search(
             &space,
             (start, &label),
@@ -621,16 +685,18 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         (p.path.clone(), base_report(&p, args.algo), None)
     };
     if report.found {
-        report.path = cells_xy(&grid, &p_cells);
+        report.path = cells_xy(grid, &p_cells);
+        report.path_m =
+            pose_path_m.or_else(|| robot.map(|r| super::map::path_m(r, &report.path, None)));
         report.length_m = Some(grid.path_length(&p_cells) * res);
-        report.min_clearance = Some(min_clearance(&grid, &p_cells, res));
+        report.min_clearance = Some(min_clearance(grid, &p_cells, res));
         report.headings = headings;
     }
     let level = match &layer {
         CliLayer::Paper(l) => Some(l),
         _ => None,
     };
-    write_svg(args, &grid, level, &p_cells, start_xy, goal_xy)?;
+    write_svg(args, grid, robot, level, &p_cells, start_xy, goal_xy)?;
     Ok(report)
 }
 
@@ -650,6 +716,16 @@ fn start_heading(grid: &GridMap, checker: &PoseChecker, start: Cell, goal: Cell)
         .map(|h| h as u8)
 }
 
+/// The lattice heading (0..16) nearest grid angle `theta`.
+fn nearest_heading(theta: f64) -> usize {
+    (0..adfa_footprint::HEADINGS)
+        .min_by(|&a, &b| {
+            angle_gap(adfa_footprint::heading_angle(a), theta)
+                .total_cmp(&angle_gap(adfa_footprint::heading_angle(b), theta))
+        })
+        .unwrap_or(0)
+}
+
 fn angle_gap(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(std::f64::consts::TAU);
     d.min(std::f64::consts::TAU - d)
@@ -658,6 +734,7 @@ fn angle_gap(a: f64, b: f64) -> f64 {
 fn write_svg(
     args: &PlanArgs,
     grid: &GridMap,
+    robot: Option<&adfa_grid_maps::ros::RobotMap>,
     level: Option<&ObstacleLevel<f64>>,
     path: &[Cell],
     start: (i64, i64),
@@ -668,6 +745,14 @@ fn write_svg(
         "adfa plan ({})",
         format!("{:?}", args.algo).to_lowercase()
     ));
+    if let Some(r) = robot {
+        svg = svg.cells(
+            super::map::unknown_cells(r),
+            super::map::UNKNOWN_COLOUR,
+            1.0,
+            "unknown",
+        );
+    }
     if let Some(l) = level {
         svg = svg.level(grid, l);
     }

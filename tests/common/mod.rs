@@ -37,3 +37,25 @@ pub fn files_with_suffix(dir: &std::path::Path, suffix: &str) -> Vec<PathBuf> {
     v.sort();
     v
 }
+
+/// The public ROS maps folder: `ADFA_ROS_MAPS`, or `../shared/maps/ros` beside the checkout.
+/// `None` (with a printed note) when it is absent, unless `ADFA_REQUIRE_BENCH_DATA` is set.
+pub fn ros_maps() -> Option<PathBuf> {
+    let dir = std::env::var_os("ADFA_ROS_MAPS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/maps/ros"));
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    if std::env::var_os("ADFA_REQUIRE_BENCH_DATA").is_some() {
+        panic!(
+            "ADFA_REQUIRE_BENCH_DATA is set but the ROS maps folder {} is absent (set ADFA_ROS_MAPS)",
+            dir.display()
+        );
+    }
+    println!(
+        "skipping: ROS maps not found at {} (set ADFA_ROS_MAPS)",
+        dir.display()
+    );
+    None
+}

@@ -479,14 +479,16 @@ pub const MAX_YAML_BYTES: u64 = 1 << 20;
 
 /// Reads at most `limit` bytes of `path`, failing beyond.
 fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, RosMapError> {
-    let io =
-        |e: std::io::Error| RosMapError::new(RosMapErrorKind::Io(e.to_string())).with_file(path);
+    let io = |e: std::io::Error| {
+        RosMapError::new(RosMapErrorKind::Io(format!("cannot read: {e}"))).with_file(path)
+    };
     let file = std::fs::File::open(path).map_err(io)?;
     if let Ok(meta) = file.metadata() {
         if meta.is_dir() {
-            return Err(
-                RosMapError::new(RosMapErrorKind::Io("is a directory".into())).with_file(path),
-            );
+            return Err(RosMapError::new(RosMapErrorKind::Io(
+                "cannot read: is a directory".into(),
+            ))
+            .with_file(path));
         }
         if meta.len() > limit {
             return Err(RosMapError::new(RosMapErrorKind::FileTooLarge {
@@ -550,7 +552,12 @@ pub fn max_image_bytes(limits: &Limits) -> u64 {
 pub fn read_robot_map(path: &Path, limits: &Limits) -> Result<(MapMeta, RobotMap), RosMapError> {
     let meta = read_meta(path)?;
     let image = image_path(&meta, path);
-    let bytes = read_limited(&image, max_image_bytes(limits))?;
+    let bytes = read_limited(&image, max_image_bytes(limits)).map_err(|mut e| {
+        if let RosMapErrorKind::Io(msg) = &e.kind {
+            e.kind = RosMapErrorKind::Io(format!("image named by {}: {msg}", path.display()));
+        }
+        e
+    })?;
     let img = decode_image(&bytes, limits).map_err(|e| e.with_file(&image))?;
     let map = RobotMap::from_image(&meta, &img, limits).map_err(|e| e.with_file(&image))?;
     Ok((meta, map))
@@ -570,7 +577,9 @@ pub fn write_robot_map(map: &RobotMap, yaml_path: &Path) -> Result<PathBuf, RosM
     let meta = MapMeta::trinary(name, map.resolution, map.origin);
     let io = |p: &Path| {
         let p = p.to_path_buf();
-        move |e: std::io::Error| RosMapError::new(RosMapErrorKind::Io(e.to_string())).with_file(&p)
+        move |e: std::io::Error| {
+            RosMapError::new(RosMapErrorKind::Io(format!("cannot write: {e}"))).with_file(&p)
+        }
     };
     std::fs::write(&image, map.to_pgm()).map_err(io(&image))?;
     std::fs::write(yaml_path, write_yaml(&meta)).map_err(io(yaml_path))?;
