@@ -15,7 +15,7 @@
 
 use adfa_grid_maps::movingai::{
     DynamicCommand, ScenKind, ScenQuery, detect_scen_kind, parse_dynamic_scen_with, parse_scen,
-    read_map_with, read_patches_with,
+    read_patches_with,
 };
 use adfa_grid_maps::{Cell, GridMap, GridSpace, Limits, Octile};
 use adfa_search_core::{Engine, SearchParams, Target, ZeroHeuristic};
@@ -231,8 +231,8 @@ pub fn load_with(
                 }
                 maps.insert(
                     name,
-                    read_map_with(&map_path, limits)
-                        .map_err(|e| ScenarioError::new(e.to_string()))?,
+                    // A ROS map_server YAML (by extension) or a Moving AI map.
+                    crate::cli::map::read_grid(&map_path, limits).map_err(ScenarioError::new)?,
                 );
             }
             for q in &scen.queries {

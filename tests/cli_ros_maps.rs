@@ -66,6 +66,31 @@ fn fixture(dir: &Path) -> PathBuf {
     yaml
 }
 
+/// Writes `name.yaml` + `name.pgm`: `w × h` cells at `res` m, origin (0, 0), pixel
+/// `pixel(x, y)`.
+fn write_ros(
+    dir: &Path,
+    name: &str,
+    (w, h): (u32, u32),
+    res: f64,
+    pixel: impl Fn(u32, u32) -> u8,
+) -> PathBuf {
+    let mut pgm = format!("P5\n{w} {h}\n255\n").into_bytes();
+    for y in 0..h {
+        for x in 0..w {
+            pgm.push(pixel(x, y));
+        }
+    }
+    std::fs::write(dir.join(format!("{name}.pgm")), pgm).unwrap();
+    let yaml = dir.join(format!("{name}.yaml"));
+    std::fs::write(
+        &yaml,
+        format!("image: {name}.pgm\nresolution: {res}\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"),
+    )
+    .unwrap();
+    yaml
+}
+
 fn temp_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("adfa-cli-ros-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -487,4 +512,65 @@ fn public_maps() {
         ],
         "unknown cell",
     );
+}
+
+#[test]
+fn demo_and_replay_on_a_ros_map() {
+    let dir = temp_dir("demo");
+    // 60 × 30 cells at 0.1 m, a wall across x = 30 with a gap at the bottom, an unknown patch.
+    let yaml = write_ros(&dir, "hall", (60, 30), 0.1, |x, y| {
+        if (30..32).contains(&x) && y < 20 {
+            0
+        } else if x >= 50 && y < 2 {
+            205
+        } else {
+            254
+        }
+    });
+    let out = dir.join("demo");
+    let v = json(&[
+        "demo",
+        "--map",
+        s(&yaml),
+        "--start-m",
+        "0.55,2.45",
+        "--goal-m",
+        "5.45,2.45",
+        "--runs",
+        "1",
+        "--out",
+        s(&out),
+        "--json",
+    ]);
+    assert_eq!(v["map"]["width"], 60);
+    assert_eq!(v["map"]["resolution"], 0.1);
+    assert_eq!(v["map"]["start"], serde_json::json!([5, 5]));
+    assert_eq!(v["map"]["goal"], serde_json::json!([54, 5]));
+    assert!(v["static_plans"][0]["length_m"].as_f64().unwrap() > 4.9);
+    assert!(out.join("levels.svg").is_file());
+    bad(
+        &[
+            "demo",
+            "--map",
+            s(&yaml),
+            "--start-m",
+            "5.3,2.95",
+            "--goal-m",
+            "0.55,2.45",
+            "--out",
+            s(&out),
+        ],
+        "unknown cell",
+    );
+    // replay: a scen naming the YAML map beside it.
+    std::fs::write(
+        dir.join("hall.scen"),
+        "version 1\n0\thall.yaml\t60\t30\t5\t5\t54\t5\t0\n",
+    )
+    .unwrap();
+    let r = adfa(&["replay", s(&dir.join("hall.scen")), "--queries", "1"]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let text = String::from_utf8_lossy(&r.stdout);
+    assert!(text.contains("dstar-lite"), "{text}");
+    std::fs::remove_dir_all(&dir).ok();
 }

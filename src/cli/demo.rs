@@ -1,7 +1,7 @@
 //! `adfa demo`: the paper's experiment on the embedded demo map, with tables and pictures.
 
 use super::{CliError, CliResult};
-use crate::demo::{self, DemoConfig, DemoReport};
+use crate::demo::{self, DemoConfig, DemoReport, DemoScene};
 use crate::demo_map;
 use adfa_grid_maps::GridMap;
 use clap::Args;
@@ -22,19 +22,66 @@ pub struct DemoArgs {
     /// Print one JSON object (the report) instead of the map and tables.
     #[arg(long)]
     json: bool,
+    /// Run on this map instead of the embedded one: ROS map_server `.yaml` or Moving AI `.map`
+    /// (needs a start and a goal).
+    #[arg(long, requires_all = ["goal_any", "start_any"])]
+    map: Option<PathBuf>,
+    /// Start cell X,Y (with --map).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::args::parse_xy, requires = "map", group = "start_any")]
+    start: Option<(i64, i64)>,
+    /// Goal cell X,Y (with --map).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::args::parse_xy, requires = "map", group = "goal_any")]
+    goal: Option<(i64, i64)>,
+    /// Start X,Y in metres in the map frame (ROS maps).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::map::parse_world, requires = "map", group = "start_any")]
+    start_m: Option<super::map::WorldPoint>,
+    /// Goal X,Y in metres in the map frame (ROS maps).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::map::parse_world, requires = "map", group = "goal_any")]
+    goal_m: Option<super::map::WorldPoint>,
+    /// Cell size in metres of a Moving AI map (ROS maps: from the YAML).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::plan::parse_positive, requires = "map")]
+    resolution: Option<f64>,
+    /// What unknown cells of a ROS map are.
+    #[arg(long, value_enum, default_value_t = super::map::UnknownArg::Obstacle)]
+    unknown: super::map::UnknownArg,
 }
 
-pub fn run(args: DemoArgs) -> CliResult {
+/// The demo's scene for `--map` (the embedded map's 0.7 × 0.3 m body).
+fn scene(args: &DemoArgs, limits: &adfa_grid_maps::Limits) -> Result<Option<DemoScene>, CliError> {
+    let Some(path) = &args.map else {
+        return Ok(None);
+    };
+    let loaded = super::map::load_map(path, limits, args.unknown)?;
+    let start = super::map::endpoint(&loaded, args.start, args.start_m, "start")?;
+    let goal = super::map::endpoint(&loaded, args.goal, args.goal_m, "goal")?;
+    let resolution = super::map::resolution(args.resolution, &loaded)?.ok_or_else(|| {
+        CliError::new("--resolution is needed with a Moving AI map (ROS maps carry theirs)")
+    })?;
+    Ok(Some(DemoScene {
+        grid: loaded.grid,
+        resolution,
+        start: start.xy,
+        goal: goal.xy,
+        body: crate::demo_map::BODY,
+    }))
+}
+
+pub fn run(args: DemoArgs, limits: &adfa_grid_maps::Limits) -> CliResult {
+    let scene = scene(&args, limits)?;
+    let grid = scene
+        .as_ref()
+        .map_or_else(demo_map::grid, |s| s.grid.clone());
     let config = DemoConfig {
         seed: args.seed,
         runs: args.runs as usize,
+        scene,
         ..DemoConfig::default()
     };
     let report = demo::run(&config, &args.out).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
     } else {
-        print!("{}", text(&report, &demo_map::grid(), &args.out));
+        print!("{}", text(&report, &grid, &args.out));
     }
     Ok(0)
 }

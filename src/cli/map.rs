@@ -75,6 +75,14 @@ pub fn load_map(path: &Path, limits: &Limits, unknown: UnknownArg) -> Result<Loa
     }
 }
 
+/// The grid of a Moving AI `.map` or (by extension) a ROS YAML map, unknown cells blocked;
+/// errors as one line (for the scenario loader of `adfa replay`/`adfa scen`).
+pub fn read_grid(path: &Path, limits: &Limits) -> Result<GridMap, String> {
+    load_map(path, limits, UnknownArg::Obstacle)
+        .map(|m| m.grid)
+        .map_err(|e| e.0)
+}
+
 /// A point in the map frame: metres, and an optional heading in radians.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct WorldPoint {

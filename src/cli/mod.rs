@@ -5,7 +5,7 @@
 
 mod args;
 mod demo;
-mod map;
+pub(crate) mod map;
 mod plan;
 mod replay;
 mod scen;
@@ -78,7 +78,7 @@ fn parse_max_cells(s: &str) -> Result<u64, String> {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Plan on the embedded demo map and show the result.
+    /// Plan on the embedded demo map (or --map) and show the result.
     Demo(demo::DemoArgs),
     /// Plan one path on a Moving AI map.
     Plan(plan::PlanArgs),
@@ -133,7 +133,7 @@ where
         .max_cells
         .map_or_else(adfa_grid_maps::Limits::default, adfa_grid_maps::Limits::new);
     let result = match cli.command {
-        Command::Demo(a) => demo::run(a),
+        Command::Demo(a) => demo::run(a, &limits),
         Command::Plan(a) => plan::run(a, &limits),
         Command::Scen(a) => scen::run(a, &limits),
         Command::Replay(a) => replay::run(a, &limits),

@@ -64,6 +64,36 @@ pub struct DemoConfig {
     pub step: u32,
     /// Ticks of the drawn walk before giving up.
     pub max_walk_ticks: u32,
+    /// The map, query and body (`None`: the embedded demo map, [`DemoScene::embedded`]).
+    pub scene: Option<DemoScene>,
+}
+
+/// The map, query and body of the demo.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DemoScene {
+    /// The map.
+    pub grid: GridMap,
+    /// Metres per cell.
+    pub resolution: f64,
+    /// Start cell (column, row).
+    pub start: (i64, i64),
+    /// Goal cell.
+    pub goal: (i64, i64),
+    /// Body length × width in metres.
+    pub body: (f64, f64),
+}
+
+impl DemoScene {
+    /// The embedded demo map ([`demo_map`]) with its start, goal and 0.7 × 0.3 m body.
+    pub fn embedded() -> Self {
+        DemoScene {
+            grid: demo_map::grid(),
+            resolution: demo_map::RESOLUTION,
+            start: demo_map::START,
+            goal: demo_map::GOAL,
+            body: demo_map::BODY,
+        }
+    }
 }
 
 impl Default for DemoConfig {
@@ -74,6 +104,7 @@ impl Default for DemoConfig {
             time_limit: Duration::from_millis(20),
             step: 2,
             max_walk_ticks: 600,
+            scene: None,
         }
     }
 }
@@ -170,10 +201,11 @@ pub fn run(config: &DemoConfig, out_dir: &Path) -> Result<DemoReport, DemoError>
             "the demo needs at least one run and a step of at least one cell".into(),
         ));
     }
-    let grid = demo_map::grid();
-    let fa = statics::FaSetup::new(&grid)?;
+    let scene = config.scene.clone().unwrap_or_else(DemoScene::embedded);
+    let grid = &scene.grid;
+    let fa = statics::FaSetup::new(grid, &scene)?;
     let st = statics::run(&grid, &fa)?;
-    let dynamic = run_dynamic(&fa.dilated, config)?;
+    let dynamic = run_dynamic(&fa.dilated, &fa, config)?;
     let w = walk::run(&grid, &fa, config)?;
     std::fs::create_dir_all(out_dir).map_err(|source| DemoError::Io {
         path: out_dir.to_path_buf(),
@@ -183,10 +215,10 @@ pub fn run(config: &DemoConfig, out_dir: &Path) -> Result<DemoReport, DemoError>
         map: MapInfo {
             width: grid.width(),
             height: grid.height(),
-            resolution: demo_map::RESOLUTION,
-            start: demo_map::START,
-            goal: demo_map::GOAL,
-            body: demo_map::BODY,
+            resolution: scene.resolution,
+            start: scene.start,
+            goal: scene.goal,
+            body: scene.body,
             inscribed_cells: fa.inscribed,
         },
         static_plans: st.rows.clone(),
@@ -203,9 +235,13 @@ pub fn run(config: &DemoConfig, out_dir: &Path) -> Result<DemoReport, DemoError>
     Ok(report)
 }
 
-fn run_dynamic(dilated: &GridMap, config: &DemoConfig) -> Result<DynamicInfo, DemoError> {
-    let (sx, sy) = demo_map::START;
-    let (gx, gy) = demo_map::GOAL;
+fn run_dynamic(
+    dilated: &GridMap,
+    fa: &statics::FaSetup,
+    config: &DemoConfig,
+) -> Result<DynamicInfo, DemoError> {
+    let (sx, sy) = fa.start_xy;
+    let (gx, gy) = fa.goal_xy;
     let q = Query {
         start: (sx as u32, sy as u32),
         goal: (gx as u32, gy as u32),
@@ -233,7 +269,7 @@ fn run_dynamic(dilated: &GridMap, config: &DemoConfig) -> Result<DynamicInfo, De
             seconds: t.seconds,
             reached: t.reached_goal,
             runs: t.queries,
-            walked_m: t.travelled * demo_map::RESOLUTION,
+            walked_m: t.travelled * fa.resolution,
             invalid_paths: t.invalid_paths,
         })
         .collect();

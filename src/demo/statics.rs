@@ -2,7 +2,6 @@
 //! ADFA* (ARA* over the FA* level), with the pictures of Fig. 2/9 and Fig. 6.
 
 use super::DemoError;
-use crate::demo_map;
 use adfa_footprint::{Footprint, FootprintGrid, PoseChecker};
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
@@ -23,19 +22,24 @@ pub(crate) struct FaSetup {
     pub inscribed: f64,
     pub start: Cell,
     pub goal: Cell,
+    /// Metres per cell.
+    pub resolution: f64,
+    /// Start and goal as (column, row).
+    pub start_xy: (i64, i64),
+    pub goal_xy: (i64, i64),
 }
 
 impl FaSetup {
-    pub fn new(grid: &GridMap) -> Result<Self, DemoError> {
-        let (l, w) = demo_map::BODY;
-        let footprint = Footprint::new(l, w, demo_map::RESOLUTION)
-            .map_err(|e| DemoError::Setup(e.to_string()))?;
+    pub fn new(grid: &GridMap, scene: &super::DemoScene) -> Result<Self, DemoError> {
+        let (l, w) = scene.body;
+        let footprint =
+            Footprint::new(l, w, scene.resolution).map_err(|e| DemoError::Setup(e.to_string()))?;
         let inscribed = footprint.inscribed_cells();
         let level = ObstacleLevel::new(grid, LevelParams::unit(inscribed))
             .map_err(|e| DemoError::Setup(e.to_string()))?;
         let dilated = level.dilated_map(grid);
-        let (sx, sy) = demo_map::START;
-        let (gx, gy) = demo_map::GOAL;
+        let (sx, sy) = scene.start;
+        let (gx, gy) = scene.goal;
         let start = dilated.free_cell(sx, sy)?;
         let goal = dilated.free_cell(gx, gy)?;
         Ok(FaSetup {
@@ -45,6 +49,9 @@ impl FaSetup {
             inscribed,
             start,
             goal,
+            resolution: scene.resolution,
+            start_xy: scene.start,
+            goal_xy: scene.goal,
         })
     }
 }
@@ -102,15 +109,21 @@ pub(crate) struct Statics {
 }
 
 /// Euclidean length through the cell centres, in metres.
-pub(crate) fn length_m(grid: &GridMap, cells: &[Cell]) -> f64 {
-    grid.path_length(cells) * demo_map::RESOLUTION
+pub(crate) fn length_m(grid: &GridMap, resolution: f64, cells: &[Cell]) -> f64 {
+    grid.path_length(cells) * resolution
 }
 
-fn row(grid: &GridMap, algo: &str, o: &SearchOutcome<Cell, f64>, path: &[Cell]) -> StaticRow {
+fn row(
+    grid: &GridMap,
+    resolution: f64,
+    algo: &str,
+    o: &SearchOutcome<Cell, f64>,
+    path: &[Cell],
+) -> StaticRow {
     let found = o.status.is_found();
     StaticRow {
         algo: algo.into(),
-        length_m: found.then(|| length_m(grid, path)),
+        length_m: found.then(|| length_m(grid, resolution, path)),
         cost: if found { o.cost } else { None },
         steps: if found {
             path.len().saturating_sub(1)
@@ -120,7 +133,7 @@ fn row(grid: &GridMap, algo: &str, o: &SearchOutcome<Cell, f64>, path: &[Cell]) 
         expansions: o.stats.expanded,
         seconds: o.stats.elapsed.as_secs_f64(),
         bound: found.then_some(o.bound),
-        min_clearance_m: found.then(|| min_clearance(grid, path, demo_map::RESOLUTION)),
+        min_clearance_m: found.then(|| min_clearance(grid, path, resolution)),
     }
 }
 
@@ -150,19 +163,37 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
     let raw = GridSpace::eight(grid);
     let astar = SearchParams::astar();
     let (o, astar_path) = plan(&raw, start, &Target(goal), &Octile::new(&raw, goal), &astar)?;
-    rows.push(row(grid, "A* (point robot)", &o, &astar_path));
+    rows.push(row(
+        grid,
+        fa.resolution,
+        "A* (point robot)",
+        &o,
+        &astar_path,
+    ));
     // FA*: the map dilated by the inscribed radius, plus the paper's level.
     let inner = GridSpace::eight(&fa.dilated);
     let fa_space = Layered::new(inner, &fa.level);
     let h = Octile::new(&inner, goal);
     let (o, fa_path) = plan(&fa_space, start, &Target(goal), &h, &astar)?;
-    rows.push(row(grid, "FA* (dilated + level)", &o, &fa_path));
+    rows.push(row(
+        grid,
+        fa.resolution,
+        "FA* (dilated + level)",
+        &o,
+        &fa_path,
+    ));
     // Weighted FA* at the paper's ε values (Fig. 6): each a separate search.
     let mut eps_paths = Vec::new();
     for eps in [2.5, 1.5] {
         let weighted = SearchParams::weighted(eps);
         let (o, path) = plan(&fa_space, start, &Target(goal), &h, &weighted)?;
-        let r = row(grid, &format!("FA* eps={eps} (weighted)"), &o, &path);
+        let r = row(
+            grid,
+            fa.resolution,
+            &format!("FA* eps={eps} (weighted)"),
+            &o,
+            &path,
+        );
         eps_paths.push((eps, r.clone(), path));
         rows.push(r);
     }
@@ -185,7 +216,13 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
         &fgrid.octile(goal),
         &astar,
     )?;
-    rows.push(row(grid, "A* (exact footprint)", &o, &exact_path));
+    rows.push(row(
+        grid,
+        fa.resolution,
+        "A* (exact footprint)",
+        &o,
+        &exact_path,
+    ));
     // ADFA* on one query: ARA* over the FA* space, ε = 2.5, 1.5, 1.
     let mut ara = AraStar::new(AnytimeConfig::new(EpsList::paper()));
     let mut path = Vec::new();
@@ -204,13 +241,19 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
                 bound: imp.bound,
                 seconds: imp.seconds,
                 expansions: imp.expansions,
-                length_m: length_m(grid, p),
+                length_m: length_m(grid, fa.resolution, p),
                 path: p.iter().map(|&c| grid.xy(c)).collect(),
             })
         },
     )?;
     let o: SearchOutcome<Cell, f64> = o.into();
-    rows.push(row(grid, "ADFA* (ARA* 2.5,1.5,1)", &o, &path));
+    rows.push(row(
+        grid,
+        fa.resolution,
+        "ADFA* (ARA* 2.5,1.5,1)",
+        &o,
+        &path,
+    ));
     Ok(Statics {
         rows,
         steps,
@@ -228,9 +271,9 @@ pub(crate) fn save(svg: SvgMap, dir: &Path, name: &str) -> Result<String, DemoEr
     Ok(name.to_string())
 }
 
-pub(crate) fn endpoints(svg: SvgMap) -> SvgMap {
-    let (sx, sy) = demo_map::START;
-    let (gx, gy) = demo_map::GOAL;
+pub(crate) fn endpoints(svg: SvgMap, fa: &FaSetup) -> SvgMap {
+    let (sx, sy) = fa.start_xy;
+    let (gx, gy) = fa.goal_xy;
     svg.marker(sx as u32, sy as u32, Marker::Start, "start")
         .marker(gx as u32, gy as u32, Marker::Goal, "goal")
 }
@@ -252,7 +295,7 @@ pub(crate) fn pictures(
         .path(grid, &st.astar_path, "#7f7f7f", "A* (point robot)")
         .path(grid, &st.fa_path, "#1f77b4", "FA*")
         .path(grid, &st.exact_path, "#9467bd", "A* (exact footprint)");
-    let mut files = vec![save(endpoints(levels), dir, "levels.svg")?];
+    let mut files = vec![save(endpoints(levels, fa), dir, "levels.svg")?];
     let colours = ["#d62728", "#ff7f0e", "#1f77b4"];
     let mut any = SvgMap::new(grid)
         .cell_size(px)
@@ -271,6 +314,6 @@ pub(crate) fn pictures(
             ),
         );
     }
-    files.push(save(endpoints(any), dir, "anytime_paths.svg")?);
+    files.push(save(endpoints(any, fa), dir, "anytime_paths.svg")?);
     Ok(files)
 }

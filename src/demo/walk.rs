@@ -153,7 +153,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             break;
         }
         let k = (cfg.step as usize).min(path.len() - 1 - pos);
-        report.walked_m += length_m(grid, &path[pos..=pos + k]);
+        report.walked_m += length_m(grid, fa.resolution, &path[pos..=pos + k]);
         report
             .trajectory
             .extend(path[pos + 1..=pos + k].iter().map(|&c| grid.xy(c)));
@@ -276,7 +276,7 @@ pub(crate) fn pictures(
             t = t.marker(x, y, Marker::Relay, "");
         }
     }
-    let mut files = vec![save(endpoints(t), dir, "trajectory.svg")?];
+    let mut files = vec![save(endpoints(t, fa), dir, "trajectory.svg")?];
     let mut s = SvgMap::new(grid).cell_size(3.0).level(grid, &fa.level);
     s = match &w.splice {
         Some(sp) => s
@@ -292,7 +292,7 @@ pub(crate) fn pictures(
             .cells(std::iter::empty(), "#555555", 1.0, "robot"),
         None => s.title("No splice with a relay ahead of the robot happened in this walk"),
     };
-    files.push(save(endpoints(s), dir, "splice.svg")?);
+    files.push(save(endpoints(s, fa), dir, "splice.svg")?);
     Ok(files)
 }
 
