@@ -509,3 +509,60 @@ fn yaml_image_path_is_relative_to_the_yaml() {
         Path::new("sub/m.pgm")
     );
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn limits() -> Limits {
+        Limits::new(1 << 12)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// Arbitrary bytes, and PNM headers with arbitrary numbers, never panic the decoder.
+        #[test]
+        fn decoder_never_panics(bytes in proptest::collection::vec(any::<u8>(), 0..200),
+                                magic in 0usize..6, w in 0u32..80, h in 0u32..80, max in 0u32..70_000) {
+            let _ = decode_image(&bytes, &limits());
+            let m = ["P1", "P2", "P3", "P4", "P5", "P6"][magic];
+            let mut v = format!("{m}\n{w} {h}\n{max}\n").into_bytes();
+            v.extend_from_slice(&bytes);
+            if let Ok(img) = decode_image(&v, &limits()) {
+                prop_assert_eq!(img.samples.len(), (w * h) as usize * usize::from(img.channels));
+                let map = RobotMap::from_image(&meta(MapMode::Scale, false), &img, &limits()).unwrap();
+                prop_assert!(map.values().iter().all(|&v| (-1..=100).contains(&v)));
+            }
+        }
+
+        /// Arbitrary text never panics the YAML reader; what it accepts, write_yaml reproduces.
+        #[test]
+        fn yaml_never_panics(text in "[a-z_:\\[\\], .0-9\\n\"'-]{0,200}") {
+            if let Ok(m) = parse_yaml(&text) {
+                prop_assert_eq!(parse_yaml(&adfa_grid_maps::ros::write_yaml(&m)).unwrap(), m);
+            }
+        }
+
+        /// Any map written as YAML + PGM reads back with the same classes.
+        #[test]
+        fn write_read(values in proptest::collection::vec(prop_oneof![Just(-1i8), 0i8..=100], 1..60),
+                      res in 0.01f64..10.0, x in -1e3f64..1e3, yaw in -4.0f64..4.0) {
+            let w = values.len().min(7) as u32;
+            let h = (values.len() as u32).div_ceil(w);
+            let mut map = RobotMap::new(w, h, res, Origin { x, y: -x, yaw }, 0).unwrap();
+            for (i, &v) in values.iter().enumerate() {
+                map.set_value(i as u32 % w, i as u32 / w, v);
+            }
+            let img = decode_image(&map.to_pgm(), &limits()).unwrap();
+            let back = RobotMap::from_image(
+                &MapMeta::trinary("x.pgm", res, map.origin()), &img, &limits()).unwrap();
+            let classes = |m: &RobotMap| m.values().iter().map(|&v| Occupancy::of(v)).collect::<Vec<_>>();
+            prop_assert_eq!(classes(&back), classes(&map));
+            for (cx, cy) in [(0, 0), (w - 1, h - 1), (w - 1, 0), (0, h - 1)] {
+                let (wx, wy) = map.cell_centre(cx, cy);
+                prop_assert_eq!(map.world_to_cell(wx, wy), Some((cx, cy)));
+            }
+        }
+    }
+}
