@@ -475,8 +475,8 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
     let start_pt = super::map::endpoint(&loaded, args.start, args.start_m, "start")?;
     let goal_pt = super::map::endpoint(&loaded, args.goal, args.goal_m, "goal")?;
     let resolution = super::map::resolution(args.resolution, &loaded)?;
-    let robot = loaded.robot.as_ref();
-    let grid = &loaded.grid;
+    let super::map::LoadedMap { grid, robot, .. } = loaded;
+    let robot = robot.as_ref();
     let (start_xy, goal_xy) = (start_pt.xy, goal_pt.xy);
     let cell_of = |(x, y): (i64, i64)| {
         grid.cell(x, y)
@@ -542,14 +542,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         };
         let mut report = base_report(&p, args.algo);
         if report.found {
-            report.path = cells_xy(grid, &p.path);
+            report.path = cells_xy(&grid, &p.path);
             report.path_m = robot.map(|r| super::map::path_m(r, &report.path, None));
             if let Some(res) = resolution {
                 report.length_m = Some(grid.path_length(&p.path) * res);
-                report.min_clearance = Some(min_clearance(grid, &p.path, res));
+                report.min_clearance = Some(min_clearance(&grid, &p.path, res));
             }
         }
-        write_svg(args, grid, robot, None, &p.path, start_xy, goal_xy)?;
+        write_svg(args, &grid, robot, None, &p.path, start_xy, goal_xy)?;
         return Ok(report);
     };
     if args.connectivity == 4 {
@@ -589,7 +589,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
                 }
                 h as u8
             }
-            None => start_heading(grid, &checker, start, goal).ok_or_else(|| {
+            None => start_heading(&grid, &checker, start, goal).ok_or_else(|| {
                 CliError::new(format!(
                     "start ({},{}) is in collision at every heading",
                     start_xy.0, start_xy.1
@@ -628,7 +628,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         cells.dedup();
         let headings = p.path.iter().map(|q| q.heading).collect::<Vec<_>>();
         if let Some(r) = robot {
-            let pose_cells = cells_xy(grid, &p.path.iter().map(|q| q.cell).collect::<Vec<_>>());
+            let pose_cells = cells_xy(&grid, &p.path.iter().map(|q| q.cell).collect::<Vec<_>>());
             let angles: Vec<f64> = headings
                 .iter()
                 .map(|&h| adfa_footprint::heading_angle(usize::from(h)))
@@ -685,18 +685,18 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         (p.path.clone(), base_report(&p, args.algo), None)
     };
     if report.found {
-        report.path = cells_xy(grid, &p_cells);
+        report.path = cells_xy(&grid, &p_cells);
         report.path_m =
             pose_path_m.or_else(|| robot.map(|r| super::map::path_m(r, &report.path, None)));
         report.length_m = Some(grid.path_length(&p_cells) * res);
-        report.min_clearance = Some(min_clearance(grid, &p_cells, res));
+        report.min_clearance = Some(min_clearance(&grid, &p_cells, res));
         report.headings = headings;
     }
     let level = match &layer {
         CliLayer::Paper(l) => Some(l),
         _ => None,
     };
-    write_svg(args, grid, robot, level, &p_cells, start_xy, goal_xy)?;
+    write_svg(args, &grid, robot, level, &p_cells, start_xy, goal_xy)?;
     Ok(report)
 }
 

@@ -204,9 +204,9 @@ pub fn run(config: &DemoConfig, out_dir: &Path) -> Result<DemoReport, DemoError>
     let scene = config.scene.clone().unwrap_or_else(DemoScene::embedded);
     let grid = &scene.grid;
     let fa = statics::FaSetup::new(grid, &scene)?;
-    let st = statics::run(&grid, &fa)?;
+    let st = statics::run(grid, &fa)?;
     let dynamic = run_dynamic(&fa.dilated, &fa, config)?;
-    let w = walk::run(&grid, &fa, config)?;
+    let w = walk::run(grid, &fa, config)?;
     std::fs::create_dir_all(out_dir).map_err(|source| DemoError::Io {
         path: out_dir.to_path_buf(),
         source,
@@ -227,8 +227,8 @@ pub fn run(config: &DemoConfig, out_dir: &Path) -> Result<DemoReport, DemoError>
         walk: w.report.clone(),
         files: Vec::new(),
     };
-    let mut files = statics::pictures(&grid, &fa, &st, out_dir)?;
-    files.extend(walk::pictures(&grid, &fa, &w, out_dir)?);
+    let mut files = statics::pictures(grid, &fa, &st, out_dir)?;
+    files.extend(walk::pictures(grid, &fa, &w, out_dir)?);
     files.push(plot::cost_time(&st.steps, out_dir)?);
     report.files = files;
     html::write(&report, out_dir)?;
