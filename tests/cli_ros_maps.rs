@@ -562,6 +562,29 @@ fn demo_and_replay_on_a_ros_map() {
         ],
         "unknown cell",
     );
+    // THETA in the map frame (y up): π/2 points up the map, i.e. towards row 0, which is
+    // lattice heading 12 (primitive (0, -1)); path_m gives it back as π/2.
+    let half_pi = std::f64::consts::FRAC_PI_2.to_string();
+    let l = json(&[
+        "plan",
+        "--map",
+        s(&yaml),
+        "--start-m",
+        &format!("1.05,1.45,{half_pi}"),
+        "--goal-m",
+        "1.05,2.45",
+        "--footprint",
+        "0.7x0.3",
+        "--lattice",
+        "--json",
+    ]);
+    assert_eq!(l["found"], true, "{l}");
+    assert_eq!(l["headings"][0], 12, "{l}");
+    let theta0 = l["path_m"][0][2].as_f64().unwrap();
+    assert!(
+        (theta0 - std::f64::consts::FRAC_PI_2).abs() < 1e-9,
+        "{theta0}"
+    );
     // replay: a scen naming the YAML map beside it.
     std::fs::write(
         dir.join("hall.scen"),
