@@ -65,10 +65,18 @@ pub enum GraphFileError {
     /// The file could not be read.
     #[error("cannot read graph file {path}: {source}")]
     Io {
-        /// The path given.
+        /// The path given (control characters escaped).
         path: String,
         /// The underlying error.
         source: std::io::Error,
+    },
+    /// The path is not a regular file (a folder, FIFO, device): refused unopened.
+    #[error("cannot read graph file {path}: not a regular file ({what})")]
+    NotRegularFile {
+        /// The path given (control characters escaped).
+        path: String,
+        /// What it is, e.g. `"a FIFO"`.
+        what: &'static str,
     },
     /// Not JSON, or not the expected shape (serde's message carries line and column).
     #[error("malformed graph JSON: {0}")]
@@ -351,25 +359,31 @@ pub fn load(path: impl AsRef<Path>) -> Result<JsonGraph, GraphFileError> {
 /// # Errors
 /// As [`load`], plus [`GraphFileError::OverLimit`].
 pub fn load_with(path: impl AsRef<Path>, limits: &Limits) -> Result<JsonGraph, GraphFileError> {
-    use std::io::Read as _;
+    use adfa_grid_maps::files::{FileError, read_capped};
     let path = path.as_ref();
-    let io = |source| GraphFileError::Io {
-        path: path.display().to_string(),
-        source,
-    };
+    let shown = || adfa_grid_maps::quote::path(path);
     let max_items = max_items(limits);
     let max_bytes = max_items
         .saturating_mul(JSON_BYTES_PER_ITEM)
         .saturating_add(1 << 20);
-    let mut text = String::new();
-    std::fs::File::open(path)
-        .map_err(io)?
-        .take(max_bytes.saturating_add(1))
-        .read_to_string(&mut text)
-        .map_err(io)?;
-    if text.len() as u64 > max_bytes {
-        return Err(GraphFileError::OverLimit { max_items });
-    }
+    let bytes = read_capped(path, max_bytes).map_err(|e| match e {
+        FileError::TooLarge { .. } => GraphFileError::OverLimit { max_items },
+        FileError::NotRegular { what } => GraphFileError::NotRegularFile {
+            path: shown(),
+            what,
+        },
+        FileError::Io(source) => GraphFileError::Io {
+            path: shown(),
+            source,
+        },
+    })?;
+    let text = String::from_utf8(bytes).map_err(|_| GraphFileError::Io {
+        path: shown(),
+        source: std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        ),
+    })?;
     JsonGraph::from_json_str_with(&text, limits)
 }
 
@@ -417,7 +431,9 @@ impl JsonGraph {
         match raw {
             Ok(raw) => Self::from_raw(raw),
             Err(_) if tripped.get() => Err(GraphFileError::OverLimit { max_items }),
-            Err(e) => Err(GraphFileError::Json(e.to_string())),
+            Err(e) => Err(GraphFileError::Json(
+                adfa_grid_maps::quote::escaped(&e.to_string()).into_owned(),
+            )),
         }
     }
 

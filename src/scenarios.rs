@@ -192,18 +192,9 @@ pub fn load_with(
     map_override: Option<&Path>,
     limits: &Limits,
 ) -> Result<ScenarioFile, ScenarioError> {
-    use std::io::Read as _;
-    let mut bytes = Vec::new();
-    let max_bytes = limits.max_text_bytes();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(max_bytes.saturating_add(1)).read_to_end(&mut bytes))
-        .map_err(|e| ScenarioError::new(format!("{}: cannot read: {e}", path.display())))?;
-    if bytes.len() as u64 > max_bytes {
-        return Err(ScenarioError::new(format!(
-            "{}: file is larger than {max_bytes} bytes, the most the size limit allows",
-            path.display()
-        )));
-    }
+    // A regular file only (a FIFO or device is refused unopened), at most `max_bytes`.
+    let bytes = adfa_grid_maps::files::read_capped(path, limits.max_text_bytes())
+        .map_err(|e| ScenarioError::new(format!("{}: {e}", path.display())))?;
     let text = std::str::from_utf8(&bytes)
         .map_err(|_| ScenarioError::new(format!("{}: not valid UTF-8 text", path.display())))?;
     let dir = path.parent().unwrap_or(Path::new("."));

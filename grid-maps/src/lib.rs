@@ -5,11 +5,13 @@
 
 pub mod changes;
 pub mod error;
+pub mod files;
 pub mod grid;
 pub mod heuristic;
 pub mod layers;
 pub mod limits;
 pub mod movingai;
+pub mod quote;
 pub mod render;
 pub mod space;
 

@@ -469,12 +469,14 @@ impl SvgMap {
         doc
     }
 
-    /// Writes the SVG file.
+    /// Writes the SVG file whole ([`files::write_whole`](crate::files::write_whole)): a
+    /// failed write (a full disk) leaves the old file, or none, never a truncated one.
     ///
     /// # Errors
     /// The I/O error of writing the file.
     pub fn save(&self, path: impl AsRef<FsPath>) -> std::io::Result<()> {
-        svg::save(path, &self.document())
+        let doc = self.document();
+        crate::files::write_whole(path.as_ref(), |w| svg::write(w, &doc))
     }
 }
 

@@ -85,13 +85,18 @@ fn files_longer_than_the_cap_allows_are_not_read_whole() {
     text.push_str(&"\n".repeat(2 << 20));
     std::fs::write(&map, &text).unwrap();
     let limits = Limits::new(100); // 2 × 100 + 1 MiB bytes at most
-    let e = read_map_with(&map, &limits).unwrap_err();
-    assert!(
-        matches!(e.kind, ParseErrorKind::FileTooLarge { max_bytes } if max_bytes == limits.max_text_bytes()),
-        "{e}"
-    );
-    assert!(e.to_string().contains("long.map"));
-    assert!(read_map_with(&map, &Limits::new(1 << 20)).is_ok());
+    // A map file is capped by its header first: a 4 × 1 map takes far less than 2 MiB.
+    for limits in [limits, Limits::new(1 << 20)] {
+        let e = read_map_with(&map, &limits).unwrap_err();
+        assert!(
+            matches!(e.kind, ParseErrorKind::LongerThanHeader { max_bytes, width: 4, height: 1 } if max_bytes < 1 << 20),
+            "{e}"
+        );
+        assert!(e.to_string().contains("long.map"));
+    }
+    // Some blank lines at the end are fine.
+    std::fs::write(&map, &text[..60_000]).unwrap();
+    assert!(read_map_with(&map, &limits).is_ok());
     let patch = dir.join("long.patch");
     std::fs::write(&patch, text.replace("type octile", "type patch\npatches 0")).unwrap();
     let e = read_patches_with(&patch, &limits).unwrap_err();

@@ -1,5 +1,6 @@
 //! `adfa demo`: the paper's experiment on the embedded demo map, with tables and pictures.
 
+use super::output::{out, outln};
 use super::{CliError, CliResult};
 use crate::demo::{self, DemoConfig, DemoReport};
 use crate::demo_map;
@@ -32,9 +33,9 @@ pub fn run(args: DemoArgs) -> CliResult {
     };
     let report = demo::run(&config, &args.out).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        print!("{}", text(&report, &demo_map::grid(), &args.out));
+        out!("{}", text(&report, &demo_map::grid(), &args.out))?;
     }
     Ok(0)
 }
@@ -75,7 +76,7 @@ pub fn text(report: &DemoReport, grid: &GridMap, out: &std::path::Path) -> Strin
     s.push_str(&format!(
         "\n\nwrote {} pictures and index.html to {}\n",
         report.files.len(),
-        out.display()
+        adfa_grid_maps::quote::path(out)
     ));
     s
 }

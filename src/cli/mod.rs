@@ -1,10 +1,12 @@
 //! The `adfa` command line: `demo`, `plan`, `scen` (and, as the issues land, `replay`).
 //!
 //! Every command returns an exit code: 0 success, 1 a check failed (benchmark mismatches),
-//! 2 bad input. Errors are printed as one line on stderr, never as a panic.
+//! 2 bad input (or output that cannot be written). Errors are printed as one line on stderr,
+//! never as a panic; all output goes through [`output`] (see there for a closed pipe).
 
 mod args;
 mod demo;
+mod output;
 mod plan;
 mod replay;
 mod scen;
@@ -115,14 +117,19 @@ where
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                print!("{e}");
-                return 0;
+                return match output::print(&e.to_string()) {
+                    Ok(()) => 0,
+                    Err(e) => {
+                        output::error_line(&e.0);
+                        2
+                    }
+                };
             }
             if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-                eprint!("{e}");
+                output::eprint_raw(&e.to_string());
                 return 2;
             }
-            eprintln!("adfa: {}", one_line(&e.to_string()));
+            output::error_line(&one_line(&e.to_string()));
             return 2;
         }
     };
@@ -138,8 +145,7 @@ where
     match result {
         Ok(code) => code,
         Err(e) => {
-            let msg = e.to_string().replace('\n', " ");
-            eprintln!("adfa: {msg}");
+            output::error_line(&e.0);
             2
         }
     }

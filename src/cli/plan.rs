@@ -2,6 +2,7 @@
 //! (x, y, θ) lattice) or on a JSON graph.
 
 use super::args::{free_cell, parse_duration, parse_eps, parse_schedule, parse_xy};
+use super::output::outln;
 use super::{CliError, CliResult};
 use crate::graph_file;
 use adfa_footprint::{
@@ -12,7 +13,7 @@ use adfa_grid_maps::movingai::read_map_with;
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
     Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
-    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
+    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance, quote,
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace, Engine, Goal,
@@ -416,9 +417,9 @@ pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
         None => plan_grid(&args, limits)?,
     };
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        print_text(&report);
+        print_text(&report)?;
     }
     Ok(0)
 }
@@ -429,7 +430,7 @@ fn plan_graph(
     limits: &Limits,
 ) -> Result<PlanReport, CliError> {
     let g = graph_file::load_with(file, limits)
-        .map_err(|e| CliError::new(format!("{}: {e}", file.display())))?;
+        .map_err(|e| CliError::new(format!("{}: {e}", quote::path(file))))?;
     let node = |id: Option<u64>, role: &str| {
         let id = id.ok_or_else(|| CliError::new(format!("--graph needs --{role}-node")))?;
         g.node_of(id)
@@ -678,13 +679,13 @@ fn write_svg(
         .marker(start.0 as u32, start.1 as u32, Marker::Start, "start")
         .marker(goal.0 as u32, goal.1 as u32, Marker::Goal, "goal");
     svg.save(file)
-        .map_err(|e| CliError::new(format!("{}: cannot write: {e}", file.display())))
+        .map_err(|e| CliError::new(format!("{}: cannot write: {e}", quote::path(file))))
 }
 
-fn print_text(r: &PlanReport) {
+fn print_text(r: &PlanReport) -> Result<(), CliError> {
     match r.cost {
         Some(cost) => {
-            print!(
+            let mut line = format!(
                 "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms ({})",
                 r.steps,
                 r.bound.unwrap_or(f64::INFINITY),
@@ -693,17 +694,18 @@ fn print_text(r: &PlanReport) {
                 r.algo
             );
             if let Some(l) = r.length_m {
-                print!(", length {l:.3} m");
+                line.push_str(&format!(", length {l:.3} m"));
             }
             if let Some(c) = r.min_clearance {
-                print!(", min clearance {c:.3} m");
+                line.push_str(&format!(", min clearance {c:.3} m"));
             }
-            println!();
+            outln!("{line}")?;
             if let Some(ids) = &r.path_ids {
-                println!("path: {ids:?}");
+                outln!("path: {ids:?}")?;
             }
+            Ok(())
         }
-        None => println!(
+        None => outln!(
             "no path: {} expansions, {:.3} ms ({})",
             r.expansions,
             r.seconds * 1e3,

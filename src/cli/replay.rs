@@ -2,10 +2,11 @@
 //! side by side for several replanners, on the queries of a Moving AI scenario file.
 
 use super::args::{parse_duration, parse_schedule};
+use super::output::outln;
 use super::{CliError, CliResult};
 use crate::replay::{self, AlgoName, Query, ReplayConfig};
 use crate::scenarios::{ScenarioFile, load_with};
-use adfa_grid_maps::{Connectivity, LevelParams, Limits};
+use adfa_grid_maps::{Connectivity, LevelParams, Limits, quote};
 use adfa_search_core::SpliceTarget;
 use adfa_search_core::replan::RelayRule;
 use clap::{Args, ValueEnum};
@@ -113,13 +114,13 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
     let ScenarioFile::V1 { queries, maps } = loaded else {
         return Err(CliError::new(format!(
             "{}: replay needs a version-1 scenario file",
-            args.scen.display()
+            quote::path(&args.scen)
         )));
     };
     let Some(first) = queries.first() else {
         return Err(CliError::new(format!(
             "{}: no queries",
-            args.scen.display()
+            quote::path(&args.scen)
         )));
     };
     let grid = &maps[first.map_base_name()];
@@ -170,21 +171,21 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
     };
     let report = replay::run(grid, &picked, &config).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        println!(
+        outln!(
             "replay: {} queries of {}, step {}, sensor {}, seed {}",
             picked.len(),
-            args.scen.display(),
+            quote::path(&args.scen),
             args.step,
             args.sensor,
             args.seed
-        );
-        println!("{report}");
+        )?;
+        outln!("{report}")?;
         if let Some(other) = &args.tables {
             let base = algos[0].as_str();
             match report.paper_tables(base, other) {
-                Some(t) => println!("{t}"),
+                Some(t) => outln!("{t}")?,
                 None => {
                     return Err(CliError::new(format!("--tables {other}: not among --algo")));
                 }

@@ -1,6 +1,7 @@
 //! `adfa scen`: run Moving AI (v1) and GPPC dynamic (v2) scenario files and check every cost.
 
 use super::args::parse_eps;
+use super::output::outln;
 use super::{CliError, CliResult};
 use crate::scenarios::Algo;
 use crate::scenarios::{FileReport, MAX_JOBS, RunOptions, ScenReport, load_with, run_files};
@@ -74,7 +75,7 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     };
     for r in reports {
         if !args.json {
-            progress.suspend(|| print_file(&r));
+            progress.suspend(|| print_file(&r))?;
         }
         report.files += 1;
         report.queries += r.queries;
@@ -92,9 +93,9 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     }
     progress.finish_and_clear();
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        println!(
+        outln!(
             "total: {} files, {} queries, {} checked, {} mismatches, {} without path, {} expansions, {:.3} s search, max |error| {:.3e} ({})",
             report.files,
             report.queries,
@@ -105,20 +106,33 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
             report.search_seconds,
             report.max_abs_error,
             report.algo
-        );
+        )?;
     }
     Ok(if report.mismatches == 0 { 0 } else { 1 })
 }
 
-fn print_file(r: &FileReport) {
-    println!(
+fn print_file(r: &FileReport) -> Result<(), CliError> {
+    outln!(
         "{}: {} queries, {} checked, {} mismatches, {} without path, {} expansions, {:.3} s",
-        r.file, r.queries, r.checked, r.mismatches, r.no_path, r.expansions, r.search_seconds
-    );
+        adfa_grid_maps::quote::escaped(&r.file),
+        r.queries,
+        r.checked,
+        r.mismatches,
+        r.no_path,
+        r.expansions,
+        r.search_seconds
+    )?;
     for m in &r.mismatch_examples {
-        println!(
+        outln!(
             "  mismatch line {}: ({},{}) -> ({},{}) expected {:?}, found {:?}",
-            m.line, m.start[0], m.start[1], m.goal[0], m.goal[1], m.expected, m.found
-        );
+            m.line,
+            m.start[0],
+            m.start[1],
+            m.goal[0],
+            m.goal[1],
+            m.expected,
+            m.found
+        )?;
     }
+    Ok(())
 }

@@ -50,5 +50,9 @@ pub(crate) fn write(report: &DemoReport, dir: &Path) -> Result<(), DemoError> {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"/><title>adfa demo</title></head>\n<body style=\"font-family:sans-serif\">\n{body}</body>\n</html>\n"
     );
     let file = dir.join("index.html");
-    std::fs::write(&file, html).map_err(|source| DemoError::Io { path: file, source })
+    adfa_grid_maps::files::write_whole(&file, |w| {
+        use std::io::Write as _;
+        w.write_all(html.as_bytes())
+    })
+    .map_err(|source| DemoError::Io { path: file, source })
 }

@@ -42,7 +42,7 @@ pub enum DemoError {
     #[error("{0}")]
     Setup(String),
     /// Writing the pictures failed.
-    #[error("{path}: {source}")]
+    #[error("{}: {source}", adfa_grid_maps::quote::path(path))]
     Io {
         /// The file.
         path: PathBuf,

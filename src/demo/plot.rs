@@ -19,7 +19,8 @@ pub(crate) fn cost_time(steps: &[StepReport], dir: &Path) -> Result<String, Demo
     let name = "cost_time.svg";
     let doc = document(steps);
     let file = dir.join(name);
-    svg::save(&file, &doc).map_err(|source| DemoError::Io { path: file, source })?;
+    adfa_grid_maps::files::write_whole(&file, |w| svg::write(w, &doc))
+        .map_err(|source| DemoError::Io { path: file, source })?;
     Ok(name.into())
 }
 

@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 use super::scen::{parse_length, version_is};
 use super::{
     LineReader, ParseError, ParseErrorKind, is_free_byte, parse_num, read_dims, read_rows,
-    read_text, read_text_limited, snippet,
+    read_text_limited, snippet,
 };
 use crate::{CellChange, ChangeSet, GridError, GridMap, Limits};
 
@@ -388,12 +388,13 @@ pub fn read_dynamic_scen(path: &Path) -> Result<DynamicScenario, ParseError> {
     read_dynamic_scen_with(path, &Limits::default())
 }
 
-/// As [`read_dynamic_scen`] with the map size checked against `limits`.
+/// As [`read_dynamic_scen`] with the map size checked against `limits`, and files longer
+/// than [`Limits::max_text_bytes`] refused ([`ParseErrorKind::FileTooLarge`]).
 ///
 /// # Errors
 /// As [`read_dynamic_scen`].
 pub fn read_dynamic_scen_with(path: &Path, limits: &Limits) -> Result<DynamicScenario, ParseError> {
-    let text = read_text(path)?;
+    let text = read_text_limited(path, limits.max_text_bytes())?;
     parse_dynamic_scen_with(&text, limits).map_err(|e| e.with_file(path))
 }
 

@@ -5,13 +5,14 @@ use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
-use crate::GridError;
+use crate::{GridError, quote};
 
 /// A parse failure: where it happened (file and 1-based line) and what went wrong.
 ///
 /// Displays as `<file>:<line>: <message>`, or `line <line>: <message>` when no file is known.
 /// Line 0 means the error concerns the whole file (for example an I/O error); the line part is
-/// then left out.
+/// then left out. Text from the input (the file name, a shortened line, a character) is shown
+/// with its control characters escaped ([`quote::escaped`]).
 ///
 /// ```
 /// use adfa_grid_maps::movingai::{parse_map, ParseErrorKind};
@@ -59,8 +60,8 @@ impl ParseError {
 impl fmt::Display for ParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match (&self.file, self.line) {
-            (Some(file), 0) => write!(f, "{}: {}", file.display(), self.kind),
-            (Some(file), line) => write!(f, "{}:{line}: {}", file.display(), self.kind),
+            (Some(file), 0) => write!(f, "{}: {}", quote::path(file), self.kind),
+            (Some(file), line) => write!(f, "{}:{line}: {}", quote::path(file), self.kind),
             (None, 0) => write!(f, "{}", self.kind),
             (None, line) => write!(f, "line {line}: {}", self.kind),
         }
@@ -136,7 +137,7 @@ pub enum ParseErrorKind {
         expected: usize,
     },
     /// A character outside the map alphabet (`.` `G` `S` passable, `@` `O` `T` `W` blocked).
-    #[error("unknown cell character {ch:?} in column {column}")]
+    #[error("unknown cell character '{}' in column {column}", quote::escaped_char(*ch))]
     UnknownCell {
         /// The character.
         ch: char,
@@ -215,6 +216,26 @@ pub enum ParseErrorKind {
         kind: std::io::ErrorKind,
         /// The I/O error's message.
         message: String,
+    },
+    /// The path is not a regular file (a folder, FIFO, device or socket): refused unopened.
+    #[error("cannot read file: not a regular file ({what})")]
+    NotRegularFile {
+        /// What it is, e.g. `"a FIFO"` or `"a character device"`.
+        what: &'static str,
+    },
+    /// A map file longer than its header allows: reading stopped there.
+    #[error(
+        "file is longer than its header allows: more than {max_bytes} bytes for a \
+         {width}x{height} map"
+    )]
+    LongerThanHeader {
+        /// The most bytes a `width × height` map file can take (see
+        /// [`read_map`](super::read_map)).
+        max_bytes: u64,
+        /// Declared width.
+        width: u32,
+        /// Declared height.
+        height: u32,
     },
     /// A file longer than the reader accepts under its [`Limits`](crate::Limits).
     #[error("file is larger than {max_bytes} bytes, the most the size limit allows")]

@@ -14,8 +14,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::{
-    LineReader, ParseError, ParseErrorKind, is_free_byte, read_dims, read_rows, read_text_limited,
+    LineReader, ParseError, ParseErrorKind, file_error, into_text, is_free_byte, read_dims,
+    read_rows,
 };
+use crate::files::{self, FileError};
 use crate::{GridMap, Limits};
 
 /// Parses a `.map` file.
@@ -118,15 +120,107 @@ pub fn read_map(path: &Path) -> Result<GridMap, ParseError> {
     read_map_with(path, &Limits::default())
 }
 
-/// As [`read_map`] under `limits`: files longer than [`Limits::max_text_bytes`] are refused
-/// ([`ParseErrorKind::FileTooLarge`]) without being read whole, larger maps as in
-/// [`parse_map_with`].
+/// As [`read_map`] under `limits`: larger maps are refused as in [`parse_map_with`], and the
+/// file is read no further than its header allows.
+///
+/// Only a regular file is read (a FIFO or device is refused unopened:
+/// [`ParseErrorKind::NotRegularFile`]). Its first 64 KiB are read and, once they hold the
+/// header, the rest is capped at what a `width × height` map can take: the header, then per row
+/// two bytes per cell and two more (room for trailing blanks and `\r\n`), then 64 KiB for blank
+/// lines at the end. A longer file is refused after reading one byte past that
+/// ([`ParseErrorKind::LongerThanHeader`]); errors in the header are reported before the rest is
+/// read. Files whose header does not fit in 64 KiB are capped at [`Limits::max_text_bytes`]
+/// ([`ParseErrorKind::FileTooLarge`]).
+///
+/// ```
+/// use adfa_grid_maps::{Limits, movingai::{ParseErrorKind, read_map_with}};
+/// let path = std::env::temp_dir().join(format!("adfa-read-map-doc-{}.map", std::process::id()));
+/// let mut text = b"type octile\nheight 1\nwidth 2\nmap\n..\n".to_vec();
+/// text.resize(200_000, b'\n');
+/// std::fs::write(&path, &text).unwrap();
+/// let e = read_map_with(&path, &Limits::default()).unwrap_err();
+/// assert!(matches!(e.kind, ParseErrorKind::LongerThanHeader { width: 2, height: 1, .. }));
+/// std::fs::remove_file(&path).unwrap();
+/// ```
 ///
 /// # Errors
-/// As [`read_map`], plus [`ParseErrorKind::FileTooLarge`].
+/// As [`read_map`], plus [`ParseErrorKind::NotRegularFile`],
+/// [`ParseErrorKind::LongerThanHeader`] and [`ParseErrorKind::FileTooLarge`].
 pub fn read_map_with(path: &Path, limits: &Limits) -> Result<GridMap, ParseError> {
-    let text = read_text_limited(path, limits.max_text_bytes())?;
+    let text = read_map_text(path, limits)?;
     parse_map_with(&text, limits).map_err(|e| e.with_file(path))
+}
+
+/// Bytes of a map file read before its header caps the rest.
+const HEADER_PREFIX: u64 = 64 * 1024;
+
+/// Bytes allowed after the last row of a map (blank lines).
+const TRAILING_SLACK: u64 = 64 * 1024;
+
+/// The most bytes a map file with `header` bytes of header and `width × height` cells takes.
+fn max_map_file_bytes(header: u64, width: u32, height: u32) -> u64 {
+    let row = 2 * u64::from(width) + 2;
+    header
+        .saturating_add(u64::from(height).saturating_mul(row))
+        .saturating_add(TRAILING_SLACK)
+}
+
+/// The text of the map file at `path`, read as [`read_map_with`] describes.
+fn read_map_text(path: &Path, limits: &Limits) -> Result<String, ParseError> {
+    use std::io::Read as _;
+    let fail = |e| file_error(path, e);
+    let max_bytes = limits.max_text_bytes();
+    let mut file = files::open_regular(path).map_err(fail)?;
+    let mut bytes = Vec::new();
+    (&mut file)
+        .take(HEADER_PREFIX)
+        .read_to_end(&mut bytes)
+        .map_err(|e| fail(e.into()))?;
+    if (bytes.len() as u64) < HEADER_PREFIX {
+        // The whole file (a small map).
+        return into_text(path, bytes);
+    }
+    // The complete, valid UTF-8 lines of the prefix.
+    let valid = match std::str::from_utf8(&bytes) {
+        Ok(s) => s,
+        // Not UTF-8 (rather than a character cut at the end of the prefix): refused as such.
+        Err(e) if e.error_len().is_some() => return into_text(path, bytes),
+        Err(e) => std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or_default(),
+    };
+    let prefix = &valid[..valid.rfind('\n').map_or(0, |i| i + 1)];
+    let mut lines = LineReader::new(prefix);
+    let header_cap = match read_dims(&mut lines, true, limits) {
+        Ok((width, height)) => {
+            let header = (prefix.len() - lines.remaining_len()) as u64;
+            let cap = max_map_file_bytes(header, width, height);
+            (cap < max_bytes).then_some((cap, width, height))
+        }
+        // The header goes on past the prefix.
+        Err(e)
+            if matches!(e.kind, ParseErrorKind::MissingHeader { .. })
+                && e.line == lines.eof_line() =>
+        {
+            None
+        }
+        Err(e) => return Err(e.with_file(path)),
+    };
+    let cap = header_cap.map_or(max_bytes, |(cap, _, _)| cap);
+    match files::read_rest_capped(&mut file, &mut bytes, cap) {
+        Ok(()) => into_text(path, bytes),
+        Err(FileError::TooLarge { .. }) if header_cap.is_some() => {
+            let (max_bytes, width, height) = header_cap.unwrap_or_default();
+            Err(ParseError::new(
+                0,
+                ParseErrorKind::LongerThanHeader {
+                    max_bytes,
+                    width,
+                    height,
+                },
+            )
+            .with_file(path))
+        }
+        Err(e) => Err(fail(e)),
+    }
 }
 
 /// Writes `grid` in the `.map` format (`.` free, `@` blocked, `\n` line ends), so that
@@ -161,6 +255,52 @@ mod tests {
 
     fn map(header: &str, rows: &str) -> String {
         format!("{header}map\n{rows}")
+    }
+
+    #[test]
+    fn a_map_file_is_read_no_further_than_its_header_allows() {
+        let dir = std::env::temp_dir().join(format!("adfa-map-cap-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("m.map");
+        let header = "type octile\nheight 3\nwidth 4\nmap\n";
+        let body = "....\n....\n....\n";
+        let allowed = max_map_file_bytes(header.len() as u64, 4, 3);
+        // Exactly at the cap (rows, then blank lines): read and parsed.
+        let mut text = format!("{header}{body}").into_bytes();
+        text.resize(allowed as usize, b'\n');
+        std::fs::write(&file, &text).unwrap();
+        assert_eq!(read_map(&file).unwrap().width(), 4);
+        // One byte more: refused, naming the cap.
+        text.push(b'\n');
+        std::fs::write(&file, &text).unwrap();
+        let e = read_map(&file).unwrap_err();
+        assert_eq!(
+            e.kind,
+            ParseErrorKind::LongerThanHeader {
+                max_bytes: allowed,
+                width: 4,
+                height: 3
+            }
+        );
+        // A header error in a long file is reported from the prefix.
+        let mut text = b"type octile\nheight x\n".to_vec();
+        text.resize(1 << 20, b'.');
+        std::fs::write(&file, &text).unwrap();
+        let e = read_map(&file).unwrap_err();
+        assert!(matches!(e.kind, ParseErrorKind::BadNumber { .. }), "{e}");
+        assert_eq!(e.line, 2);
+        // Bytes that are not UTF-8 in a long file: refused at their line.
+        let mut text = b"type octile\nheight 2\n\xff\n".to_vec();
+        text.resize(1 << 20, b'.');
+        std::fs::write(&file, &text).unwrap();
+        let e = read_map(&file).unwrap_err();
+        assert_eq!((e.kind, e.line), (ParseErrorKind::NotUtf8, 3));
+        // A header longer than the prefix (blank lines) falls back to the size limit.
+        let mut text = vec![b'\n'; 100_000];
+        text.extend_from_slice(format!("{header}{body}").as_bytes());
+        std::fs::write(&file, &text).unwrap();
+        assert_eq!(read_map(&file).unwrap().height(), 3);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

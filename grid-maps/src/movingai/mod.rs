@@ -3,7 +3,10 @@
 //!
 //! All parsers work on `&str` and report a [`ParseError`] carrying the 1-based line number and a
 //! typed [`ParseErrorKind`]; the `read_*` functions read a file first (rejecting non-UTF-8 input)
-//! and attach its path to any error. They never panic, and header values are validated before
+//! and attach its path to any error. They read regular files only, and no more than a cap
+//! (see [`files`](crate::files)): a FIFO or a device is refused unopened, and a map file is
+//! read no further than its header allows. Input text repeated in an error message has its
+//! control characters escaped ([`quote`](crate::quote)). They never panic, and header values are validated before
 //! anything is allocated, so arbitrary input is safe to feed them. Map and patch sizes are
 //! checked against [`Limits::default`](crate::Limits) (a fraction of physical memory); the
 //! `*_with` variants take other [`Limits`].
@@ -43,6 +46,8 @@ use std::path::Path;
 use std::str::FromStr;
 
 use crate::Limits;
+use crate::files::{self, FileError};
+use crate::quote;
 
 /// Lines of a text with their 1-based numbers, without the `\n` / `\r\n` terminator.
 #[derive(Clone, Debug)]
@@ -105,13 +110,14 @@ pub(crate) fn is_blank(s: &str) -> bool {
     s.bytes().all(|b| b.is_ascii_whitespace())
 }
 
-/// At most 60 characters of `s`, for error messages.
+/// At most 60 characters of `s`, for error messages, with control characters escaped
+/// ([`quote::escaped`]).
 pub(crate) fn snippet(s: &str) -> String {
     const MAX: usize = 60;
     let s = s.trim_ascii();
     match s.char_indices().nth(MAX) {
-        Some((i, _)) => format!("{}…", &s[..i]),
-        None => s.to_string(),
+        Some((i, _)) => format!("{}…", quote::escaped(&s[..i])),
+        None => quote::escaped(s).into_owned(),
     }
 }
 
@@ -132,33 +138,35 @@ pub(crate) fn parse_num<T: FromStr>(
     })
 }
 
-/// Reads a file as UTF-8 text; errors carry the path.
-pub(crate) fn read_text(path: &Path) -> Result<String, ParseError> {
-    read_text_limited(path, u64::MAX)
+/// A [`FileError`] as an error of the whole file (line 0) at `path`.
+pub(crate) fn file_error(path: &Path, e: FileError) -> ParseError {
+    let kind = match e {
+        FileError::NotRegular { what } => ParseErrorKind::NotRegularFile { what },
+        FileError::TooLarge { max_bytes } => ParseErrorKind::FileTooLarge { max_bytes },
+        FileError::Io(e) => ParseErrorKind::Io {
+            kind: e.kind(),
+            message: e.to_string(),
+        },
+    };
+    ParseError::new(0, kind).with_file(path)
 }
 
-/// Reads a file of at most `max_bytes` bytes as UTF-8 text (a longer file is refused with
-/// [`ParseErrorKind::FileTooLarge`] after reading `max_bytes + 1` bytes); errors carry the path.
+/// Reads a regular file as UTF-8 text of at most [`Limits::default`]'s
+/// [`Limits::max_text_bytes`]; errors carry the path.
+pub(crate) fn read_text(path: &Path) -> Result<String, ParseError> {
+    read_text_limited(path, Limits::default().max_text_bytes())
+}
+
+/// Reads a regular file ([`files::open_regular`]) of at most `max_bytes` bytes as UTF-8 text
+/// (a longer file is refused with [`ParseErrorKind::FileTooLarge`] after reading
+/// `max_bytes + 1` bytes); errors carry the path.
 pub(crate) fn read_text_limited(path: &Path, max_bytes: u64) -> Result<String, ParseError> {
-    use std::io::Read as _;
-    let io = |e: std::io::Error| {
-        ParseError::new(
-            0,
-            ParseErrorKind::Io {
-                kind: e.kind(),
-                message: e.to_string(),
-            },
-        )
-        .with_file(path)
-    };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
-    file.take(max_bytes.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    if bytes.len() as u64 > max_bytes {
-        return Err(ParseError::new(0, ParseErrorKind::FileTooLarge { max_bytes }).with_file(path));
-    }
+    let bytes = files::read_capped(path, max_bytes).map_err(|e| file_error(path, e))?;
+    into_text(path, bytes)
+}
+
+/// `bytes` as UTF-8 text, or [`ParseErrorKind::NotUtf8`] at the line of the first bad byte.
+pub(crate) fn into_text(path: &Path, bytes: Vec<u8>) -> Result<String, ParseError> {
     String::from_utf8(bytes).map_err(|e| {
         let valid = e.utf8_error().valid_up_to();
         let bytes = e.as_bytes();
