@@ -698,3 +698,79 @@ fn messages_never_carry_raw_control_characters() {
     assert_no_controls("scen name", &stdout);
     assert!(String::from_utf8_lossy(&stdout).contains("e\\u{1b}[2J.scen"));
 }
+
+/// A real full disk: a 4 KiB tmpfs mounted in a private mount namespace (`unshare -m`, which
+/// needs root or user namespaces; the test is skipped with a note where it cannot mount).
+/// Writing `--svg` and the demo's files there fails: one line each, exit 2, and no truncated
+/// file is left behind (the files are written to a temporary name and renamed when whole).
+#[test]
+fn full_disk_while_writing_files_leaves_no_truncated_file() {
+    let dir = fixtures("tmpfs");
+    // A 90 x 90 map with a pillar in every third cell: an SVG of well over 4 KiB.
+    let mut map = String::from("type octile\nheight 90\nwidth 90\nmap\n");
+    for y in 0..90 {
+        map.extend((0..90).map(|x| if x % 3 == 1 && y % 3 == 1 { '@' } else { '.' }));
+        map.push('\n');
+    }
+    std::fs::write(dir.join("pillars.map"), map).unwrap();
+    let (small, kept) = (dir.join("small"), dir.join("kept"));
+    std::fs::create_dir(&small).unwrap();
+    std::fs::create_dir(&kept).unwrap();
+    let script = r#"mount -t tmpfs -o size=4k adfa-test "$1" || exit 99
+"$2" plan --map "$3" --start 0,0 --goal 89,89 --svg "$1/out.svg"; echo "plan=$?"
+"$2" demo --runs 1 --json --out "$1/demo" > /dev/null; echo "demo=$?"
+cp -a "$1/." "$4/""#;
+    let out = Command::new("unshare")
+        .args(["-m", "sh", "-c", script, "sh"])
+        .args([
+            &small,
+            Path::new(env!("CARGO_BIN_EXE_adfa")),
+            &dir.join("pillars.map"),
+            &kept,
+        ])
+        .stdin(Stdio::null())
+        .output();
+    let out = match out {
+        Ok(o) if o.status.code() != Some(99) && o.status.success() => o,
+        other => {
+            println!("skipping: cannot mount a small tmpfs here ({other:?})");
+            return;
+        }
+    };
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stdout, "plan=2\ndemo=2\n", "stderr: {stderr}");
+    assert!(!has_panic_text(&stderr), "{stderr}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 2, "one line per command: {stderr}");
+    for l in &lines {
+        assert!(
+            l.starts_with("adfa: ") && l.contains("No space left"),
+            "{l}"
+        );
+    }
+    assert!(lines[0].contains("out.svg"), "{}", lines[0]);
+    // What is left on the full disk: only whole files (the demo may have finished some).
+    assert!(
+        !kept.join("out.svg").exists(),
+        "a truncated out.svg was left"
+    );
+    let mut left = Vec::new();
+    for d in [kept.clone(), kept.join("demo")] {
+        for e in std::fs::read_dir(&d).into_iter().flatten() {
+            let p = e.unwrap().path();
+            if p.is_file() {
+                left.push(p);
+            }
+        }
+    }
+    for p in left {
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(!name.ends_with(".tmp"), "temporary file left: {name}");
+        let text = std::fs::read_to_string(&p).unwrap();
+        assert!(
+            text.trim_end().ends_with("</svg>") || text.trim_end().ends_with("</html>"),
+            "{name} is truncated"
+        );
+    }
+}

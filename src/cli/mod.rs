@@ -2,7 +2,7 @@
 //!
 //! Every command returns an exit code: 0 success, 1 a check failed (benchmark mismatches),
 //! 2 bad input (or output that cannot be written). Errors are printed as one line on stderr,
-//! never as a panic; all output goes through [`output`] (see there for a closed pipe).
+//! never as a panic; all output goes through the `output` module (see there for a closed pipe).
 
 mod args;
 mod demo;

@@ -3,10 +3,10 @@
 //!
 //! All parsers work on `&str` and report a [`ParseError`] carrying the 1-based line number and a
 //! typed [`ParseErrorKind`]; the `read_*` functions read a file first (rejecting non-UTF-8 input)
-//! and attach its path to any error. They read regular files only, and no more than a cap
-//! (see [`files`](crate::files)): a FIFO or a device is refused unopened, and a map file is
-//! read no further than its header allows. Input text repeated in an error message has its
-//! control characters escaped ([`quote`](crate::quote)). They never panic, and header values are validated before
+//! and attach its path to any error. They read regular files only, and no more than a cap (see
+//! [`crate::files`]): a FIFO or a device is refused unopened, and a map file is read no further
+//! than its header allows. Input text repeated in an error message has its control characters
+//! escaped ([`crate::quote`]). They never panic, and header values are validated before
 //! anything is allocated, so arbitrary input is safe to feed them. Map and patch sizes are
 //! checked against [`Limits::default`](crate::Limits) (a fraction of physical memory); the
 //! `*_with` variants take other [`Limits`].
