@@ -192,7 +192,7 @@ pub fn load_with(
     map_override: Option<&Path>,
     limits: &Limits,
 ) -> Result<ScenarioFile, ScenarioError> {
-    // A regular file only (a FIFO or device is refused unopened), at most `max_bytes`.
+    // A regular file only (a FIFO or device is refused unopened), at most `max_text_bytes`.
     let bytes = adfa_grid_maps::files::read_capped(path, limits.max_text_bytes())
         .map_err(|e| ScenarioError::new(format!("{}: {e}", path.display())))?;
     let text = std::str::from_utf8(&bytes)
