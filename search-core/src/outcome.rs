@@ -50,7 +50,8 @@ impl SearchStats {
 pub struct SearchOutcome<N, C> {
     /// How it ended.
     pub status: SearchStatus,
-    /// Cost of the path written (to the goal when found, to `reached` otherwise).
+    /// Cost of the path written (to the goal when found, to `reached` otherwise: use
+    /// [`SearchOutcome::solution`] for "the cost of a path to the goal").
     pub cost: Option<C>,
     /// The last node of the written path (the goal reached, or the best node so far).
     pub reached: Option<N>,
@@ -60,6 +61,19 @@ pub struct SearchOutcome<N, C> {
     pub bound: f64,
     /// Counters.
     pub stats: SearchStats,
+}
+
+impl<N, C: Copy> SearchOutcome<N, C> {
+    /// The cost of the path to the goal: `None` unless a goal was reached (a search that
+    /// ran out of budget may still have written a partial path, with its cost in
+    /// [`SearchOutcome::cost`]).
+    pub fn solution(&self) -> Option<C> {
+        if self.status.is_found() {
+            self.cost
+        } else {
+            None
+        }
+    }
 }
 
 /// A path with its cost.

@@ -95,9 +95,12 @@ impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
     }
 }
 
-/// A [`PathSearch`] whose every search gets a fresh wall-clock limit (on top of the budget it
-/// is given): replanners run their inner searches through it so each update of a walking
-/// robot has its own time slice.
+/// A [`PathSearch`] whose every search gets its own relative time limit (on top of the
+/// budget it is given, the tighter one wins).
+///
+/// A relative [`Budget::with_time_limit`] on the replanner does the same per `plan`/`update`
+/// call and is usually what a robot wants (one deadline shared by every inner search of the
+/// call); this wrapper limits each inner search separately.
 ///
 /// ```
 /// use adfa_search_core::{BestFirst, Budget, HashIndexed, PathSearch, SearchSpace, Target, TimeLimited};
@@ -143,10 +146,8 @@ impl<S: DenseSpace, P: PathSearch<S>> PathSearch<S> for TimeLimited<P> {
         G: Goal<S::Node> + ?Sized,
         H: Heuristic<S::Node, S::Cost>,
     {
-        let mut b = budget.clone().with_time_limit(self.limit);
-        if let (Some(mine), Some(theirs)) = (b.deadline, budget.deadline) {
-            b.deadline = Some(mine.min(theirs));
-        }
+        let limit = budget.time_limit.map_or(self.limit, |t| t.min(self.limit));
+        let b = budget.clone().with_time_limit(limit);
         self.inner
             .search_path(space, start, goal, heuristic, &b, path)
     }

@@ -230,8 +230,8 @@ fn deadline_lateness() {
                     ((r as f64 + 0.5 + qi as f64 * 0.37) / runs_per_query as f64).fract() * 1.1;
                 let limit = full.mul_f64(frac);
                 for (which, sink) in [(0, &mut late), (1, &mut all_rst)] {
-                    let budget = Budget::unlimited().with_time_limit(limit);
-                    let deadline = budget.deadline.unwrap();
+                    let deadline = Instant::now() + limit;
+                    let budget = Budget::unlimited().with_deadline(deadline);
                     let o = if which == 0 {
                         ara.search_anytime(&space, s, &Target(g), &h, &budget, &mut path, |_, _| {})
                     } else {

@@ -110,6 +110,7 @@ fn action_name(a: ReplanAction) -> &'static str {
         ReplanAction::Spliced { .. } => "spliced",
         ReplanAction::Full => "full",
         ReplanAction::Repaired => "repaired",
+        ReplanAction::KeptPrefix { .. } => "kept prefix",
     }
 }
 

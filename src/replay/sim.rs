@@ -211,8 +211,9 @@ impl Run<'_> {
             t.expansions += out.stats.expanded;
             row.expansions += out.stats.expanded;
             match out.action {
-                _ if out.cost.is_none() => t.no_path += 1,
-                ReplanAction::Kept => t.kept += 1,
+                _ if out.solution().is_none() => t.no_path += 1,
+                // Out of budget with the whole old path still valid: it was kept.
+                ReplanAction::Kept | ReplanAction::KeptPrefix { .. } => t.kept += 1,
                 ReplanAction::Spliced { target } => {
                     t.spliced += 1;
                     if target == adfa_search_core::SpliceTarget::Rejoin {
@@ -226,7 +227,7 @@ impl Run<'_> {
             t.fresh_expansions += fresh;
             row.fresh_expansions += fresh;
             let mut valid = self.path_ok(&world, agent, &out, robot);
-            match (out.cost, opt) {
+            match (out.solution(), opt) {
                 (Some(c), Some(o)) => {
                     let r = if costs_agree(c, o, 1e-9) {
                         1.0

@@ -128,6 +128,8 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
         O: Observer<N, C>,
     {
         let t0 = Instant::now();
+        // One deadline for the whole run, shared by every ε iteration.
+        let budget = &budget.resolve_at(t0);
         path.clear();
         self.improvements.clear();
         validate_into(&*self.config.schedule, &mut self.steps)?;
@@ -154,7 +156,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
             weight: eps,
             budget: if self.config.at_least_one_solution {
                 Budget {
-                    deadline: None,
+                    deadline_at: None,
                     ..budget.clone()
                 }
             } else {
@@ -233,7 +235,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
                     eps = steps[k];
                     eng.reopen_gathered(space, heuristic, gathered, eps, slot);
                     params.weight = eps;
-                    params.budget.deadline = budget.deadline;
+                    params.budget.deadline_at = budget.deadline_at;
                 }
                 LoopEnd::Exhausted => {
                     // With a solution the goal is always open, so this means "no path".

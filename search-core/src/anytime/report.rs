@@ -38,7 +38,9 @@ pub struct AnytimeOutcome<N, C> {
     pub status: SearchStatus,
     /// Why the search stopped.
     pub end: AnytimeEnd,
-    /// Cost of the path written.
+    /// Cost of the path written: the best solution, or with `BudgetExhausted` the partial
+    /// path to the most promising node (use [`AnytimeOutcome::solution`] for "the cost of a
+    /// path to the goal").
     pub cost: Option<C>,
     /// Last node of the path written.
     pub reached: Option<N>,
@@ -49,6 +51,17 @@ pub struct AnytimeOutcome<N, C> {
     pub eps: f64,
     /// Counters over all iterations.
     pub stats: SearchStats,
+}
+
+impl<N, C: Copy> AnytimeOutcome<N, C> {
+    /// The cost of the best path to the goal: `None` unless a goal was reached.
+    pub fn solution(&self) -> Option<C> {
+        if self.status.is_found() {
+            self.cost
+        } else {
+            None
+        }
+    }
 }
 
 impl<N, C> From<AnytimeOutcome<N, C>> for SearchOutcome<N, C> {

@@ -78,6 +78,8 @@ impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {
         F: FnMut(&Improvement<S::Cost>, &[S::Node]),
     {
         let t0 = Instant::now();
+        // One deadline for the whole run, shared by every ε step.
+        let budget = &budget.resolve_at(t0);
         path.clear();
         self.improvements.clear();
         validate_into(&*self.config.schedule, &mut self.steps)?;
@@ -100,10 +102,10 @@ impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {
                 }
             }
             params.weight = eps;
-            params.budget.deadline = if k == 0 && self.config.at_least_one_solution {
+            params.budget.deadline_at = if k == 0 && self.config.at_least_one_solution {
                 None
             } else {
-                budget.deadline
+                budget.deadline_at
             };
             params.budget.max_expansions = budget
                 .max_expansions

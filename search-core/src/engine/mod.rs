@@ -395,7 +395,9 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     {
         let weight = params.weight;
         let max_expansions = params.budget.max_expansions.unwrap_or(u64::MAX);
-        let clocked = params.budget.deadline.is_some() || params.budget.cancel.is_some();
+        // Callers resolve relative limits when their search starts (`Budget::resolve`).
+        debug_assert!(params.budget.time_limit.is_none(), "unresolved budget");
+        let clocked = params.budget.deadline_at.is_some() || params.budget.cancel.is_some();
         let track_best = clocked || params.budget.max_expansions.is_some();
         let cur = self.current;
         let closed = cur + 1;
@@ -563,6 +565,18 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         O: Observer<N, C>,
     {
         let t0 = Instant::now();
+        // A relative time limit counts from here.
+        let resolved;
+        let params = if params.budget.time_limit.is_some() {
+            resolved = SearchParams {
+                weight: params.weight,
+                budget: params.budget.resolve_at(t0),
+                closed: params.closed,
+            };
+            &resolved
+        } else {
+            params
+        };
         check_weight(params.weight)?;
         path.clear();
         if !space.is_valid_node(start) {

@@ -3,7 +3,9 @@
 use super::keyed_heap::KeyedHeap;
 use super::marks::Marks;
 use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
-use crate::{Cost, DenseSpace, Heuristic, Predecessors, SearchStats, SearchStatus};
+use crate::{
+    Budget, BudgetLimit, Cost, DenseSpace, Heuristic, Predecessors, SearchStats, SearchStatus,
+};
 use num_traits::{Bounded, Zero};
 use std::time::Instant;
 
@@ -21,10 +23,23 @@ type Key = (u64, u64);
 /// [`update`](Replanner::update) relies on `changed`: for each changed node `v`, the `rhs` of
 /// `v`, of its predecessors and of its successors on the current space is recomputed. That
 /// covers every edge incident to `v` and, on grids, the diagonal moves passing `v`'s corner.
+///
+/// Budget: [`DStarLite::budget`] is resolved when each `plan`/`update` call starts; the
+/// clock is read every [`CHECK_INTERVAL`](crate::budget::CHECK_INTERVAL) vertex expansions
+/// and the expansion limit counts the call's expansions. An interrupted repair keeps its
+/// queue and resumes on the next update (with or without new changes). While it is
+/// interrupted the `g` values are half-repaired, so no path is extracted from them: the old
+/// path's longest still-valid prefix from the robot is kept instead (status
+/// `BudgetExhausted`, action [`ReplanAction::KeptPrefix`]); an interrupted first `plan`
+/// holds an empty path.
 #[derive(Debug)]
 pub struct DStarLite<N, C: Cost, F> {
     /// Builds the heuristic toward a node.
     pub heuristics: F,
+    /// Budget of each `plan`/`update` call.
+    pub budget: Budget,
+    /// Whether the last repair was interrupted (its queue is still to be processed).
+    pending: bool,
     g: Vec<C>,
     rhs: Vec<C>,
     /// The key each open node was queued with, as costs (for the tolerant stop test).
@@ -47,6 +62,8 @@ impl<N, C: Cost, F> DStarLite<N, C, F> {
     pub fn new(heuristics: F) -> Self {
         DStarLite {
             heuristics,
+            budget: Budget::unlimited(),
+            pending: false,
             g: Vec::new(),
             rhs: Vec::new(),
             kval: Vec::new(),
@@ -62,6 +79,12 @@ impl<N, C: Cost, F> DStarLite<N, C, F> {
             marks: Marks::default(),
             affected: Vec::new(),
         }
+    }
+
+    /// Replaces the budget of each `plan`/`update` call.
+    pub fn with_budget(mut self, budget: Budget) -> Self {
+        self.budget = budget;
+        self
     }
 
     /// The current `g` of the node with dense index `index` (cost to the goal; the maximum
@@ -185,12 +208,15 @@ where
         }
     }
 
+    /// Repairs until the start is consistent; `Ok(Some(limit))` when `budget` ran out first
+    /// (the queue then holds the rest of the work).
     fn compute_shortest_path<S, H>(
         &mut self,
         space: &S,
         h: &H,
+        budget: &Budget,
         stats: &mut SearchStats,
-    ) -> Result<(), ReplanError>
+    ) -> Result<Option<BudgetLimit>, ReplanError>
     where
         S: DenseSpace<Node = N, Cost = C> + Predecessors,
         H: Heuristic<N, C>,
@@ -199,15 +225,29 @@ where
         let start = self.start.expect("planned");
         let goal = self.goal.expect("planned");
         let si = space.index(start);
+        let max_expansions = budget.max_expansions.unwrap_or(u64::MAX);
+        let clocked = budget.deadline_at.is_some() || budget.cancel.is_some();
+        let mut steps = 0u64;
         let mut nbrs = core::mem::take(&mut self.nbrs);
         let result = loop {
             let Some((k_old, ui)) = self.open.top() else {
-                break Ok(());
+                break Ok(None);
             };
             let ui = ui as usize;
             if !(key_below(self.kval[ui], self.key(si, start, h)) || self.rhs[si] > self.g[si]) {
-                break Ok(());
+                break Ok(None);
             }
+            // Between iterations the queue holds exactly the inconsistent vertices, so the
+            // repair may stop here and resume later.
+            if stats.expanded >= max_expansions {
+                break Ok(Some(BudgetLimit::Expansions));
+            }
+            if clocked && steps % crate::budget::CHECK_INTERVAL == 0 {
+                if let Some(limit) = budget.interrupted() {
+                    break Ok(Some(limit));
+                }
+            }
+            steps += 1;
             let u = space.node(ui);
             let k_new = self.key(ui, u, h);
             if k_old < ordered(k_new) {
@@ -337,6 +377,44 @@ where
         (!self.path.is_empty()).then_some(cost)
     }
 
+    /// Drops the old path's travelled part up to `robot` and returns the length of its
+    /// still-valid prefix (0 when the robot is not on it).
+    fn valid_prefix<S: DenseSpace<Node = N, Cost = C>>(&mut self, space: &S, robot: N) -> usize {
+        let Some(r) = self.path.iter().position(|&n| n == robot) else {
+            return 0;
+        };
+        self.path.drain(..r);
+        (1..self.path.len())
+            .find(|&i| {
+                !space.is_valid_node(self.path[i])
+                    || space.edge_cost(self.path[i - 1], self.path[i]).is_none()
+            })
+            .unwrap_or(self.path.len())
+    }
+
+    /// Out of budget: keeps the first `keep` nodes of the old path.
+    fn keep_prefix<S: DenseSpace<Node = N, Cost = C>>(
+        &mut self,
+        space: &S,
+        keep: usize,
+        limit: BudgetLimit,
+        stats: SearchStats,
+    ) -> ReplanOutcome<N, C> {
+        self.path.truncate(keep);
+        let complete = keep > 0 && self.path.last() == self.goal.as_ref();
+        let mut o = ReplanOutcome::empty(
+            SearchStatus::BudgetExhausted(limit),
+            ReplanAction::KeptPrefix {
+                nodes: keep,
+                complete,
+            },
+        );
+        o.cost = crate::path_cost(space, &self.path);
+        o.stats = stats;
+        o.searches = 1;
+        o
+    }
+
     fn finish<S: DenseSpace<Node = N, Cost = C>>(
         &mut self,
         space: &S,
@@ -375,6 +453,9 @@ where
         goal: S::Node,
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
         let t0 = Instant::now();
+        let budget = self.budget.resolve_at(t0);
+        self.path.clear();
+        self.pending = false;
         let bound = space.node_bound();
         if bound > u32::MAX as usize - 1 {
             return Err(crate::SearchError::TooManyNodes(bound).into());
@@ -405,8 +486,13 @@ where
         if space.is_valid_node(goal) {
             self.update_vertex(gi, goal, &h, &mut stats);
         }
-        self.compute_shortest_path(space, &h, &mut stats)?;
-        let mut out = self.finish(space, ReplanAction::Full, stats);
+        let mut out = match self.compute_shortest_path(space, &h, &budget, &mut stats)? {
+            Some(limit) => {
+                self.pending = true;
+                self.keep_prefix(space, 0, limit, stats)
+            }
+            None => self.finish(space, ReplanAction::Full, stats),
+        };
         out.stats.elapsed = t0.elapsed();
         Ok(out)
     }
@@ -418,6 +504,7 @@ where
         changed: &[S::Node],
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
         let t0 = Instant::now();
+        let budget = self.budget.resolve_at(t0);
         let goal = self.goal.ok_or(ReplanError::NotPlanned)?;
         if space.node_bound() != self.bound {
             return Err(ReplanError::BoundChanged {
@@ -429,6 +516,7 @@ where
             return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
         }
         self.start = Some(robot);
+        let keep = self.valid_prefix(space, robot);
         let h = self.heuristics.toward(space, robot);
         let mut stats = SearchStats::default();
         // The nodes whose outgoing edges may have changed.
@@ -457,7 +545,10 @@ where
             }
         }
         self.nbrs = nbrs;
-        if !self.affected.is_empty() {
+        // With changes, or with an interrupted repair to resume, the queue's keys are
+        // re-based at the robot (km) and the repair runs.
+        let mut interrupted = None;
+        if !self.affected.is_empty() || self.pending {
             let last = self.last.unwrap_or(robot);
             self.km = self.km.add_saturating(h.estimate(last));
             self.last = Some(robot);
@@ -476,9 +567,13 @@ where
                 self.update_vertex(ui, u, &h, &mut stats);
             }
             self.affected = affected;
-            self.compute_shortest_path(space, &h, &mut stats)?;
+            interrupted = self.compute_shortest_path(space, &h, &budget, &mut stats)?;
+            self.pending = interrupted.is_some();
         }
-        let mut out = self.finish(space, ReplanAction::Repaired, stats);
+        let mut out = match interrupted {
+            Some(limit) => self.keep_prefix(space, keep, limit, stats),
+            None => self.finish(space, ReplanAction::Repaired, stats),
+        };
         out.stats.elapsed = t0.elapsed();
         Ok(out)
     }

@@ -141,14 +141,26 @@ pub enum ReplanAction {
     Full,
     /// Incremental repair of kept search state (D* Lite).
     Repaired,
+    /// The call ran out of budget (status `BudgetExhausted`): the longest still-valid prefix
+    /// of the old path was kept, from the robot up to the node before its first invalid
+    /// node (the whole old path when nothing on it became invalid). The next update
+    /// continues from there.
+    KeptPrefix {
+        /// Nodes kept, the robot's included (0: there was nothing to keep).
+        nodes: usize,
+        /// Whether the kept path still reaches the goal (the whole old path was valid).
+        complete: bool,
+    },
 }
 
 /// What one [`Replanner::plan`] or [`Replanner::update`] call returns.
 #[derive(Clone, PartialEq, Debug)]
 pub struct ReplanOutcome<N, C> {
     /// `Found` when [`Replanner::path`] leads from the robot to the goal; `NoPath` when the
-    /// goal is unreachable (the path is then empty); `BudgetExhausted` when the search
-    /// budget ended before any path was found (the path is then empty too).
+    /// goal is unreachable (the path is then empty); `BudgetExhausted` when the budget of
+    /// the call ended first: the action is then [`ReplanAction::KeptPrefix`] and the path
+    /// is the old path's still-valid prefix (empty when there was none, e.g. on the first
+    /// plan). [`ReplanOutcome::solution`] says whether the path reaches the goal.
     pub status: SearchStatus,
     /// What was done.
     pub action: ReplanAction,
@@ -163,6 +175,19 @@ pub struct ReplanOutcome<N, C> {
     pub stats: SearchStats,
     /// Number of searches run by this call (0 for a kept path).
     pub searches: u32,
+}
+
+impl<N, C: Copy> ReplanOutcome<N, C> {
+    /// The cost of [`Replanner::path`] when it leads to the goal, `None` otherwise (no path,
+    /// or only a prefix kept when the budget ran out).
+    pub fn solution(&self) -> Option<C> {
+        let complete = match (self.status, self.action) {
+            (SearchStatus::Found, _) => true,
+            (_, ReplanAction::KeptPrefix { complete, .. }) => complete,
+            _ => false,
+        };
+        if complete { self.cost } else { None }
+    }
 }
 
 impl<N, C> ReplanOutcome<N, C> {
@@ -238,8 +263,10 @@ pub trait Replanner<S: SearchSpace> {
         changed: &[S::Node],
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError>;
 
-    /// The current path from the robot's node to the goal, both included (empty when there
-    /// is none).
+    /// The current path from the robot's node toward the goal, both included: it reaches the
+    /// goal iff the last outcome has a [`solution`](ReplanOutcome::solution). After a call
+    /// that ran out of budget it is the old path's still-valid prefix, a valid walk from the
+    /// robot that stops short of the goal (or empty, when nothing could be kept).
     fn path(&self) -> &[S::Node];
 
     /// The goal of the current plan.

@@ -1,20 +1,29 @@
 //! [`FromScratch`]: a fresh search from the robot on every update, the honest reference.
 
 use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
-use crate::{BestFirst, Budget, Cost, DenseSpace, PathSearch, SearchStatus, Target, path_cost};
+use crate::{
+    BestFirst, Budget, Cost, DenseSpace, PathSearch, SearchSpace, SearchStatus, Target, path_cost,
+};
 
 /// Replans from scratch: every [`update`](Replanner::update) runs the inner search from the
-/// robot to the goal, ignoring the old path and the list of changes (the paper's A* baseline).
+/// robot to the goal, ignoring the list of changes (the paper's A* baseline).
+///
+/// Budget: [`FromScratch::budget`] is resolved when each `plan`/`update` call starts. When the
+/// search runs out of it, the old path is not thrown away: its longest still-valid prefix
+/// from the robot is kept (the whole old path when it is still valid), with status
+/// `BudgetExhausted` and action [`ReplanAction::KeptPrefix`]; the next update searches from
+/// the robot again. A first `plan` that runs out of budget holds an empty path.
 #[derive(Debug)]
 pub struct FromScratch<N, P, F> {
     /// The inner search.
     pub search: P,
     /// Builds the heuristic toward the goal.
     pub heuristics: F,
-    /// Budget of each search.
+    /// Budget of each `plan`/`update` call (resolved when the call starts).
     pub budget: Budget,
     goal: Option<N>,
     path: Vec<N>,
+    piece: Vec<N>,
 }
 
 impl<N: Copy + core::fmt::Debug, C: Cost, F> FromScratch<N, BestFirst<N, C>, F> {
@@ -33,10 +42,11 @@ impl<N, P, F> FromScratch<N, P, F> {
             budget: Budget::unlimited(),
             goal: None,
             path: Vec::new(),
+            piece: Vec::new(),
         }
     }
 
-    /// Replaces the search budget.
+    /// Replaces the budget of each `plan`/`update` call.
     pub fn with_budget(mut self, budget: Budget) -> Self {
         self.budget = budget;
         self
@@ -44,11 +54,28 @@ impl<N, P, F> FromScratch<N, P, F> {
 }
 
 impl<N: Copy + Eq + core::hash::Hash + core::fmt::Debug, P, F> FromScratch<N, P, F> {
+    /// Drops the old path's travelled part up to `robot` and returns the length of its
+    /// still-valid prefix (0 when the robot is not on it).
+    fn valid_prefix<S: SearchSpace<Node = N>>(&mut self, space: &S, robot: N) -> usize {
+        let Some(r) = self.path.iter().position(|&n| n == robot) else {
+            return 0;
+        };
+        self.path.drain(..r);
+        (1..self.path.len())
+            .find(|&i| {
+                !space.is_valid_node(self.path[i])
+                    || space.edge_cost(self.path[i - 1], self.path[i]).is_none()
+            })
+            .unwrap_or(self.path.len())
+    }
+
+    /// Searches from `from`; out of budget, keeps the first `keep` nodes of the old path.
     fn search_from<S>(
         &mut self,
         space: &S,
         from: N,
         goal: N,
+        keep: usize,
     ) -> Result<ReplanOutcome<N, S::Cost>, ReplanError>
     where
         S: DenseSpace<Node = N>,
@@ -63,14 +90,31 @@ impl<N: Copy + Eq + core::hash::Hash + core::fmt::Debug, P, F> FromScratch<N, P,
             ));
         }
         let h = self.heuristics.toward(space, goal);
+        let budget = self.budget.resolve();
         let o = self.search.search_path(
             space,
             from,
             &Target(goal),
             &h,
-            &self.budget,
-            &mut self.path,
+            &budget,
+            &mut self.piece,
         )?;
+        if let SearchStatus::BudgetExhausted(_) = o.status {
+            self.path.truncate(keep);
+            let complete = keep > 0 && self.path.last() == Some(&goal);
+            let mut out = ReplanOutcome::empty(
+                o.status,
+                ReplanAction::KeptPrefix {
+                    nodes: keep,
+                    complete,
+                },
+            );
+            out.cost = path_cost(space, &self.path);
+            out.stats = o.stats;
+            out.searches = 1;
+            return Ok(out);
+        }
+        core::mem::swap(&mut self.path, &mut self.piece);
         let mut out = ReplanOutcome::empty(o.status, ReplanAction::Full);
         out.stats = o.stats;
         out.searches = 1;
@@ -107,7 +151,8 @@ where
             return Err(ReplanError::InvalidRobot(format!("{start:?}")));
         }
         self.goal = Some(goal);
-        self.search_from(space, start, goal)
+        self.path.clear();
+        self.search_from(space, start, goal, 0)
     }
 
     fn update(
@@ -120,7 +165,8 @@ where
         if !space.is_valid_node(robot) {
             return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
         }
-        self.search_from(space, robot, goal)
+        let keep = self.valid_prefix(space, robot);
+        self.search_from(space, robot, goal, keep)
     }
 
     fn path(&self) -> &[S::Node] {

@@ -4,8 +4,8 @@ use super::marks::Marks;
 use super::relay::{MinF, RelayCandidate, RelayPolicy, SecondDifference, TurningRule};
 use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
 use crate::{
-    BestFirst, Budget, Cost, DenseSpace, Heuristic, PathSearch, SearchSpace, SearchStats,
-    SearchStatus, Target, costs_agree,
+    BestFirst, Budget, BudgetLimit, Cost, DenseSpace, Heuristic, PathSearch, SearchSpace,
+    SearchStats, SearchStatus, Target, costs_agree,
 };
 use num_traits::Zero;
 
@@ -120,6 +120,15 @@ impl<S: DenseSpace> DenseSpace for SuffixShortcut<'_, S> {
 /// proves the goal unreachable from there), then a full search from the robot. Every path
 /// this replanner holds is valid on the space of its last call: connected, through valid
 /// nodes, with its cost summed from the space's edge costs. Spliced paths may be suboptimal.
+///
+/// Budget: [`Splicing::budget`] is resolved once per `plan`/`update` call and shared by
+/// every inner search of that call, so a relative limit means "this much per update". When
+/// an inner search runs out of budget, the call stops and keeps the longest still-valid
+/// prefix of the old path (robot up to the node before the first invalid one), with status
+/// `BudgetExhausted` and action [`ReplanAction::KeptPrefix`]; the next update treats a path
+/// that stops short of the goal as invalid past its end and searches on from there. A first
+/// `plan` that runs out of budget holds an empty path (the engine's partial path to its most
+/// promising node is not kept: it may lead into a dead end).
 #[derive(Debug)]
 pub struct Splicing<N, C, P, R, F, T = SecondDifference> {
     /// The inner search (A* now, the anytime driver for ADFA*).
@@ -133,7 +142,8 @@ pub struct Splicing<N, C, P, R, F, T = SecondDifference> {
     pub turning_rule: T,
     /// Where spliced searches end.
     pub target: SpliceTarget,
-    /// Budget of each inner search.
+    /// Budget of each `plan`/`update` call (resolved when the call starts, shared by its
+    /// inner searches).
     pub budget: Budget,
     /// Whether a node whose entering edge became more expensive counts as invalid (default
     /// `true`; with `false` such paths are kept and merely re-costed).
@@ -218,7 +228,8 @@ impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T> {
         self
     }
 
-    /// Replaces the budget of the inner searches.
+    /// Replaces the budget of each `plan`/`update` call (a relative time limit is "per
+    /// call").
     pub fn with_budget(mut self, budget: Budget) -> Self {
         self.budget = budget;
         self
@@ -361,6 +372,34 @@ where
             .iter()
             .fold(C::zero(), |g, &c| g.add_saturating(c))
     }
+
+    /// Out of budget: keeps the first `nodes` nodes of the path (its still-valid prefix).
+    fn keep_prefix(
+        &mut self,
+        nodes: usize,
+        goal: N,
+        limit: BudgetLimit,
+        stats: SearchStats,
+        searches: u32,
+    ) -> ReplanOutcome<N, C> {
+        self.path.truncate(nodes);
+        self.step.truncate(nodes);
+        self.turning.truncate(nodes);
+        if let Some(last) = self.turning.last_mut() {
+            *last = true; // the end of a kept prefix is where the next search may start
+        }
+        let mut out = ReplanOutcome::empty(
+            SearchStatus::BudgetExhausted(limit),
+            ReplanAction::KeptPrefix {
+                nodes,
+                complete: self.path.last() == Some(&goal),
+            },
+        );
+        out.cost = (!self.path.is_empty()).then(|| self.path_cost_now());
+        out.stats = stats;
+        out.searches = searches;
+        out
+    }
 }
 
 impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T>
@@ -368,7 +407,8 @@ where
     N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
     C: Cost,
 {
-    /// A full search from `from` to the goal; installs the result.
+    /// A full search from `from` to the goal; installs the result. Out of budget, keeps the
+    /// first `keep` nodes of the old path (none when `keep` is 0).
     #[allow(clippy::too_many_arguments)]
     fn full<S, H>(
         &mut self,
@@ -376,6 +416,8 @@ where
         from: N,
         goal: N,
         heuristic: &H,
+        budget: &Budget,
+        keep: usize,
         mut stats: SearchStats,
         mut searches: u32,
     ) -> Result<ReplanOutcome<N, C>, ReplanError>
@@ -397,11 +439,16 @@ where
             from,
             &Target(goal),
             heuristic,
-            &self.budget,
+            budget,
             &mut self.piece,
         )?;
         stats.accumulate(&o.stats);
         searches += 1;
+        if let SearchStatus::BudgetExhausted(limit) = o.status {
+            if keep > 0 {
+                return Ok(self.keep_prefix(keep, goal, limit, stats, searches));
+            }
+        }
         let mut out = ReplanOutcome::empty(o.status, ReplanAction::Full);
         out.stats = stats;
         out.searches = searches;
@@ -444,7 +491,8 @@ where
         self.goal = Some(goal);
         self.clear_path();
         let h = self.heuristics.toward(space, goal);
-        self.full(space, start, goal, &h, SearchStats::default(), 0)
+        let budget = self.budget.resolve();
+        self.full(space, start, goal, &h, &budget, 0, SearchStats::default(), 0)
     }
 
     fn update(
@@ -457,26 +505,39 @@ where
         if !space.is_valid_node(robot) {
             return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
         }
+        let budget = self.budget.resolve();
         let h = self.heuristics.toward(space, goal);
         if !space.is_valid_node(goal) {
-            return self.full(space, robot, goal, &h, SearchStats::default(), 0);
+            let stats = SearchStats::default();
+            return self.full(space, robot, goal, &h, &budget, 0, stats, 0);
         }
         // 1. Drop the travelled prefix (re-basing g at the robot, eq. 3).
         let Some(r) = self.path.iter().position(|&n| n == robot) else {
-            return self.full(space, robot, goal, &h, SearchStats::default(), 0);
+            let stats = SearchStats::default();
+            return self.full(space, robot, goal, &h, &budget, 0, stats, 0);
         };
         self.path.drain(..r);
         self.step.drain(..r);
         self.turning.drain(..r);
         self.step[0] = S::Cost::zero();
-        // 2. Validate on the current map.
-        let v = self.validate(space);
-        let Some(first) = v.first_invalid else {
-            // 3. Untouched: keep it.
-            let mut out = ReplanOutcome::empty(SearchStatus::Found, ReplanAction::Kept);
-            out.cost = Some(self.path_cost_now());
-            return Ok(out);
+        // 2. Validate on the current map. A path stopping short of the goal (kept when an
+        //    earlier call ran out of budget) is invalid past its end, and has no suffix to
+        //    rejoin.
+        let reaches_goal = self.path.last() == Some(&goal);
+        let mut v = self.validate(space);
+        let first = match v.first_invalid {
+            Some(first) => first,
+            None if reaches_goal => {
+                // 3. Untouched: keep it.
+                let mut out = ReplanOutcome::empty(SearchStatus::Found, ReplanAction::Kept);
+                out.cost = Some(self.path_cost_now());
+                return Ok(out);
+            }
+            None => self.path.len(),
         };
+        if !reaches_goal {
+            v.last_invalid = self.path.len() - 1;
+        }
         // 4. Relay candidates: turning points before the first invalid node, plus the robot.
         self.candidates.clear();
         let mut g = S::Cost::zero();
@@ -514,12 +575,15 @@ where
                     relay,
                     &on_suffix,
                     &h,
-                    &self.budget,
+                    &budget,
                     &mut self.piece,
                 )?
             };
             stats.accumulate(&o.stats);
             searches += 1;
+            if let SearchStatus::BudgetExhausted(limit) = o.status {
+                return Ok(self.keep_prefix(first, goal, limit, stats, searches));
+            }
             if o.status.is_found() {
                 let join = o
                     .reached
@@ -566,12 +630,15 @@ where
                     relay,
                     &Target(goal),
                     &h,
-                    &self.budget,
+                    &budget,
                     &mut self.piece,
                 )?
             };
             stats.accumulate(&o.stats);
             searches += 1;
+            if let SearchStatus::BudgetExhausted(limit) = o.status {
+                return Ok(self.keep_prefix(first, goal, limit, stats, searches));
+            }
             if o.status.is_found() {
                 // Replace a final shortcut edge by the old suffix it stands for.
                 let n = self.piece.len();
@@ -615,11 +682,14 @@ where
                 relay,
                 &Target(goal),
                 &h,
-                &self.budget,
+                &budget,
                 &mut self.piece,
             )?;
             stats.accumulate(&o.stats);
             searches += 1;
+            if let SearchStatus::BudgetExhausted(limit) = o.status {
+                return Ok(self.keep_prefix(first, goal, limit, stats, searches));
+            }
             if o.status.is_found() {
                 self.joined.clear();
                 self.joined.extend_from_slice(&self.path[..relay_idx]);
@@ -640,7 +710,7 @@ where
             out.searches = searches;
             return Ok(out);
         }
-        self.full(space, robot, goal, &h, stats, searches)
+        self.full(space, robot, goal, &h, &budget, first, stats, searches)
     }
 
     fn path(&self) -> &[S::Node] {
