@@ -445,9 +445,7 @@ where
         stats.accumulate(&o.stats);
         searches += 1;
         if let SearchStatus::BudgetExhausted(limit) = o.status {
-            if keep > 0 {
-                return Ok(self.keep_prefix(keep, goal, limit, stats, searches));
-            }
+            return Ok(self.keep_prefix(keep, goal, limit, stats, searches));
         }
         let mut out = ReplanOutcome::empty(o.status, ReplanAction::Full);
         out.stats = stats;
