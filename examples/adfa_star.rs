@@ -1,4 +1,4 @@
-//! ADFA*: splicing (DA*) ∘ anytime ARA* ∘ the FA* obstacle level. Each search gets a time
+//! ADFA*: splicing (DA*) ∘ anytime ARA* ∘ the FA* obstacle level. Each update gets a time
 //! slice; ε falls 2.5 → 1.5 → 1 and the best path within the slice is kept.
 //!
 //! Run: `cargo run --example adfa_star`
@@ -6,7 +6,7 @@
 use adfa::core::replan::RelayRule;
 use adfa::core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, Replanner, Splicing, Target,
-    TimeLimited, path_cost,
+    path_cost,
 };
 use adfa::grid::{
     Cell, CellLayer, ChangeSet, GridMap, GridSpace, LevelParams, ObstacleLevel, Octile,
@@ -53,12 +53,13 @@ fn main() {
             .all(|w| w[1].cost <= w[0].cost)
     );
 
-    // ADFA*: the splicing replanner with a time-limited ARA* inside (always a first solution).
+    // ADFA*: the splicing replanner with ARA* inside (always a first solution), 20 ms per
+    // update: the relative limit is resolved when each plan/update call starts.
     let config = AnytimeConfig::new(schedule).with_at_least_one_solution(true);
-    let inner = TimeLimited::new(AraStar::new(config), Duration::from_millis(20));
     let heuristic =
         |s: &Layered<GridSpace<'_, f64>, &ObstacleLevel<f64>>, t: Cell| Octile::new(&s.inner, t);
-    let mut adfa = Splicing::new(inner, RelayRule::MinF, heuristic);
+    let mut adfa = Splicing::new(AraStar::new(config), RelayRule::MinF, heuristic)
+        .with_budget(Budget::unlimited().with_time_limit(Duration::from_millis(20)));
     adfa.plan(&space, start, goal).unwrap();
 
     // An obstacle appears ahead of the robot; the layer updates locally; ADFA* splices.

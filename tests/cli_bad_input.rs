@@ -321,7 +321,7 @@ const BAD: &[Case] = &[
 #[rustfmt::skip]
 const ACCEPTED: &[Case] = &[
     // A zero deadline is valid input (anytime issue): no solution in time, or the first one.
-    ok!("anytime: deadline 0", "no path", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--algo", "ara", "--time-limit", "0"),
+    ok!("anytime: deadline 0", "deadline", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--algo", "ara", "--time-limit", "0"),
     ok!("anytime: deadline 0ms with at least one", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--algo", "adfa", "--time-limit", "0ms", "--at-least-one"),
     ok!("replay: deadline 0 (a first solution is always kept)", "replay:", "replay", "@room.scen", "--algo", "ara", "--time-limit", "0"),
     ok!("plan: good map", "found: cost", "plan", "--map", "@good.map", "--start", "0,0", "--goal", "7,7"),

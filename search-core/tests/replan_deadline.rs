@@ -136,34 +136,40 @@ fn two_rooms() -> (Grid, usize, usize) {
 /// reported `BudgetExhausted` with an empty path).
 #[test]
 fn a_reused_per_update_limit_still_plans_later() {
-    let (mut grid, s, t) = two_rooms();
     let limit = Duration::from_millis(500);
-    let mut all = subjects();
-    for (name, r) in &mut all {
-        r.set_budget(Budget::unlimited().with_time_limit(limit));
-        let out = r.plan(&grid, s, t).unwrap();
-        assert!(out.solution().is_some(), "{name}: first plan {out:?}");
-    }
+    let mut all: Vec<_> = subjects()
+        .into_iter()
+        .map(|(name, mut r)| {
+            let (grid, s, t) = two_rooms();
+            r.set_budget(Budget::unlimited().with_time_limit(limit));
+            let out = r.plan(&grid, s, t).unwrap();
+            assert!(out.solution().is_some(), "{name}: first plan {out:?}");
+            (name, r, grid, t)
+        })
+        .collect();
     std::thread::sleep(Duration::from_millis(600));
-    // Block the left opening: every path through it must be replanned.
-    let mut changed = Vec::new();
-    for x in 0..3 {
-        let i = grid.at(x, 15);
-        grid.free[i] = false;
-        changed.push(i);
-    }
-    for (name, r) in &mut all {
+    for (name, r, grid, t) in &mut all {
+        // Block the opening the path goes through: it must be replanned by a search.
+        let crossing = r.path().iter().find(|&&i| grid.xy(i).1 == 15).copied();
+        let xs = if grid.xy(crossing.unwrap()).0 < 20 { 0..3 } else { 37..40 };
+        let mut changed = Vec::new();
+        for x in xs {
+            let i = grid.at(x, 15);
+            grid.free[i] = false;
+            changed.push(i);
+        }
         let robot = r.path()[1];
         let began = Instant::now();
-        let out = r.update(&grid, robot, &changed).unwrap();
+        let out = r.update(grid, robot, &changed).unwrap();
+        assert!(out.searches > 0, "{name}: {out:?}");
         if out.status == SearchStatus::BudgetExhausted(BudgetLimit::Deadline) {
             // Only possible if this update itself ran for the whole limit.
             assert!(began.elapsed() >= limit, "{name}: deadline too early {out:?}");
         } else {
             let cost = out.solution().unwrap_or_else(|| panic!("{name}: {out:?}"));
             let p = r.path();
-            assert_eq!((p.first(), p.last()), (Some(&robot), Some(&t)), "{name}");
-            assert!(costs_agree(path_cost(&grid, p).unwrap(), cost, 1e-9));
+            assert_eq!((p.first(), p.last()), (Some(&robot), Some(&*t)), "{name}");
+            assert!(costs_agree(path_cost(&*grid, p).unwrap(), cost, 1e-9));
         }
     }
 }
@@ -293,8 +299,9 @@ proptest! {
     }
 }
 
-/// Every update of `n` reruns under `budget`: the robot walks, walls come and go. Returns how
-/// many updates reported a solution; panics if a path is lost or invalid.
+/// `n` replanning calls under the replanner's (reused) budget: the robot walks, walls come
+/// and go, a new goal is planned on arrival. Returns how many calls reported a solution;
+/// panics if a path is lost or invalid, or if a call ran out of time before `limit`.
 fn walk_updates(name: &str, r: &mut dyn Subject, n: usize, limit: Duration) -> usize {
     let mut rng = Rng(0x5EED ^ name.len() as u64);
     let (mut grid, start, mut goal) = random_grid(&mut rng, 30, 30, 0.15);
@@ -308,13 +315,20 @@ fn walk_updates(name: &str, r: &mut dyn Subject, n: usize, limit: Duration) -> u
             robot = path[1];
         }
         if robot == goal || path.is_empty() {
-            // Arrived (or cut off): a new goal, planned under the same reused budget.
+            // Arrived (or cut off): a new goal, planned under the same reused budget (a
+            // call like the updates: it counts).
             goal = rng.below(grid.w * grid.h);
             grid.free[goal] = true;
-            if goal == robot {
-                continue;
+            let began = Instant::now();
+            let out = r.plan(&grid, robot, goal).unwrap();
+            updates += 1;
+            if let SearchStatus::BudgetExhausted(_) = out.status {
+                assert!(
+                    began.elapsed() >= limit,
+                    "{name}: plan out of time after {:?}: {out:?}",
+                    began.elapsed()
+                );
             }
-            r.plan(&grid, robot, goal).unwrap();
             continue;
         }
         let changed = toggle(&mut rng, &mut grid, &path, robot, goal);

@@ -21,6 +21,7 @@ use adfa_search_core::{
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
+use std::time::Instant;
 
 /// The search algorithm of `adfa plan`.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
@@ -91,7 +92,8 @@ pub struct PlanArgs {
     /// ε schedule of `ara` and `adfa`: decreasing numbers ending at 1.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
-    /// Wall-clock limit of the search (e.g. 20ms, at least 1us).
+    /// Wall-clock limit of the search itself (e.g. 20ms, at least 1us), counted from its
+    /// start: loading the map and building layers and caches are not charged to it.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_duration)]
     time_limit: Option<std::time::Duration>,
     /// With --time-limit on `ara`/`adfa`: produce a first solution even after the deadline.
@@ -173,8 +175,11 @@ pub struct PlanReport {
     pub expansions: u64,
     /// Nodes put on the open list.
     pub generated: u64,
-    /// Search time in seconds.
+    /// Search time in seconds (the search only, what `--time-limit` limits).
     pub seconds: f64,
+    /// Seconds spent before the search started: reading the map or graph, building the
+    /// layers, body checkers and caches.
+    pub setup_seconds: f64,
     /// Proven suboptimality bound of the path (`cost ≤ bound × optimal`).
     pub bound: Option<f64>,
     /// Algorithm name.
@@ -209,7 +214,7 @@ pub struct ImprovementReport {
     pub cost: f64,
     /// Proven bound: cost ≤ bound × optimal.
     pub bound: f64,
-    /// Seconds since the search started.
+    /// Seconds since the search started (setup not included).
     pub seconds: f64,
     /// Expansions since the search started.
     pub expansions: u64,
@@ -220,6 +225,8 @@ struct Planned<N> {
     outcome: SearchOutcome<N, f64>,
     path: Vec<N>,
     improvements: Option<Vec<ImprovementReport>>,
+    /// Seconds from the command's start to the search's start.
+    setup_seconds: f64,
 }
 
 /// What `search` runs.
@@ -227,8 +234,11 @@ struct Method<'a> {
     algo: Algo,
     eps: f64,
     schedule: &'a adfa_search_core::EpsList,
+    /// Relative: resolved when the search starts, so setup is not charged to it.
     budget: Budget,
     at_least_one: bool,
+    /// When the command started (setup is measured from here).
+    started: Instant,
 }
 
 /// Runs the selected algorithm on any dense space with `f64` costs.
@@ -252,6 +262,7 @@ where
     let mut engine = Engine::new();
     let mut path = Vec::new();
     let mut improvements = None;
+    let setup_seconds = m.started.elapsed().as_secs_f64();
     let outcome = match m.algo {
         Algo::Dijkstra => engine.search_into(
             space,
@@ -304,6 +315,7 @@ where
         outcome,
         path,
         improvements,
+        setup_seconds,
     })
 }
 
@@ -320,6 +332,7 @@ fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
         expansions: p.outcome.stats.expanded,
         generated: p.outcome.stats.generated,
         seconds: p.outcome.stats.elapsed.as_secs_f64(),
+        setup_seconds: p.setup_seconds,
         bound: found.then_some(p.outcome.bound),
         algo: format!("{algo:?}").to_lowercase(),
         improvements: p.improvements.clone(),
@@ -396,7 +409,7 @@ fn cells_xy(grid: &GridMap, cells: &[Cell]) -> Vec<[u32; 2]> {
         .collect()
 }
 
-fn method(args: &PlanArgs) -> Method<'_> {
+fn method(args: &PlanArgs, started: Instant) -> Method<'_> {
     let mut budget = Budget::unlimited();
     if let Some(limit) = args.time_limit {
         budget = budget.with_time_limit(limit);
@@ -407,13 +420,15 @@ fn method(args: &PlanArgs) -> Method<'_> {
         schedule: &args.eps_schedule,
         budget,
         at_least_one: args.at_least_one,
+        started,
     }
 }
 
 pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
+    let started = Instant::now();
     let report = match &args.graph {
-        Some(file) => plan_graph(file, &args, limits)?,
-        None => plan_grid(&args, limits)?,
+        Some(file) => plan_graph(file, &args, limits, started)?,
+        None => plan_grid(&args, limits, started)?,
     };
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
@@ -427,6 +442,7 @@ fn plan_graph(
     file: &std::path::Path,
     args: &PlanArgs,
     limits: &Limits,
+    started: Instant,
 ) -> Result<PlanReport, CliError> {
     let g = graph_file::load_with(file, limits)
         .map_err(|e| CliError::new(format!("{}: {e}", file.display())))?;
@@ -439,7 +455,7 @@ fn plan_graph(
         node(args.start_node, "start")?,
         node(args.goal_node, "goal")?,
     );
-    let method = method(args);
+    let method = method(args, started);
     let p = search(&g, (s, "node"), &Target(t), &g.heuristic(t), &method)?;
     let mut report = base_report(&p, args.algo);
     if report.found {
@@ -450,7 +466,7 @@ fn plan_graph(
     Ok(report)
 }
 
-fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
+fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanReport, CliError> {
     let map = args
         .map
         .as_ref()
@@ -464,7 +480,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
         .ok_or_else(|| CliError::new("--goal is required"))?;
     let start = free_cell(&grid, start_xy, "start")?;
     let label = format!("({},{})", start_xy.0, start_xy.1);
-    let method = method(args);
+    let method = method(args, started);
     let goal = free_cell(&grid, goal_xy, "goal")?;
     let Some(fp_text) = &args.footprint else {
         if args.lattice {
@@ -685,11 +701,12 @@ fn print_text(r: &PlanReport) {
     match r.cost {
         Some(cost) => {
             print!(
-                "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms ({})",
+                "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms search + {:.3} ms setup ({})",
                 r.steps,
                 r.bound.unwrap_or(f64::INFINITY),
                 r.expansions,
                 r.seconds * 1e3,
+                r.setup_seconds * 1e3,
                 r.algo
             );
             if let Some(l) = r.length_m {
@@ -704,9 +721,15 @@ fn print_text(r: &PlanReport) {
             }
         }
         None => println!(
-            "no path: {} expansions, {:.3} ms ({})",
+            "{}: {} expansions, {:.3} ms search + {:.3} ms setup ({})",
+            // Out of budget is not "no path": a path may exist.
+            match r.status.as_str() {
+                "no_path" => "no path",
+                other => other,
+            },
             r.expansions,
             r.seconds * 1e3,
+            r.setup_seconds * 1e3,
             r.algo
         ),
     }

@@ -3,7 +3,8 @@
 use super::{EpsSchedule, PaperSchedule};
 use std::sync::Arc;
 
-/// Options of an anytime search (the budget is passed per query: a deadline is an instant).
+/// Options of an anytime search (the budget is passed per query; its relative time limit
+/// counts from the start of each run).
 ///
 /// ```
 /// use adfa_search_core::{AnytimeConfig, EpsList};

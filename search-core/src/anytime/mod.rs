@@ -4,19 +4,23 @@
 //! - [`EpsSchedule`]: the ε steps — [`PaperSchedule`] (2.5 → 1.5 → 1, the default),
 //!   [`EpsDecrement`] (fixed decrement) and [`EpsList`] (user list, parses `"2.5,1.5,1"`).
 //! - [`AnytimeConfig`]: the schedule and the at-least-one-solution policy; the [`Budget`]
-//!   (deadline, expansions, cancel flag) is passed per query.
+//!   (time limit or deadline, expansions, cancel flag) is passed per query. A relative time
+//!   limit is resolved once when the run starts and shared by all its ε iterations, so one
+//!   budget can be reused for every query.
 //! - [`AraStar`]: ARA*, reusing the previous iteration (inconsistent nodes carried over).
 //! - [`RestartingWeighted`]: weighted A* restarted at each ε, the reference.
 //! - [`AnytimeSearch`]: the interface both implement, with a callback per [`Improvement`];
 //!   both also implement [`PathSearch`](crate::PathSearch), so a replanner runs them like A*
 //!   (ADFA* = splicing replanner ∘ [`AraStar`]).
 //!
-//! A zero or past deadline is valid: the search stops at its first budget check and reports
+//! A zero time limit or a past deadline is valid: the search stops at its first budget check and reports
 //! [`AnytimeEnd::Budget`] without a solution — unless
 //! [`AnytimeConfig::at_least_one_solution`] asks for the first one regardless of the clock.
 //! The clock and the cancel flag are read every
 //! [`CHECK_INTERVAL`](crate::budget::CHECK_INTERVAL) expansions and between iterations; after
-//! them the driver returns without further passes over the open list.
+//! them the driver returns without further passes over the open list. An outcome's
+//! [`solution`](AnytimeOutcome::solution) is `None` unless the goal was reached (after a
+//! budget stop, `cost` may be that of a partial path).
 //!
 //! Where reuse pays: ARA* re-expands a node in a later iteration only when its `g` improved,
 //! but on grids the `g` values of a weighted search are mostly suboptimal, and an improvement

@@ -12,6 +12,14 @@
 //!   key modifier), on flat arrays.
 //! - [`FromScratch`]: a fresh search from the robot every time, the honest reference.
 //!
+//! Budgets: each replanner holds a [`Budget`](crate::Budget) that is resolved when each
+//! `plan`/`update` call starts and shared by every inner search of the call, so a relative
+//! [`with_time_limit`](crate::Budget::with_time_limit) is a per-update limit (an absolute
+//! [`with_deadline`](crate::Budget::with_deadline) is the same instant for every call). A
+//! call that runs out of budget never throws away a path it still has: it keeps the longest
+//! still-valid prefix of the old path ([`ReplanAction::KeptPrefix`], status
+//! `BudgetExhausted`), and the next update continues from its end.
+//!
 //! ```
 //! use adfa_search_core::replan::{FromScratch, Replanner, Splicing};
 //! use adfa_search_core::{DenseSpace, SearchSpace};
@@ -47,6 +55,25 @@
 //! assert!(da.update(&space, 3, &[6]).unwrap().cost.is_none());
 //! let mut astar = FromScratch::astar(h);
 //! assert!(astar.plan(&space, 3, 9).unwrap().cost.is_none());
+//!
+//! // Out of time: a wall ahead cannot be searched around in a zero per-update limit, so the
+//! // still-valid prefix of the path is kept (the robot keeps its plan up to the wall).
+//! use adfa_search_core::replan::ReplanAction;
+//! use adfa_search_core::{Budget, SearchStatus};
+//! use std::time::Duration;
+//! space.blocked.clear();
+//! let mut da = Splicing::da(h);
+//! da.plan(&space, 0, 9).unwrap();
+//! da.budget = Budget::unlimited().with_time_limit(Duration::ZERO);
+//! space.blocked.push(6);
+//! let late = da.update(&space, 0, &[6]).unwrap();
+//! assert!(matches!(late.status, SearchStatus::BudgetExhausted(_)));
+//! assert_eq!(late.action, ReplanAction::KeptPrefix { nodes: 6, complete: false });
+//! assert_eq!((da.path(), late.solution()), (&[0, 1, 2, 3, 4, 5][..], None));
+//! // With time again (and the wall gone), the next update searches on from there.
+//! da.budget = Budget::unlimited().with_time_limit(Duration::from_secs(1));
+//! space.blocked.clear();
+//! assert_eq!(da.update(&space, 2, &[6]).unwrap().solution(), Some(7));
 //! ```
 
 mod dstar_lite;
