@@ -34,7 +34,12 @@ fn plan(dir: &Path, map: &str, limit: &str, extra: &[&str], json: bool) -> Strin
     let mut cmd = adfa();
     cmd.args(["plan", "--map"])
         .arg(dir.join(map))
-        .args(["--start", &format!("{sx},{sy}"), "--goal", &format!("{gx},{gy}")])
+        .args([
+            "--start",
+            &format!("{sx},{sy}"),
+            "--goal",
+            &format!("{gx},{gy}"),
+        ])
         .args(["--algo", "adfa", "--time-limit", limit])
         .args(extra);
     if json {
@@ -98,11 +103,17 @@ fn check(dir: &Path, map: &str, limit_ms: f64, extra: &[&str]) -> String {
         let len = length(r["path"].as_array().unwrap());
         // The layer only adds cost: the path is at least the stored optimum long, and costs
         // at least that much.
-        assert!(len >= opt - 1e-6 && cost >= opt - 1e-6, "{map}: {len} {cost} < {opt}");
+        assert!(
+            len >= opt - 1e-6 && cost >= opt - 1e-6,
+            "{map}: {len} {cost} < {opt}"
+        );
         assert!((1.0..=2.5).contains(&bound), "{map}: bound {bound}");
         if extra.contains(&"--f0") {
             // Without layer costs the bound is against the stored optimum itself.
-            assert!(cost <= bound * opt + 1e-6, "{map}: {cost} > {bound} × {opt}");
+            assert!(
+                cost <= bound * opt + 1e-6,
+                "{map}: {cost} > {bound} × {opt}"
+            );
         }
     }
     // The text form says the same, and never "no path" for a deadline.

@@ -151,7 +151,11 @@ fn a_reused_per_update_limit_still_plans_later() {
     for (name, r, grid, t) in &mut all {
         // Block the opening the path goes through: it must be replanned by a search.
         let crossing = r.path().iter().find(|&&i| grid.xy(i).1 == 15).copied();
-        let xs = if grid.xy(crossing.unwrap()).0 < 20 { 0..3 } else { 37..40 };
+        let xs = if grid.xy(crossing.unwrap()).0 < 20 {
+            0..3
+        } else {
+            37..40
+        };
         let mut changed = Vec::new();
         for x in xs {
             let i = grid.at(x, 15);
@@ -164,7 +168,10 @@ fn a_reused_per_update_limit_still_plans_later() {
         assert!(out.searches > 0, "{name}: {out:?}");
         if out.status == SearchStatus::BudgetExhausted(BudgetLimit::Deadline) {
             // Only possible if this update itself ran for the whole limit.
-            assert!(began.elapsed() >= limit, "{name}: deadline too early {out:?}");
+            assert!(
+                began.elapsed() >= limit,
+                "{name}: deadline too early {out:?}"
+            );
         } else {
             let cost = out.solution().unwrap_or_else(|| panic!("{name}: {out:?}"));
             let p = r.path();
@@ -280,7 +287,12 @@ fn tiny_budget_case(seed: u64, which: usize) -> Result<(), TestCaseError> {
     let kept = valid_prefix(&grid, &path, robot);
     let out = r.update(&grid, robot, &[]).unwrap();
     check_answer(name, &grid, &*r, &out, robot, goal, &kept)?;
-    prop_assert!(!matches!(out.status, SearchStatus::BudgetExhausted(_)), "{}: {:?}", name, out);
+    prop_assert!(
+        !matches!(out.status, SearchStatus::BudgetExhausted(_)),
+        "{}: {:?}",
+        name,
+        out
+    );
     prop_assert_eq!(
         out.solution().is_some(),
         optimum(&grid, robot, goal).is_some(),
@@ -403,7 +415,11 @@ fn an_absolute_deadline_expires_for_every_later_call() {
         let out = r.plan(&grid, s, t).unwrap();
         assert_eq!(
             (out.status, out.solution(), r.path().len()),
-            (SearchStatus::BudgetExhausted(BudgetLimit::Deadline), None, 0),
+            (
+                SearchStatus::BudgetExhausted(BudgetLimit::Deadline),
+                None,
+                0
+            ),
             "{name}"
         );
     }

@@ -91,14 +91,9 @@ impl<N: Copy + Eq + core::hash::Hash + core::fmt::Debug, P, F> FromScratch<N, P,
         }
         let h = self.heuristics.toward(space, goal);
         let budget = self.budget.resolve();
-        let o = self.search.search_path(
-            space,
-            from,
-            &Target(goal),
-            &h,
-            &budget,
-            &mut self.piece,
-        )?;
+        let o =
+            self.search
+                .search_path(space, from, &Target(goal), &h, &budget, &mut self.piece)?;
         if let SearchStatus::BudgetExhausted(_) = o.status {
             self.path.truncate(keep);
             let complete = keep > 0 && self.path.last() == Some(&goal);

@@ -490,7 +490,16 @@ where
         self.clear_path();
         let h = self.heuristics.toward(space, goal);
         let budget = self.budget.resolve();
-        self.full(space, start, goal, &h, &budget, 0, SearchStats::default(), 0)
+        self.full(
+            space,
+            start,
+            goal,
+            &h,
+            &budget,
+            0,
+            SearchStats::default(),
+            0,
+        )
     }
 
     fn update(
@@ -568,14 +577,8 @@ where
             let o = {
                 let marks = &self.marks;
                 let on_suffix = |n: S::Node| marks.get(space.index(n)).is_some();
-                self.search.search_path(
-                    space,
-                    relay,
-                    &on_suffix,
-                    &h,
-                    &budget,
-                    &mut self.piece,
-                )?
+                self.search
+                    .search_path(space, relay, &on_suffix, &h, &budget, &mut self.piece)?
             };
             stats.accumulate(&o.stats);
             searches += 1;
@@ -623,14 +626,8 @@ where
                     to_go: &self.to_go,
                     goal,
                 };
-                self.search.search_path(
-                    &via,
-                    relay,
-                    &Target(goal),
-                    &h,
-                    &budget,
-                    &mut self.piece,
-                )?
+                self.search
+                    .search_path(&via, relay, &Target(goal), &h, &budget, &mut self.piece)?
             };
             stats.accumulate(&o.stats);
             searches += 1;
