@@ -173,6 +173,10 @@ fn find_map(dir: &Path, map_name: &str, base: &str) -> PathBuf {
         .clone()
 }
 
+/// The only cost model of a version-2 file's `cost` line that [`load`] accepts
+/// (whitespace-normalised): unit straight moves, √2 diagonals, octile heuristic.
+pub const DYNAMIC_COST_MODEL: &str = "1 octile";
+
 /// Reads a scenario file (v1 or v2, detected from its first line) and what it refers to,
 /// within [`Limits::default`].
 ///
@@ -256,7 +260,20 @@ pub fn load_with(
             })
         }
         ScenKind::Dynamic => {
+            if map_override.is_some() {
+                return Err(ScenarioError::new(format!(
+                    "{}: --map would do nothing here: a version-2 (dynamic) scenario has no map file (its grid starts all passable and changes by its patches); --map is for version-1 files",
+                    path.display()
+                )));
+            }
             let scen = parse_dynamic_scen_with(text, limits).map_err(|e| e.with_file(path))?;
+            if scen.cost_model != DYNAMIC_COST_MODEL {
+                return Err(ScenarioError::new(format!(
+                    "{}: cost model `{}` is not supported: the stored costs are checked against 8-connected unit-cost octile paths, declared as `cost {DYNAMIC_COST_MODEL}`",
+                    path.display(),
+                    scen.cost_model
+                )));
+            }
             let patches = read_patches_with(&dir.join(&scen.patch_file), limits)
                 .map_err(|e| ScenarioError::new(e.to_string()))?;
             Ok(ScenarioFile::Dynamic { scen, patches })

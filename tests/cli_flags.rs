@@ -167,7 +167,11 @@ fn every_inert_flag_is_an_error_naming_it() {
             case.name
         );
         if !problems.is_empty() {
-            failures.push(format!("{}: {} ({stderr:?})", case.name, problems.join(", ")));
+            failures.push(format!(
+                "{}: {} ({stderr:?})",
+                case.name,
+                problems.join(", ")
+            ));
         }
     }
     // Refused before any work: the demo wrote no pictures.
@@ -202,7 +206,16 @@ fn the_same_flags_where_they_apply_succeed() {
 fn replay_tables_is_checked_before_loading() {
     let dir = fixtures("cli_flags_tables");
     let (code, stdout, stderr) = run(
-        &["replay", "@room.scen", "--algo", "astar,da", "--tables", "dfa", "--max-cells", "10"],
+        &[
+            "replay",
+            "@room.scen",
+            "--algo",
+            "astar,da",
+            "--tables",
+            "dfa",
+            "--max-cells",
+            "10",
+        ],
         &dir,
     );
     assert_eq!(code, Some(2), "{stderr}");
@@ -218,4 +231,15 @@ fn case_names_are_unique() {
     names.dedup();
     assert_eq!(before, names.len(), "duplicate case names");
     let _ = ROOM;
+}
+
+/// The unknown-algorithm message is built from [`AlgoName::ALL`], so it cannot fall behind.
+#[test]
+fn unknown_replay_algorithm_lists_every_accepted_name() {
+    use adfa::replay::AlgoName;
+    let msg = AlgoName::parse_list("astar,foo").unwrap_err().to_string();
+    for a in AlgoName::ALL {
+        assert!(msg.contains(a.as_str()), "{msg} lacks {a}");
+        assert!(a.as_str().parse::<AlgoName>().is_ok());
+    }
 }

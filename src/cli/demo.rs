@@ -24,6 +24,19 @@ pub struct DemoArgs {
     json: bool,
 }
 
+impl DemoArgs {
+    /// Refuses flags that would do nothing (before the demo writes anything).
+    pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
+        if given.has("max_cells") {
+            return Err(super::inert(
+                "--max-cells",
+                "the demo plans on its embedded 320x200 map, which is never refused",
+            ));
+        }
+        Ok(())
+    }
+}
+
 pub fn run(args: DemoArgs) -> CliResult {
     let config = DemoConfig {
         seed: args.seed,

@@ -3,13 +3,14 @@
 //! Every command returns an exit code: 0 success, 1 a check failed (benchmark mismatches),
 //! 2 bad input. Errors are printed as one line on stderr, never as a panic.
 
-mod args;
+pub mod args;
 mod demo;
 mod plan;
 mod replay;
 mod scen;
 
-use clap::{Parser, Subcommand};
+use clap::parser::ValueSource;
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::ffi::OsString;
 use std::fmt;
 
@@ -41,12 +42,48 @@ macro_rules! from_error {
         }
     )*};
 }
+pub use plan::{parse_connectivity, parse_non_negative, parse_positive};
+
 from_error!(
     adfa_search_core::SearchError,
     adfa_grid_maps::GridError,
     adfa_grid_maps::movingai::ParseError,
     serde_json::Error
 );
+
+/// The flags typed on the command line (not defaulted), by clap id (the field name, e.g.
+/// `eps_schedule`): what the commands' `validate` checks for flags that would do nothing.
+#[derive(Debug, Default, Clone)]
+pub struct Given(Vec<String>);
+
+impl Given {
+    /// The flags of `matches` (and of its subcommand's matches) set on the command line.
+    pub fn from_matches(matches: &clap::ArgMatches) -> Self {
+        let mut ids = Vec::new();
+        let mut collect = |m: &clap::ArgMatches| {
+            for id in m.ids() {
+                if m.value_source(id.as_str()) == Some(ValueSource::CommandLine) {
+                    ids.push(id.as_str().to_string());
+                }
+            }
+        };
+        collect(matches);
+        if let Some((_, sub)) = matches.subcommand() {
+            collect(sub);
+        }
+        Given(ids)
+    }
+
+    /// Whether the flag with clap id `id` was typed.
+    pub fn has(&self, id: &str) -> bool {
+        self.0.iter().any(|g| g == id)
+    }
+}
+
+/// An inert-flag error: `flag` would do nothing; `hint` says what makes it meaningful.
+pub(crate) fn inert(flag: &str, hint: &str) -> CliError {
+    CliError::new(format!("{flag} would do nothing here: {hint}"))
+}
 
 /// Result of a command: its exit code, or an error (exit 2).
 pub type CliResult = Result<i32, CliError>;
@@ -110,8 +147,11 @@ where
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    let cli = match Cli::try_parse_from(args) {
-        Ok(cli) => cli,
+    let parsed = Cli::command()
+        .try_get_matches_from(args)
+        .and_then(|m| Cli::from_arg_matches(&m).map(|cli| (cli, Given::from_matches(&m))));
+    let (cli, given) = match parsed {
+        Ok(p) => p,
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
@@ -129,11 +169,12 @@ where
     let limits = cli
         .max_cells
         .map_or_else(adfa_grid_maps::Limits::default, adfa_grid_maps::Limits::new);
+    // Every command checks its flags before any work: one that would do nothing is an error.
     let result = match cli.command {
-        Command::Demo(a) => demo::run(a),
-        Command::Plan(a) => plan::run(a, &limits),
-        Command::Scen(a) => scen::run(a, &limits),
-        Command::Replay(a) => replay::run(a, &limits),
+        Command::Demo(a) => a.validate(&given).and_then(|()| demo::run(a)),
+        Command::Plan(a) => a.validate(&given).and_then(|()| plan::run(a, &limits)),
+        Command::Scen(a) => a.validate(&given).and_then(|()| scen::run(a, &limits)),
+        Command::Replay(a) => a.validate(&given).and_then(|()| replay::run(a, &limits)),
     };
     match result {
         Ok(code) => code,

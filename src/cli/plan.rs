@@ -129,6 +129,136 @@ pub struct PlanArgs {
     json: bool,
 }
 
+impl PlanArgs {
+    /// Refuses combinations in which a flag would do nothing, before any file is read: one
+    /// line naming the flag and saying what would make it meaningful.
+    pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
+        use super::inert;
+        let anytime = matches!(self.algo, Algo::Ara | Algo::Adfa);
+        if given.has("eps") && self.algo != Algo::Wastar {
+            return Err(inert(
+                "--eps",
+                if anytime {
+                    "it is the weight of --algo wastar (ara and adfa take --eps-schedule)"
+                } else {
+                    "it is the weight of --algo wastar"
+                },
+            ));
+        }
+        if given.has("eps_schedule") && !anytime {
+            return Err(inert(
+                "--eps-schedule",
+                "it is the schedule of --algo ara or adfa (wastar takes --eps)",
+            ));
+        }
+        if given.has("at_least_one") {
+            if !anytime {
+                return Err(inert(
+                    "--at-least-one",
+                    "it applies to --algo ara or adfa with --time-limit",
+                ));
+            }
+            if self.time_limit.is_none() {
+                return Err(inert(
+                    "--at-least-one",
+                    "without --time-limit the search always runs to its first solution; add --time-limit",
+                ));
+            }
+        }
+        if self.graph.is_some() {
+            const GRID_ONLY: [(&str, &str); 12] = [
+                ("start", "--start"),
+                ("goal", "--goal"),
+                ("svg", "--svg"),
+                ("footprint", "--footprint"),
+                ("resolution", "--resolution"),
+                ("connectivity", "--connectivity"),
+                ("layer", "--layer"),
+                ("body", "--body"),
+                ("lattice", "--lattice"),
+                ("f0", "--f0"),
+                ("f1", "--f1"),
+                ("rings", "--rings"),
+            ];
+            if let Some((_, flag)) = GRID_ONLY.iter().find(|(id, _)| given.has(id)) {
+                return Err(inert(
+                    flag,
+                    "it applies to plans on a map (--map), not to --graph",
+                ));
+            }
+            if self.algo == Algo::Adfa {
+                return Err(CliError::new(
+                    "--algo adfa needs a map (ADFA* is ARA* over the FA* obstacle level of a grid); on a --graph it would be plain ARA*: use --algo ara",
+                ));
+            }
+            return Ok(());
+        }
+        for (id, flag) in [("start_node", "--start-node"), ("goal_node", "--goal-node")] {
+            if given.has(id) {
+                return Err(inert(
+                    flag,
+                    "it names a node of --graph; plans on a map take --start/--goal",
+                ));
+            }
+        }
+        let levels = [("f0", "--f0"), ("f1", "--f1"), ("rings", "--rings")];
+        let level_given = levels.iter().find(|(id, _)| given.has(id)).map(|(_, f)| *f);
+        if self.footprint.is_none() {
+            for (id, flag) in [("layer", "--layer"), ("body", "--body")] {
+                if given.has(id) {
+                    return Err(inert(
+                        flag,
+                        "it applies to footprint plans: add --footprint LENGTHxWIDTH --resolution R",
+                    ));
+                }
+            }
+            if let Some(flag) = level_given.filter(|_| self.algo != Algo::Adfa) {
+                return Err(inert(
+                    flag,
+                    "a point robot has no cost layer but with --algo adfa (the paper's F0/F1 rings); or plan a body with --footprint",
+                ));
+            }
+            return Ok(());
+        }
+        if self.lattice {
+            if given.has("body") {
+                return Err(inert(
+                    "--body",
+                    "--lattice always checks the exact body at every heading",
+                ));
+            }
+            if given.has("connectivity") {
+                return Err(inert(
+                    "--connectivity",
+                    "--lattice plans have their own moves (16 headings, turns in place)",
+                ));
+            }
+        } else if self.connectivity == 4 {
+            return Err(CliError::new(
+                "--connectivity 4 does not apply to footprint plans: they are 8-connected (--lattice has its own moves)",
+            ));
+        }
+        match self.layer {
+            LayerChoice::None => {
+                if let Some(flag) = level_given {
+                    return Err(inert(
+                        flag,
+                        "--layer none has no levels; use --layer paper (or inflation, for --f0 and --rings)",
+                    ));
+                }
+            }
+            LayerChoice::Inflation if given.has("f1") => {
+                return Err(inert(
+                    "--f1",
+                    "the inflation layer has no corner level (--f0 is its peak, --rings its width); --f1 is for --layer paper",
+                ));
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
 /// Parses a connectivity: 4 or 8.
 pub fn parse_connectivity(s: &str) -> Result<u8, String> {
     match s.trim() {

@@ -95,6 +95,92 @@ pub struct ReplayArgs {
     json: bool,
 }
 
+impl ReplayArgs {
+    /// Refuses flags that would do nothing for the algorithms of `--algo`, and a `--tables`
+    /// that names none of them, before the scen file is read.
+    pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
+        use super::inert;
+        let algos =
+            AlgoName::parse_list(&self.algo).map_err(|e| CliError::new(format!("--algo: {e}")))?;
+        let any = |names: &[AlgoName]| names.iter().any(|a| algos.contains(a));
+        let anytime = any(&[AlgoName::Ara, AlgoName::Adfa]);
+        let checks: [(&str, &str, bool, &str); 8] = [
+            (
+                "time_limit",
+                "--time-limit",
+                anytime,
+                "it limits the searches of ara and adfa only: add one of them to --algo",
+            ),
+            (
+                "eps_schedule",
+                "--eps-schedule",
+                anytime,
+                "it is the schedule of ara and adfa only: add one of them to --algo",
+            ),
+            (
+                "radius",
+                "--radius",
+                any(&[AlgoName::Dfa, AlgoName::Adfa]),
+                "it dilates the obstacle level of dfa and adfa only: add one of them to --algo",
+            ),
+            (
+                "relay",
+                "--relay",
+                any(&[AlgoName::Da, AlgoName::Dfa, AlgoName::Adfa]),
+                "it applies to the splicing replanners da, dfa and adfa: add one of them to --algo",
+            ),
+            (
+                "splice",
+                "--splice",
+                any(&[AlgoName::Da, AlgoName::Dfa, AlgoName::Adfa]),
+                "it applies to the splicing replanners da, dfa and adfa: add one of them to --algo",
+            ),
+            (
+                "vanish",
+                "--vanish",
+                self.blobs > 0,
+                "with --blobs 0 no obstacle ever appears, so none vanishes",
+            ),
+            (
+                "blob_radius",
+                "--blob-radius",
+                self.blobs > 0,
+                "with --blobs 0 no obstacle ever appears",
+            ),
+            (
+                "seed",
+                "--seed",
+                self.blobs > 0,
+                "with --blobs 0 no obstacle ever appears, and the seed only places obstacles",
+            ),
+        ];
+        if let Some((_, flag, _, hint)) = checks
+            .iter()
+            .find(|(id, _, applies, _)| !applies && given.has(id))
+        {
+            return Err(inert(flag, hint));
+        }
+        if let Some(other) = &self.tables {
+            if self.json {
+                return Err(inert(
+                    "--tables",
+                    "the tables are printed with the text output, not with --json",
+                ));
+            }
+            let name: AlgoName = other
+                .parse()
+                .map_err(|e| CliError::new(format!("--tables: {e}")))?;
+            if !algos.contains(&name) {
+                return Err(CliError::new(format!(
+                    "--tables {other}: not among --algo {} (the tables compare the first algorithm of --algo with another one of them)",
+                    self.algo
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
 pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
     if !(0.0..=1.0).contains(&args.vanish) {
         return Err(CliError::new(format!(

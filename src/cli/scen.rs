@@ -36,6 +36,17 @@ pub struct ScenArgs {
     json: bool,
 }
 
+impl ScenArgs {
+    /// Refuses flags that would do nothing, before any file is read (`--map` with a
+    /// version-2 file is refused by the loader, which knows the file's kind).
+    pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
+        if given.has("eps") && self.algo != Algo::Wastar {
+            return Err(super::inert("--eps", "it is the weight of --algo wastar"));
+        }
+        Ok(())
+    }
+}
+
 /// Parses a worker count: 1 to [`MAX_JOBS`].
 fn parse_jobs(s: &str) -> Result<usize, String> {
     match s.trim().parse::<usize>() {

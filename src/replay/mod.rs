@@ -99,6 +99,12 @@ impl AlgoName {
         }
     }
 
+    /// Every accepted name, comma-separated, in the order of [`AlgoName::ALL`]
+    /// (`"astar, da, dfa, dstar-lite, ara, adfa"`).
+    pub fn names() -> String {
+        AlgoName::ALL.map(AlgoName::as_str).join(", ")
+    }
+
     /// Parses a comma-separated list (`"astar,da"`), dropping repeats.
     ///
     /// # Errors
@@ -312,7 +318,7 @@ pub enum ReplayError {
     #[error("no algorithm given (choose from astar, da, dfa, dstar-lite)")]
     NoAlgorithms,
     /// An algorithm name that does not exist.
-    #[error("unknown algorithm `{0}` (choose from astar, da, dfa, dstar-lite)")]
+    #[error("unknown algorithm `{0}` (choose from {names})", names = AlgoName::names())]
     UnknownAlgorithm(String),
     /// A parameter out of range.
     #[error("invalid {name}: {reason}")]
