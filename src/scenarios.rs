@@ -173,6 +173,25 @@ fn find_map(dir: &Path, map_name: &str, base: &str) -> PathBuf {
         .clone()
 }
 
+/// Where the map named by a v1 scen's map column is, for a scen file in `scen_dir`: the file
+/// [`load`] would read (without `--map`). The fuzz target `scen_map` and the property tests
+/// call this.
+///
+/// # Errors
+/// When no candidate is an existing file: the message names the first candidate.
+pub fn resolve_map(scen_dir: &Path, column: &str) -> Result<PathBuf, ScenarioError> {
+    let base = column.rsplit(['/', '\\']).next().unwrap_or(column);
+    let found = find_map(scen_dir, column, base);
+    if found.is_file() {
+        Ok(found)
+    } else {
+        Err(ScenarioError::new(format!(
+            "map '{column}' not found at {}",
+            found.display()
+        )))
+    }
+}
+
 /// The only cost model of a version-2 file's `cost` line that [`load`] accepts
 /// (whitespace-normalised): unit straight moves, √2 diagonals, octile heuristic.
 pub const DYNAMIC_COST_MODEL: &str = "1 octile";

@@ -48,31 +48,45 @@ pub fn free_cell(grid: &GridMap, (x, y): (i64, i64), what: &str) -> Result<Cell,
 /// Zero is valid: the search reports that no solution was found in time (or, with
 /// `--at-least-one`, returns the first one).
 pub fn parse_duration(s: &str) -> Result<std::time::Duration, String> {
+    const YEAR_SECS: u64 = 86_400 * 365;
     let t = s.trim();
-    let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
-        (n, 1e-3)
+    let (num, nanos_per_unit) = if let Some(n) = t.strip_suffix("ms") {
+        (n, 1_000_000)
     } else if let Some(n) = t.strip_suffix("us") {
-        (n, 1e-6)
+        (n, 1_000)
     } else if let Some(n) = t.strip_suffix('s') {
-        (n, 1.0)
+        (n, 1_000_000_000)
     } else if t == "0" {
-        ("0", 1.0)
+        ("0", 1_000_000_000)
     } else {
         return Err(format!("'{s}' is not a duration (use e.g. 20ms, 1.5s)"));
     };
-    let v: f64 = num
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}' is not a duration"))?;
-    let secs = v * scale;
-    if !secs.is_finite() || !(0.0..=86_400.0 * 365.0).contains(&secs) {
-        return Err(format!("duration '{s}' must be between 0 and one year"));
+    let out_of_range = || format!("duration '{s}' must be between 0 and one year");
+    let num = num.trim();
+    // Whole numbers exactly (`1500ms` is 1.5 s to the nanosecond), others through f64.
+    let nanos = match num.parse::<u64>() {
+        Ok(n) => n.checked_mul(nanos_per_unit).ok_or_else(out_of_range)?,
+        Err(_) => {
+            let v: f64 = num
+                .parse()
+                .map_err(|_| format!("'{s}' is not a duration"))?;
+            let secs = v * (nanos_per_unit as f64 * 1e-9);
+            if !secs.is_finite() || !(0.0..=YEAR_SECS as f64).contains(&secs) {
+                return Err(out_of_range());
+            }
+            let d = std::time::Duration::from_secs_f64(secs);
+            u64::try_from(d.as_nanos()).map_err(|_| out_of_range())?
+        }
+    };
+    if nanos > YEAR_SECS * 1_000_000_000 {
+        return Err(out_of_range());
     }
-    Ok(std::time::Duration::from_secs_f64(secs))
+    Ok(std::time::Duration::from_nanos(nanos))
 }
 
-/// Parses an ε schedule: decreasing numbers from [`MAX_EPS`] down to 1, ending at 1
-/// (`2.5,1.5,1`).
+/// Parses an ε schedule: strictly decreasing numbers from at most [`MAX_EPS`] down to at
+/// least 1 (`2.5,1.5,1`). The last step is the bound the search ends with: usually 1
+/// (optimal), but `3,2` is valid (stop at a path within 2 × optimal).
 pub fn parse_schedule(s: &str) -> Result<adfa_search_core::EpsList, String> {
     let list = s
         .parse::<adfa_search_core::EpsList>()

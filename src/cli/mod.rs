@@ -42,7 +42,10 @@ macro_rules! from_error {
         }
     )*};
 }
-pub use plan::{parse_connectivity, parse_non_negative, parse_positive};
+pub use plan::{
+    ImprovementReport, MAX_LEVEL, PlanReport, parse_connectivity, parse_non_negative,
+    parse_positive,
+};
 
 from_error!(
     adfa_search_core::SearchError,

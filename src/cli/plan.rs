@@ -88,7 +88,8 @@ pub struct PlanArgs {
     /// Heuristic weight ε for `wastar` (≥ 1).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
-    /// ε schedule of `ara` and `adfa`: decreasing numbers ending at 1.
+    /// ε schedule of `ara` and `adfa`: decreasing numbers ≥ 1; the last is the final bound
+    /// (usually 1).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
     /// Wall-clock limit of the search (e.g. 20ms, at least 1us).

@@ -123,8 +123,10 @@ pub struct QueryRow {
 /// Serialises to exactly the keys `replans`, `reached_goal`, `invalid_paths`, `expansions`,
 /// `expansion_ratio_vs_astar`, `cost_ratio_mean`, `cost_ratio_max`, `seconds`, each a map
 /// from algorithm name to value (each algorithm replays its own robot, so counts such as
-/// `replans` differ between algorithms). Ratios without data are `null`; an infinite
-/// expansion ratio (an algorithm that expanded nothing) is written as `null` too.
+/// `replans` differ between algorithms). Ratios without data are `null`; an infinite ratio
+/// is written as `null` too (expansion ratio: an algorithm that expanded nothing, told apart
+/// by `expansions` = 0; cost ratio: a path of positive cost where the optimum was 0). The
+/// README's command-line section lists every key that can be `null`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ReplayReport {
     /// Update calls per algorithm.
