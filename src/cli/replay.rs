@@ -104,7 +104,7 @@ impl ReplayArgs {
             AlgoName::parse_list(&self.algo).map_err(|e| CliError::new(format!("--algo: {e}")))?;
         let any = |names: &[AlgoName]| names.iter().any(|a| algos.contains(a));
         let anytime = any(&[AlgoName::Ara, AlgoName::Adfa]);
-        let checks: [(&str, &str, bool, &str); 8] = [
+        let checks: [(&str, &str, bool, &str); 9] = [
             (
                 "time_limit",
                 "--time-limit",
@@ -152,6 +152,12 @@ impl ReplayArgs {
                 "--seed",
                 self.blobs > 0,
                 "with --blobs 0 no obstacle ever appears, and the seed only places obstacles",
+            ),
+            (
+                "sensor",
+                "--sensor",
+                self.blobs > 0,
+                "with --blobs 0 no obstacle ever appears, and --sensor only says where they do",
             ),
         ];
         if let Some((_, flag, _, hint)) = checks
