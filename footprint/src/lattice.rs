@@ -164,6 +164,11 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
         self.checker
     }
 
+    /// The action costs.
+    pub fn costs(&self) -> LatticeCosts<C> {
+        self.costs
+    }
+
     /// The admissible Euclidean heuristic to `goal`.
     pub fn euclidean(&self, goal: Cell) -> LatticeEuclidean<C> {
         let i = goal.index();

@@ -22,6 +22,7 @@
 
 mod body;
 mod checker;
+mod cost_to_go;
 mod error;
 mod footprint;
 mod grid;
@@ -32,6 +33,7 @@ mod stencil;
 
 pub use body::CONTACT_TOLERANCE;
 pub use checker::{CollisionChecker, ObstacleIndex};
+pub use cost_to_go::{LatticeCostToGo, LatticeHeuristic, NoLayer};
 pub use error::FootprintError;
 pub use footprint::Footprint;
 pub use grid::FootprintGrid;

@@ -252,6 +252,15 @@ impl PoseChecker {
         d >= self.r_in && d <= self.pose_out
     }
 
+    /// Whether the reference point at `cell` keeps the inscribed radius from every obstacle
+    /// (the distance-field test [`PoseChecker::pose_free`] and [`PoseChecker::turn_free`]
+    /// run first): necessary for the body to be free there at any heading, so a cell where it
+    /// fails carries no free pose. `cell` must belong to the grid.
+    #[inline(always)]
+    pub fn may_stand(&self, cell: Cell) -> bool {
+        self.field.raw()[cell.index()] >= self.r_in
+    }
+
     #[inline(always)]
     fn xy(&self, i: usize) -> (f64, f64) {
         (

@@ -1,0 +1,363 @@
+//! [`LatticeCostToGo`]: an obstacle-aware lattice heuristic, a 2D cost-to-go from the goal
+//! computed lazily by a resumable backward A* (reverse resumable A*, Silver 2005).
+//!
+//! # Admissibility
+//!
+//! The 2D graph has one node per map cell and, from each cell `u`, one move per lattice
+//! heading `h` to `u + PRIMITIVES[h]`, costing `forward[h] + entry(v)` (the lattice's forward
+//! cost of that heading plus the cost layer's entry cost of the target `v`). A cell may be
+//! used when it is free on the grid and its distance-field value (the checker's own field) is
+//! at least the inscribed radius the checker tests against
+//! ([`PoseChecker::may_stand`]); a move needs both ends usable and the target enterable by the
+//! layer. `h2d(c)` is the cheapest 2D cost from `c` to the goal cell.
+//!
+//! *Claim*: for every lattice pose `(c, θ)`, `h2d(c)` ≤ the lattice cost from `(c, θ)` to the
+//! goal cell (at any heading), with the same costs and the same layer
+//! ([`OnCell`](crate::OnCell)).
+//!
+//! *Proof*: take any lattice path `(c0, θ0) → … → (ck, θk)` with `ck` the goal. Every pose on
+//! it is a valid lattice node, so the pose is free, so [`PoseChecker::pose_free`] held, which
+//! first rejects every cell whose field value is below the inscribed radius (the same test as
+//! `may_stand`), and the lattice also needs the cell free on the grid: every cell of the path
+//! is usable in 2D. Each step is either a turn in place (same cell, cost `turn + entry(c)`,
+//! both ≥ 0) or a forward move `(u, h) → (u + PRIMITIVES[h], h)` costing
+//! `forward[h] + entry(v)`, exactly the cost of the 2D move from `u` along `h`, which exists
+//! in 2D since both ends are usable and `v` was enterable. Deleting the turns maps the lattice
+//! path to a 2D path from `c0` to the goal whose cost is the lattice cost minus the (non-
+//! negative) turn costs, so `h2d(c0)` ≤ the lattice cost. ∎
+//!
+//! It is also consistent on the lattice: a forward move changes `h2d` by at most its cost
+//! (triangle inequality in 2D, the same move exists there), a turn leaves it unchanged and
+//! costs ≥ 0. The maximum with the (consistent) Euclidean heuristic stays consistent, so A*
+//! with it returns optimal lattice costs and never reopens.
+//!
+//! (An 8-connected grid distance would not do: the lattice's knight moves cost √5 where
+//! the grid charges 1 + √2 for the same displacement.)
+//!
+//! # Laziness
+//!
+//! The backward search runs A* from the goal towards the lattice query's start cell (with the
+//! Euclidean distance to that cell as its consistent heuristic), and is resumed only until the
+//! cell whose estimate is asked for is closed: closed cells carry exact 2D costs. A cell the
+//! goal cannot reach is known once the backward open list empties; its estimate is
+//! `C::max_value()`. The state lives in flat arrays with generation stamps (no clearing, no
+//! hashing); the heap is reused between queries.
+
+use crate::headings::{HEADINGS, PRIMITIVES};
+use crate::{LatticeEuclidean, LatticePose, LatticeSpace, PoseChecker};
+use adfa_grid_maps::{Cell, GridMap};
+use adfa_search_core::{Cost, Heuristic, NodeCost};
+use core::cell::RefCell;
+use core::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// The layer "every cell costs nothing to enter", for lattice plans without a cost layer.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct NoLayer;
+
+impl<C: Cost> NodeCost<Cell, C> for NoLayer {
+    #[inline(always)]
+    fn entry_cost(&self, _node: Cell) -> Option<C> {
+        Some(C::zero())
+    }
+}
+
+#[derive(Debug)]
+struct Backward<C> {
+    g: Vec<C>,
+    /// `2·generation` = seen (open) this generation, `2·generation + 1` = closed.
+    stamp: Vec<u32>,
+    generation: u32,
+    heap: BinaryHeap<Reverse<(u64, u32)>>,
+    goal: Option<Cell>,
+    toward: Cell,
+    forward: Vec<C>,
+    exhausted: bool,
+    expansions: u64,
+    searches: u64,
+}
+
+/// A reusable obstacle-aware heuristic for [`LatticeSpace`] queries: `max(Euclidean, h2d)`,
+/// with `h2d` the lazily computed 2D cost-to-go from the goal described in the
+/// [module docs](self) (admissible and consistent, proof there).
+///
+/// Keep one per map: [`LatticeCostToGo::heuristic`] hands out the heuristic of one query and
+/// keeps the backward search while the goal (and the backward target) stay the same, so
+/// replans towards the same goal only pay for the cells the earlier searches did not reach.
+/// After the map, the layer or the costs change, call [`LatticeCostToGo::reset`] (the next
+/// query starts a fresh backward search; a lazy one costs about one point A* search).
+///
+/// Memory: one cost and one stamp per padded cell (8–12 bytes for `u32`/`f64`), plus the
+/// heap. Nothing is allocated per expansion once the heap has grown.
+///
+/// ```
+/// use adfa_footprint::{CellGoal, Footprint, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer, PoseChecker};
+/// use adfa_grid_maps::GridMap;
+/// use adfa_search_core::{Engine, SearchParams};
+/// let mut grid = GridMap::new(40, 30).unwrap();
+/// for y in 0..24 { grid.set_free(20, y, false).unwrap(); } // a wall with a gap at the top
+/// let fp = Footprint::new(0.5, 0.3, 0.1).unwrap();
+/// let checker = PoseChecker::new(&grid, &fp).unwrap();
+/// let space = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25)).unwrap();
+/// let start = LatticePose { cell: grid.cell(5, 5).unwrap(), heading: 0 };
+/// let goal = grid.cell(34, 5).unwrap();
+/// let ctg = LatticeCostToGo::new(&grid);
+/// let h = ctg.heuristic(&space, NoLayer, goal, start.cell);
+/// let fast = Engine::new().search(&space, start, &CellGoal(goal), &h, &SearchParams::astar()).unwrap();
+/// let slow = Engine::new()
+///     .search(&space, start, &CellGoal(goal), &space.euclidean(goal), &SearchParams::astar())
+///     .unwrap();
+/// assert_eq!(fast.path.as_ref().map(|p| p.cost), slow.path.as_ref().map(|p| p.cost));
+/// assert!(fast.stats.expanded < slow.stats.expanded);
+/// ```
+#[derive(Debug)]
+pub struct LatticeCostToGo<C> {
+    inner: RefCell<Backward<C>>,
+    stride: usize,
+    width: i64,
+    height: i64,
+}
+
+impl<C: Cost> LatticeCostToGo<C> {
+    /// Storage for the cost-to-go on `grid` (nothing is searched yet).
+    pub fn new(grid: &GridMap) -> Self {
+        let n = grid.padded_len();
+        LatticeCostToGo {
+            inner: RefCell::new(Backward {
+                g: vec![C::zero(); n],
+                stamp: vec![0; n],
+                generation: 1,
+                heap: BinaryHeap::new(),
+                goal: None,
+                toward: Cell::from_index(0),
+                forward: Vec::new(),
+                exhausted: false,
+                expansions: 0,
+                searches: 0,
+            }),
+            stride: grid.stride(),
+            width: i64::from(grid.width()),
+            height: i64::from(grid.height()),
+        }
+    }
+
+    /// Forgets the backward search (call after the map, the layer or the costs changed; also
+    /// cheap: one generation step, no clearing).
+    pub fn reset(&mut self) {
+        self.inner.get_mut().restart();
+    }
+
+    /// Cells expanded by the backward searches since construction (all queries).
+    pub fn expansions(&self) -> u64 {
+        self.inner.borrow().expansions
+    }
+
+    /// Backward searches started since construction (a query towards a kept goal starts none).
+    pub fn searches(&self) -> u64 {
+        self.inner.borrow().searches
+    }
+
+    /// The heuristic of a lattice query on `space` (with `layer` as the lattice's
+    /// [`OnCell`](crate::OnCell) layer, or [`NoLayer`]) to `goal`, started from `start`
+    /// (a new backward search heads there). The backward search is kept when the goal and
+    /// the forward costs are those of the previous call, even from another start (it keeps
+    /// heading for the first start; closed cells stay exact whatever the order, as in
+    /// Silver's reverse resumable A*); otherwise it restarts.
+    ///
+    /// `space` and `layer` must be the ones of the previous calls for the kept search to be
+    /// valid (call [`LatticeCostToGo::reset`] when they changed); a grid of another size
+    /// than the one given to [`LatticeCostToGo::new`] restarts nothing but makes every
+    /// estimate zero (still admissible).
+    pub fn heuristic<'h, 'a, L: NodeCost<Cell, C>>(
+        &'h self,
+        space: &'h LatticeSpace<'a, C>,
+        layer: L,
+        goal: Cell,
+        start: Cell,
+    ) -> LatticeHeuristic<'h, 'a, C, L> {
+        let grid = space.grid();
+        let same_grid = grid.stride() == self.stride
+            && i64::from(grid.width()) == self.width
+            && i64::from(grid.height()) == self.height;
+        let forward: [C; HEADINGS] = space.costs().forward;
+        let toward = {
+            let mut b = self.inner.borrow_mut();
+            let keep = b.goal == Some(goal)
+                && b.forward.len() == HEADINGS
+                && b.forward.iter().zip(forward.iter()).all(|(a, c)| a == c);
+            if !keep && same_grid {
+                b.restart();
+                b.goal = Some(goal);
+                b.toward = start;
+                b.forward = forward.to_vec();
+                b.searches += 1;
+                let gi = goal.index();
+                if gi < b.g.len()
+                    && may_use(grid, space.checker(), goal)
+                    && layer.entry_cost(goal).is_some()
+                {
+                    let generation = b.generation;
+                    b.g[gi] = C::zero();
+                    b.stamp[gi] = 2 * generation;
+                    let k = self.back_h(goal, start, space);
+                    b.heap.push(Reverse((k.key(), gi as u32)));
+                } else {
+                    b.exhausted = true;
+                }
+            }
+            b.toward
+        };
+        LatticeHeuristic {
+            ctg: self,
+            space,
+            layer,
+            euclid: space.euclidean(goal),
+            back: space.euclidean(toward),
+            forward,
+            goal,
+            valid: same_grid,
+        }
+    }
+
+    /// Euclidean distance from `c` to the backward target, scaled and floored like
+    /// [`LatticeEuclidean`] (consistent on the 2D graph).
+    fn back_h(&self, c: Cell, toward: Cell, space: &LatticeSpace<'_, C>) -> C {
+        space.euclidean(toward).estimate(LatticePose {
+            cell: c,
+            heading: 0,
+        })
+    }
+
+    #[inline(always)]
+    fn xy(&self, i: usize) -> (i64, i64) {
+        (
+            (i % self.stride) as i64 - 1,
+            (i / self.stride) as i64 - 1,
+        )
+    }
+}
+
+#[inline(always)]
+fn may_use(grid: &GridMap, checker: &PoseChecker, c: Cell) -> bool {
+    grid.is_free(c) && checker.may_stand(c)
+}
+
+impl<C: Cost> Backward<C> {
+    fn restart(&mut self) {
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 || self.generation >= u32::MAX / 2 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.generation = 1;
+        }
+        self.heap.clear();
+        self.goal = None;
+        self.exhausted = false;
+    }
+}
+
+/// The heuristic of one lattice query, from [`LatticeCostToGo::heuristic`]: the maximum of
+/// the Euclidean heuristic and the lazily computed 2D cost-to-go (admissible, consistent).
+#[derive(Debug)]
+pub struct LatticeHeuristic<'h, 'a, C, L> {
+    ctg: &'h LatticeCostToGo<C>,
+    space: &'h LatticeSpace<'a, C>,
+    layer: L,
+    euclid: LatticeEuclidean<C>,
+    back: LatticeEuclidean<C>,
+    forward: [C; HEADINGS],
+    goal: Cell,
+    valid: bool,
+}
+
+impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
+    /// The 2D cost-to-go of `cell` (`None`: the goal cannot be reached from it in 2D, so not
+    /// on the lattice either), resuming the backward search as far as needed.
+    pub fn cost_to_go(&self, cell: Cell) -> Option<C> {
+        if !self.valid {
+            return Some(C::zero());
+        }
+        let ctg = self.ctg;
+        let mut guard = ctg.inner.borrow_mut();
+        let b = &mut *guard;
+        let i = cell.index();
+        if i >= b.stamp.len() {
+            return None;
+        }
+        let closed = 2 * b.generation + 1;
+        if b.stamp[i] == closed {
+            return Some(b.g[i]);
+        }
+        if b.exhausted {
+            return None;
+        }
+        let grid = self.space.grid();
+        let checker = self.space.checker();
+        let stride = ctg.stride as isize;
+        let back = &self.back;
+        while let Some(Reverse((_, vi))) = b.heap.pop() {
+            let v = vi as usize;
+            if b.stamp[v] == closed {
+                continue; // stale entry
+            }
+            b.stamp[v] = closed;
+            b.expansions += 1;
+            let gv = b.g[v];
+            let vc = Cell::from_index(v);
+            // Every 2D move into `v` pays `entry(v)` (`v` is enterable: it was pushed).
+            let extra = self.layer.entry_cost(vc).unwrap_or_else(C::zero);
+            let (vx, vy) = ctg.xy(v);
+            for h in 0..HEADINGS {
+                let (dx, dy) = PRIMITIVES[h];
+                let (ux, uy) = (vx - i64::from(dx), vy - i64::from(dy));
+                if ux < 0 || uy < 0 || ux >= ctg.width || uy >= ctg.height {
+                    continue;
+                }
+                let u = (v as isize - (dx as isize + dy as isize * stride)) as usize;
+                let st = b.stamp[u];
+                if st == closed {
+                    continue;
+                }
+                let uc = Cell::from_index(u);
+                if !may_use(grid, checker, uc) {
+                    continue;
+                }
+                let ng = gv.add_saturating(self.forward[h]).add_saturating(extra);
+                if st != 2 * b.generation || ng < b.g[u] {
+                    b.g[u] = ng;
+                    b.stamp[u] = 2 * b.generation;
+                    let k = ng.add_saturating(back.estimate(LatticePose {
+                        cell: uc,
+                        heading: 0,
+                    }));
+                    b.heap.push(Reverse((k.key(), u as u32)));
+                }
+            }
+            if v == i {
+                return Some(gv);
+            }
+        }
+        b.exhausted = true;
+        None
+    }
+
+}
+
+impl<C: Cost, L: NodeCost<Cell, C>> Heuristic<LatticePose, C> for LatticeHeuristic<'_, '_, C, L> {
+    #[inline]
+    fn estimate(&self, node: LatticePose) -> C {
+        if node.cell == self.goal {
+            return C::zero();
+        }
+        let e = self.euclid.estimate(node);
+        match self.cost_to_go(node.cell) {
+            Some(d) => {
+                if d > e {
+                    d
+                } else {
+                    e
+                }
+            }
+            None => C::max_value(),
+        }
+    }
+}
