@@ -4,12 +4,12 @@
 //! (printed once) the share of expanded cells that needed exact collision tests.
 
 use adfa_footprint::{
-    CellGoal, ExactTest, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace,
-    PoseChecker,
+    CellGoal, ExactTest, Footprint, FootprintGrid, LatticeCostToGo, LatticeCosts, LatticePose,
+    LatticeSpace, NoLayer, PoseChecker,
 };
 use adfa_grid_maps::{
-    Boundary, Cell, DistanceField, GridMap, GridSpace, Inflation, InflationParams, MoveCosts,
-    ObstacleLevel, Octile,
+    Boundary, Cell, Dilation, DistanceField, GridMap, GridSpace, Inflation, InflationParams,
+    MoveCosts, ObstacleLevel, Octile,
 };
 use adfa_search_core::{Engine, Observer, SearchParams, Target};
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
@@ -297,5 +297,277 @@ fn benches(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(footprint_benches, benches);
+/// A Moving AI map and scenario from `ADFA_BENCH_DATA` (None, with a note, when absent).
+fn load_scen(name: &str) -> Option<(GridMap, Vec<((u32, u32), (u32, u32))>)> {
+    let dir = std::env::var("ADFA_BENCH_DATA")
+        .unwrap_or_else(|_| "../shared/benchmarks/movingai".to_string());
+    let dir = std::path::Path::new(&dir);
+    let grid = match adfa_grid_maps::movingai::read_map(&dir.join(format!("{name}.map"))) {
+        Ok(g) => g,
+        Err(e) => {
+            eprintln!("skipping {name}: {e} (set ADFA_BENCH_DATA)");
+            return None;
+        }
+    };
+    let text = std::fs::read_to_string(dir.join(format!("{name}.map.scen"))).ok()?;
+    let qs = text
+        .lines()
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            if f.len() < 9 {
+                return None;
+            }
+            let n = |i: usize| f[i].parse::<u32>().ok();
+            Some(((n(4)?, n(5)?), (n(6)?, n(7)?)))
+        })
+        .collect();
+    Some((grid, qs))
+}
+
+/// The CLI's start heading: the free heading pointing most directly at the goal.
+fn start_pose(grid: &GridMap, pc: &PoseChecker, s: Cell, g: Cell) -> Option<LatticePose> {
+    let ((sx, sy), (gx, gy)) = (grid.xy(s), grid.xy(g));
+    let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
+    let gap = |a: f64| {
+        let d = (a - want).rem_euclid(std::f64::consts::TAU);
+        d.min(std::f64::consts::TAU - d)
+    };
+    (0..adfa_footprint::HEADINGS)
+        .filter(|&h| pc.pose_free(s, h))
+        .min_by(|&a, &b| {
+            gap(adfa_footprint::heading_angle(a)).total_cmp(&gap(adfa_footprint::heading_angle(b)))
+        })
+        .map(|h| LatticePose {
+            cell: s,
+            heading: h as u8,
+        })
+}
+
+struct ScenCase {
+    name: &'static str,
+    grid: GridMap,
+    fp: Footprint,
+    queries: Vec<(Cell, Cell)>,
+}
+
+fn scen_case(
+    name: &'static str,
+    fp: Footprint,
+    extra: &[((u32, u32), (u32, u32))],
+    n: usize,
+) -> Option<ScenCase> {
+    let (grid, all) = load_scen(name)?;
+    let pc = PoseChecker::new(&grid, &fp).unwrap();
+    let dil = Dilation::new(&grid, fp.inscribed_cells()).unwrap().dilated_map(&grid);
+    let mut queries = Vec::new();
+    // The longest scenario queries whose ends suit every model, plus the given ones.
+    for &((sx, sy), (gx, gy)) in extra.iter().chain(all.iter().rev()) {
+        if queries.len() >= n + extra.len() {
+            break;
+        }
+        let (Some(s), Some(g)) = (
+            grid.cell(sx.into(), sy.into()),
+            grid.cell(gx.into(), gy.into()),
+        ) else {
+            continue;
+        };
+        let ok = |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
+        let point = GridSpace::eight(&dil);
+        if ok(s)
+            && ok(g)
+            && Engine::<Cell, f64>::new()
+                .search(&point, s, &Target(g), &Octile::new(&point, g), &SearchParams::astar())
+                .is_ok_and(|r| r.path.is_some())
+        {
+            queries.push((s, g));
+        }
+    }
+    Some(ScenCase {
+        name,
+        grid,
+        fp,
+        queries,
+    })
+}
+
+#[derive(Default)]
+struct Count(u64);
+impl<N, C> Observer<N, C> for Count {
+    fn on_expand(&mut self, _n: N, _g: C) {
+        self.0 += 1;
+    }
+}
+
+/// Lattice A* with the Euclidean and the cost-to-go heuristic, point A* on the dilated map and
+/// the exact-grid model on the same long ost100d and arena2 queries (unit costs in cells,
+/// turn step 0.25, as `adfa plan`), with a printed table of costs, expansions and one-shot
+/// times, then criterion timings.
+fn scen_benches(c: &mut Criterion) {
+    let cases = [
+        scen_case("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[], 3),
+        scen_case(
+            "arena2",
+            Footprint::new(0.7, 0.3, 0.05).unwrap(),
+            &[((259, 43), (268, 198))],
+            3,
+        ),
+    ];
+    for case in cases.into_iter().flatten() {
+        let grid = &case.grid;
+        let t = Instant::now();
+        let pc = PoseChecker::new(grid, &case.fp).unwrap();
+        let setup = t.elapsed();
+        let t = Instant::now();
+        let dil = Dilation::new(grid, case.fp.inscribed_cells())
+            .unwrap()
+            .dilated_map(grid);
+        let dil_t = t.elapsed();
+        let point = GridSpace::new(&dil, Default::default(), MoveCosts::<f64>::unit());
+        let lattice = LatticeSpace::new(grid, &pc, LatticeCosts::unit(0.25)).unwrap();
+        let fgrid = FootprintGrid::new(grid, &pc, MoveCosts::<f64>::unit()).unwrap();
+        let mut ctg = LatticeCostToGo::<f64>::new(grid);
+        eprintln!(
+            "{}: {}x{}, body {}x{} m at {} m; PoseChecker::new {:.1} ms, dilated map {:.1} ms",
+            case.name,
+            grid.width(),
+            grid.height(),
+            case.fp.length(),
+            case.fp.width(),
+            case.fp.resolution(),
+            setup.as_secs_f64() * 1e3,
+            dil_t.as_secs_f64() * 1e3,
+        );
+        let mut pe: Engine<Cell, f64> = Engine::new();
+        let mut le: Engine<LatticePose, f64> = Engine::new();
+        let (mut cpath, mut lpath) = (Vec::new(), Vec::new());
+        let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
+        for &(s, g) in &case.queries {
+            let Some(start) = start_pose(grid, &pc, s, g) else {
+                continue;
+            };
+            let mut n = Count::default();
+            let t = Instant::now();
+            let o = pe
+                .search_into(&point, s, &Target(g), &Octile::new(&point, g), &SearchParams::astar(), &mut cpath, &mut n)
+                .unwrap();
+            let (p_cost, p_exp, p_ms) = (o.cost, n.0, ms(t));
+            let mut n = Count::default();
+            let t = Instant::now();
+            let o = le
+                .search_into(&lattice, start, &CellGoal(g), &lattice.euclidean(g), &SearchParams::astar(), &mut lpath, &mut n)
+                .unwrap();
+            let (e_cost, e_exp, e_ms) = (o.cost, n.0, ms(t));
+            ctg.reset();
+            let back0 = ctg.expansions();
+            let mut n = Count::default();
+            let t = Instant::now();
+            let h = ctg.heuristic(&lattice, NoLayer, g, s);
+            let o = le
+                .search_into(&lattice, start, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut n)
+                .unwrap();
+            let (c_cost, c_exp, c_ms) = (o.cost, n.0, ms(t));
+            let back = ctg.expansions() - back0;
+            ctg.reset();
+            let mut n = Count::default();
+            let t = Instant::now();
+            let h = ctg.heuristic(&lattice, NoLayer, g, s).heading_aware();
+            let o = le
+                .search_into(&lattice, start, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut n)
+                .unwrap();
+            let (k_cost, k_exp, k_ms) = (o.cost, n.0, ms(t));
+            let mut n = Count::default();
+            let t = Instant::now();
+            let o = pe
+                .search_into(&fgrid, s, &Target(g), &fgrid.octile(g), &SearchParams::astar(), &mut cpath, &mut n)
+                .unwrap();
+            let (f_cost, f_exp, f_ms) = (o.cost, n.0, ms(t));
+            eprintln!(
+                "  {:?} -> {:?}: point/dilated {p_cost:?} {p_exp} exp {p_ms:.1} ms | lattice euclid {e_cost:?} {e_exp} exp {e_ms:.1} ms | \
+                 lattice cost-to-go {c_cost:?} {c_exp} exp (+{back} backward) {c_ms:.1} ms | heading-aware {k_cost:?} {k_exp} exp {k_ms:.1} ms | exact grid {f_cost:?} {f_exp} exp {f_ms:.1} ms",
+                grid.xy(s),
+                grid.xy(g),
+            );
+        }
+        let qs: Vec<(LatticePose, Cell)> = case
+            .queries
+            .iter()
+            .filter_map(|&(s, g)| Some((start_pose(grid, &pc, s, g)?, g)))
+            .collect();
+        let mut gr = c.benchmark_group(format!("scen_{}", case.name));
+        gr.sample_size(10);
+        gr.bench_function("point_on_dilated_map", |b| {
+            b.iter(|| {
+                for &(s, g) in &qs {
+                    let o = pe
+                        .search_into(&point, s.cell, &Target(g), &Octile::new(&point, g), &SearchParams::astar(), &mut cpath, &mut ())
+                        .unwrap();
+                    black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("lattice_euclidean", |b| {
+            b.iter(|| {
+                for &(s, g) in &qs {
+                    let o = le
+                        .search_into(&lattice, s, &CellGoal(g), &lattice.euclidean(g), &SearchParams::astar(), &mut lpath, &mut ())
+                        .unwrap();
+                    black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("lattice_cost_to_go", |b| {
+            b.iter(|| {
+                for &(s, g) in &qs {
+                    // A new goal every query: the backward search is paid in full.
+                    ctg.reset();
+                    let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
+                    let o = le
+                        .search_into(&lattice, s, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut ())
+                        .unwrap();
+                    black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("lattice_cost_to_go_heading_aware", |b| {
+            b.iter(|| {
+                for &(s, g) in &qs {
+                    ctg.reset();
+                    let h = ctg.heuristic(&lattice, NoLayer, g, s.cell).heading_aware();
+                    let o = le
+                        .search_into(&lattice, s, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut ())
+                        .unwrap();
+                    black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("lattice_cost_to_go_kept_goal", |b| {
+            // Replanning to the same goal: the backward search is reused.
+            b.iter(|| {
+                for &(s, g) in &qs[..1] {
+                    let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
+                    let o = le
+                        .search_into(&lattice, s, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut ())
+                        .unwrap();
+                    black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("exact_grid", |b| {
+            b.iter(|| {
+                for &(s, g) in &qs {
+                    let o = pe
+                        .search_into(&fgrid, s.cell, &Target(g), &fgrid.octile(g), &SearchParams::astar(), &mut cpath, &mut ())
+                        .unwrap();
+                    black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("setup_pose_checker", |b| {
+            b.iter(|| black_box(PoseChecker::new(grid, &case.fp).unwrap()))
+        });
+        gr.finish();
+    }
+}
+
+criterion_group!(footprint_benches, benches, scen_benches);
 criterion_main!(footprint_benches);

@@ -31,6 +31,16 @@
 //! costs ≥ 0. The maximum with the (consistent) Euclidean heuristic stays consistent, so A*
 //! with it returns optimal lattice costs and never reopens.
 //!
+//! *Heading-aware variant* ([`LatticeHeuristic::heading_aware`]): from a pose `(c, θ)` away
+//! from the goal, every lattice path first leaves `c`: `k ≥ 0` turns in place (each costing
+//! `turn + entry(c)`, and `k` is at least the shorter heading distance from `θ` to the exit
+//! heading `θ'`), then the forward move along `θ'` to `c' = c + PRIMITIVES[θ']` costing
+//! `forward[θ'] + entry(c')`, then a lattice path from `c'` costing ≥ `h2d(c')`. The minimum
+//! over `θ'` of those sums is therefore a lower bound. It is consistent too: for a lattice
+//! edge `n → m`, `bound(n) ≤ cost(n, m) + h2d(m)` (the edge itself is one of the ways out, or a
+//! turn towards one) and `h2d(m) ≤ bound(m)` (2D triangle inequality), so
+//! `bound(n) ≤ cost(n, m) + bound(m)`.
+//!
 //! (An 8-connected grid distance would not do: the lattice's knight moves cost √5 where
 //! the grid charges 1 + √2 for the same displacement.)
 //!
@@ -214,8 +224,10 @@ impl<C: Cost> LatticeCostToGo<C> {
             euclid: space.euclidean(goal),
             back: space.euclidean(toward),
             forward,
+            turn: space.costs().turn,
             goal,
             valid: same_grid,
+            leave: false,
         }
     }
 
@@ -265,8 +277,10 @@ pub struct LatticeHeuristic<'h, 'a, C, L> {
     euclid: LatticeEuclidean<C>,
     back: LatticeEuclidean<C>,
     forward: [C; HEADINGS],
+    turn: C,
     goal: Cell,
     valid: bool,
+    leave: bool,
 }
 
 impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
@@ -342,14 +356,86 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
 
 }
 
+impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
+    /// The heading-aware variant: `max(Euclidean, leave bound)` (see the module docs), up to
+    /// 17 look-ups per estimate instead of one: fewer expansions (ost100d: 179 k against
+    /// 223 k) but, measured, slower per query than the default `max(Euclidean, h2d(cell))`.
+    pub fn heading_aware(mut self) -> Self {
+        self.leave = true;
+        self
+    }
+
+    /// The heading-aware bound of the module docs: the cheapest way to leave the cell
+    /// (`k` turns in place, each paying `turn + entry(c)`, then the forward move of the exit
+    /// heading, paying `forward + entry(c')`) plus the 2D cost-to-go of the cell left to.
+    fn leave_bound(&self, node: LatticePose) -> Option<C> {
+        let c = node.cell;
+        let i = c.index();
+        let (x, y) = self.ctg.xy(i);
+        let stride = self.ctg.stride as isize;
+        let turn_step = self
+            .layer
+            .entry_cost(c)
+            .map(|e| self.turn.add_saturating(e));
+        let h0 = node.heading as usize % HEADINGS;
+        let mut best: Option<C> = None;
+        for t in 0..HEADINGS {
+            let k = (t + HEADINGS - h0) % HEADINGS;
+            let k = k.min(HEADINGS - k) as u32;
+            let turns = match (k, turn_step) {
+                (0, _) => C::zero(),
+                (_, Some(step)) => step.times(k),
+                (_, None) => continue,
+            };
+            if let Some(b) = best {
+                if turns >= b {
+                    continue;
+                }
+            }
+            let (dx, dy) = PRIMITIVES[t];
+            let (nx, ny) = (x + i64::from(dx), y + i64::from(dy));
+            if nx < 0 || ny < 0 || nx >= self.ctg.width || ny >= self.ctg.height {
+                continue;
+            }
+            let n = Cell::from_index((i as isize + dx as isize + dy as isize * stride) as usize);
+            let Some(e) = self.layer.entry_cost(n) else {
+                continue;
+            };
+            if !may_use(self.space.grid(), self.space.checker(), n) {
+                continue;
+            }
+            let Some(rest) = self.cost_to_go(n) else {
+                continue;
+            };
+            let v = turns
+                .add_saturating(self.forward[t])
+                .add_saturating(e)
+                .add_saturating(rest);
+            if best.is_none_or(|b| v < b) {
+                best = Some(v);
+            }
+        }
+        best
+    }
+}
+
 impl<C: Cost, L: NodeCost<Cell, C>> Heuristic<LatticePose, C> for LatticeHeuristic<'_, '_, C, L> {
     #[inline]
     fn estimate(&self, node: LatticePose) -> C {
         if node.cell == self.goal {
             return C::zero();
         }
+        if !self.valid {
+            return self.euclid.estimate(node);
+        }
         let e = self.euclid.estimate(node);
-        match self.cost_to_go(node.cell) {
+        let Some(here) = self.cost_to_go(node.cell) else {
+            return C::max_value();
+        };
+        if !self.leave {
+            return if here > e { here } else { e };
+        }
+        match self.leave_bound(node) {
             Some(d) => {
                 if d > e {
                     d
