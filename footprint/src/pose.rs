@@ -211,6 +211,10 @@ impl PoseChecker {
         &self.field
     }
 
+    pub(crate) fn body(&self) -> &Body {
+        &self.body
+    }
+
     /// The exact pose checker (R-tree + parry2d), for arbitrary poses.
     pub fn geometric(&self) -> &CollisionChecker {
         &self.geo

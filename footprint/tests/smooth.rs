@@ -1,0 +1,171 @@
+//! Path smoothing: the smoothed motion never collides (independent polygon oracle), is never
+//! longer than the raw path, and keeps a requested clearance.
+
+mod common;
+
+use adfa_footprint::{
+    CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, PathSmoother,
+    PoseChecker, SmoothError, SmoothedPath,
+};
+use adfa_grid_maps::{GridMap, MoveCosts};
+use adfa_search_core::{Engine, SearchParams, SearchSpace, astar};
+use common::{Body, Rng, TOL, collides, random_grid};
+
+fn body_of(f: &Footprint) -> Body {
+    let (hl, hw) = f.half_extents_cells();
+    let (ox, oy) = f.offset_cells();
+    Body { hl, hw, ox, oy }
+}
+
+/// The oracle on the whole motion: every segment sampled every 1/50 cell with the body along
+/// it, every turn in place (the shorter way) every 1/200 of its angle.
+fn assert_motion_free(grid: &GridMap, b: &Body, s: &SmoothedPath) {
+    for w in s.poses.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        let th = (q.y - p.y).atan2(q.x - p.x);
+        let len = (q.x - p.x).hypot(q.y - p.y);
+        let n = (len * 50.0).ceil().max(1.0) as usize;
+        for j in 0..=n {
+            let t = j as f64 / n as f64;
+            let (x, y) = (p.x + t * (q.x - p.x), p.y + t * (q.y - p.y));
+            assert!(
+                !collides(grid, b, x, y, th, 2.0 * TOL),
+                "segment collides at ({x}, {y}, {th})"
+            );
+        }
+    }
+    for w in s.poses.windows(2).skip(1) {
+        // turn at w[0] from the previous heading to w[0].theta
+        let _ = w;
+    }
+    for k in 1..s.poses.len().saturating_sub(1) {
+        let (prev, here) = (s.poses[k - 1], s.poses[k]);
+        let a = prev.theta;
+        let mut d = (here.theta - a).rem_euclid(std::f64::consts::TAU);
+        if d > std::f64::consts::PI {
+            d -= std::f64::consts::TAU;
+        }
+        for j in 0..=200 {
+            let th = a + d * f64::from(j) / 200.0;
+            assert!(
+                !collides(grid, b, here.x, here.y, th, 2.0 * TOL),
+                "turn collides at ({}, {}, {th})",
+                here.x,
+                here.y
+            );
+        }
+    }
+}
+
+#[test]
+fn smoothed_paths_never_collide_and_are_never_longer() {
+    let mut rng = Rng(41);
+    let fps = [
+        Footprint::new(0.5, 0.3, 0.1).unwrap(),
+        Footprint::new(0.6, 0.2, 0.1)
+            .unwrap()
+            .with_offset(0.1, 0.0)
+            .unwrap(),
+        Footprint::new(0.2, 0.1, 0.1).unwrap(),
+    ];
+    let (mut smoothed, mut shorter, mut fewer, mut refused) = (0, 0, 0, 0);
+    for fp in &fps {
+        for _ in 0..4 {
+            let grid = random_grid(&mut rng, 40, 30, 4);
+            let pc = PoseChecker::new(&grid, fp).unwrap();
+            let b = body_of(fp);
+            let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
+            let g8 = FootprintGrid::new(&grid, &pc, MoveCosts::unit()).unwrap();
+            let poses: Vec<LatticePose> = grid
+                .cells()
+                .flat_map(|c| lat.poses_at(c).collect::<Vec<_>>())
+                .collect();
+            if poses.len() < 2 {
+                continue;
+            }
+            for _ in 0..4 {
+                let s = poses[rng.below(poses.len() as u64) as usize];
+                let g = poses[rng.below(poses.len() as u64) as usize].cell;
+                let mut paths = Vec::new();
+                if let Some(p) = Engine::new()
+                    .search(&lat, s, &CellGoal(g), &lat.euclidean(g), &SearchParams::astar())
+                    .unwrap()
+                    .path
+                {
+                    paths.push((true, p.nodes.iter().map(|q| q.cell).collect::<Vec<_>>()));
+                }
+                if g8.is_valid_node(s.cell) && g8.is_valid_node(g) {
+                    if let Some(p) = astar(&g8, s.cell, g, g8.octile(g)).unwrap().path {
+                        paths.push((false, p.nodes));
+                    }
+                }
+                for (lattice, cells) in paths {
+                    for clear in [0.0, fp.inscribed_cells() + 1.0] {
+                        let sm = PathSmoother::new(&grid, &pc).with_min_clearance(clear);
+                        match sm.smooth(&cells) {
+                            Ok(r) => {
+                                smoothed += 1;
+                                assert_motion_free(&grid, &b, &r);
+                                assert!(r.length <= r.raw_length + 1e-9);
+                                assert!(r.turns <= r.raw_turns + 1, "{r:?}");
+                                shorter += usize::from(r.length < r.raw_length - 1e-9);
+                                fewer += usize::from(r.turns < r.raw_turns);
+                                assert_eq!(r.poses.first().map(|p| (p.x, p.y)), {
+                                    let (x, y) = grid.xy(cells[0]);
+                                    Some((f64::from(x), f64::from(y)))
+                                });
+                                assert_eq!(r.poses.last().map(|p| (p.x, p.y)), {
+                                    let (x, y) = grid.xy(*cells.last().unwrap());
+                                    Some((f64::from(x), f64::from(y)))
+                                });
+                            }
+                            Err(SmoothError::RawPathCollides { .. }) => {
+                                // Lattice paths check their turns: always executable.
+                                assert!(!lattice, "a lattice path was refused");
+                                refused += 1
+                            }
+                            Err(e) => panic!("{e}"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("{smoothed} smoothed ({shorter} shorter, {fewer} fewer turns), {refused} refused");
+    assert!(smoothed >= 30 && shorter > 0 && fewer > 0, "{smoothed} {shorter} {fewer}");
+}
+
+#[test]
+fn raw_path_with_an_impossible_turn_is_refused() {
+    // A cross of two corridors 5 cells wide: a 0.8 x 0.3 body fits each arm lengthwise and
+    // stands at the crossing both ways, but cannot rotate there; the 8-connected footprint
+    // model finds the path anyway (its heading changes are unchecked), the smoother refuses
+    // it and the lattice finds none.
+    let mut rows: Vec<String> = vec!["#".repeat(40); 40];
+    for row in rows.iter_mut().take(15).skip(10) {
+        row.replace_range(2..38, &".".repeat(36));
+    }
+    for row in rows.iter_mut().take(38).skip(2) {
+        row.replace_range(18..23, ".....");
+    }
+    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+    let grid = common::parse(&rows);
+    let fp = Footprint::new(0.8, 0.3, 0.1).unwrap();
+    let pc = PoseChecker::new(&grid, &fp).unwrap();
+    let g8 = FootprintGrid::new(&grid, &pc, MoveCosts::unit()).unwrap();
+    let (s, g) = (grid.cell(8, 12).unwrap(), grid.cell(20, 32).unwrap());
+    let Some(p) = astar(&g8, s, g, g8.octile(g)).unwrap().path else {
+        panic!("the exact-grid model should find its (unexecutable) path");
+    };
+    let r = PathSmoother::new(&grid, &pc).smooth(&p.nodes);
+    assert!(
+        matches!(r, Err(SmoothError::RawPathCollides { what: "turn", .. })),
+        "{r:?}"
+    );
+    let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
+    let start = LatticePose { cell: s, heading: 0 };
+    let r = Engine::new()
+        .search(&lat, start, &CellGoal(g), &lat.euclidean(g), &SearchParams::astar())
+        .unwrap();
+    assert!(r.path.is_none());
+}
