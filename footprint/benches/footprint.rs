@@ -298,7 +298,10 @@ fn benches(c: &mut Criterion) {
 }
 
 /// A Moving AI map and scenario from `ADFA_BENCH_DATA` (None, with a note, when absent).
-fn load_scen(name: &str) -> Option<(GridMap, Vec<((u32, u32), (u32, u32))>)> {
+/// A query as ((start x, y), (goal x, y)).
+type XyQuery = ((u32, u32), (u32, u32));
+
+fn load_scen(name: &str) -> Option<(GridMap, Vec<XyQuery>)> {
     let dir = std::env::var("ADFA_BENCH_DATA")
         .unwrap_or_else(|_| "../shared/benchmarks/movingai".to_string());
     let dir = std::path::Path::new(&dir);
@@ -350,15 +353,12 @@ struct ScenCase {
     queries: Vec<(Cell, Cell)>,
 }
 
-fn scen_case(
-    name: &'static str,
-    fp: Footprint,
-    extra: &[((u32, u32), (u32, u32))],
-    n: usize,
-) -> Option<ScenCase> {
+fn scen_case(name: &'static str, fp: Footprint, extra: &[XyQuery], n: usize) -> Option<ScenCase> {
     let (grid, all) = load_scen(name)?;
     let pc = PoseChecker::new(&grid, &fp).unwrap();
-    let dil = Dilation::new(&grid, fp.inscribed_cells()).unwrap().dilated_map(&grid);
+    let dil = Dilation::new(&grid, fp.inscribed_cells())
+        .unwrap()
+        .dilated_map(&grid);
     let mut queries = Vec::new();
     // The longest scenario queries whose ends suit every model, plus the given ones.
     for &((sx, sy), (gx, gy)) in extra.iter().chain(all.iter().rev()) {
@@ -371,12 +371,19 @@ fn scen_case(
         ) else {
             continue;
         };
-        let ok = |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
+        let ok =
+            |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
         let point = GridSpace::eight(&dil);
         if ok(s)
             && ok(g)
             && Engine::<Cell, f64>::new()
-                .search(&point, s, &Target(g), &Octile::new(&point, g), &SearchParams::astar())
+                .search(
+                    &point,
+                    s,
+                    &Target(g),
+                    &Octile::new(&point, g),
+                    &SearchParams::astar(),
+                )
                 .is_ok_and(|r| r.path.is_some())
         {
             queries.push((s, g));
@@ -448,13 +455,29 @@ fn scen_benches(c: &mut Criterion) {
             let mut n = Count::default();
             let t = Instant::now();
             let o = pe
-                .search_into(&point, s, &Target(g), &Octile::new(&point, g), &SearchParams::astar(), &mut cpath, &mut n)
+                .search_into(
+                    &point,
+                    s,
+                    &Target(g),
+                    &Octile::new(&point, g),
+                    &SearchParams::astar(),
+                    &mut cpath,
+                    &mut n,
+                )
                 .unwrap();
             let (p_cost, p_exp, p_ms) = (o.cost, n.0, ms(t));
             let mut n = Count::default();
             let t = Instant::now();
             let o = le
-                .search_into(&lattice, start, &CellGoal(g), &lattice.euclidean(g), &SearchParams::astar(), &mut lpath, &mut n)
+                .search_into(
+                    &lattice,
+                    start,
+                    &CellGoal(g),
+                    &lattice.euclidean(g),
+                    &SearchParams::astar(),
+                    &mut lpath,
+                    &mut n,
+                )
                 .unwrap();
             let (e_cost, e_exp, e_ms) = (o.cost, n.0, ms(t));
             ctg.reset();
@@ -463,7 +486,15 @@ fn scen_benches(c: &mut Criterion) {
             let t = Instant::now();
             let h = ctg.heuristic(&lattice, NoLayer, g, s);
             let o = le
-                .search_into(&lattice, start, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut n)
+                .search_into(
+                    &lattice,
+                    start,
+                    &CellGoal(g),
+                    &h,
+                    &SearchParams::astar(),
+                    &mut lpath,
+                    &mut n,
+                )
                 .unwrap();
             let (c_cost, c_exp, c_ms) = (o.cost, n.0, ms(t));
             let back = ctg.expansions() - back0;
@@ -472,13 +503,29 @@ fn scen_benches(c: &mut Criterion) {
             let t = Instant::now();
             let h = ctg.heuristic(&lattice, NoLayer, g, s).heading_aware();
             let o = le
-                .search_into(&lattice, start, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut n)
+                .search_into(
+                    &lattice,
+                    start,
+                    &CellGoal(g),
+                    &h,
+                    &SearchParams::astar(),
+                    &mut lpath,
+                    &mut n,
+                )
                 .unwrap();
             let (k_cost, k_exp, k_ms) = (o.cost, n.0, ms(t));
             let mut n = Count::default();
             let t = Instant::now();
             let o = pe
-                .search_into(&fgrid, s, &Target(g), &fgrid.octile(g), &SearchParams::astar(), &mut cpath, &mut n)
+                .search_into(
+                    &fgrid,
+                    s,
+                    &Target(g),
+                    &fgrid.octile(g),
+                    &SearchParams::astar(),
+                    &mut cpath,
+                    &mut n,
+                )
                 .unwrap();
             let (f_cost, f_exp, f_ms) = (o.cost, n.0, ms(t));
             eprintln!(
@@ -499,7 +546,15 @@ fn scen_benches(c: &mut Criterion) {
             b.iter(|| {
                 for &(s, g) in &qs {
                     let o = pe
-                        .search_into(&point, s.cell, &Target(g), &Octile::new(&point, g), &SearchParams::astar(), &mut cpath, &mut ())
+                        .search_into(
+                            &point,
+                            s.cell,
+                            &Target(g),
+                            &Octile::new(&point, g),
+                            &SearchParams::astar(),
+                            &mut cpath,
+                            &mut (),
+                        )
                         .unwrap();
                     black_box(o.cost);
                 }
@@ -509,7 +564,15 @@ fn scen_benches(c: &mut Criterion) {
             b.iter(|| {
                 for &(s, g) in &qs {
                     let o = le
-                        .search_into(&lattice, s, &CellGoal(g), &lattice.euclidean(g), &SearchParams::astar(), &mut lpath, &mut ())
+                        .search_into(
+                            &lattice,
+                            s,
+                            &CellGoal(g),
+                            &lattice.euclidean(g),
+                            &SearchParams::astar(),
+                            &mut lpath,
+                            &mut (),
+                        )
                         .unwrap();
                     black_box(o.cost);
                 }
@@ -522,7 +585,15 @@ fn scen_benches(c: &mut Criterion) {
                     ctg.reset();
                     let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
                     let o = le
-                        .search_into(&lattice, s, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut ())
+                        .search_into(
+                            &lattice,
+                            s,
+                            &CellGoal(g),
+                            &h,
+                            &SearchParams::astar(),
+                            &mut lpath,
+                            &mut (),
+                        )
                         .unwrap();
                     black_box(o.cost);
                 }
@@ -534,7 +605,15 @@ fn scen_benches(c: &mut Criterion) {
                     ctg.reset();
                     let h = ctg.heuristic(&lattice, NoLayer, g, s.cell).heading_aware();
                     let o = le
-                        .search_into(&lattice, s, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut ())
+                        .search_into(
+                            &lattice,
+                            s,
+                            &CellGoal(g),
+                            &h,
+                            &SearchParams::astar(),
+                            &mut lpath,
+                            &mut (),
+                        )
                         .unwrap();
                     black_box(o.cost);
                 }
@@ -546,7 +625,15 @@ fn scen_benches(c: &mut Criterion) {
                 for &(s, g) in &qs[..1] {
                     let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
                     let o = le
-                        .search_into(&lattice, s, &CellGoal(g), &h, &SearchParams::astar(), &mut lpath, &mut ())
+                        .search_into(
+                            &lattice,
+                            s,
+                            &CellGoal(g),
+                            &h,
+                            &SearchParams::astar(),
+                            &mut lpath,
+                            &mut (),
+                        )
                         .unwrap();
                     black_box(o.cost);
                 }
@@ -556,7 +643,15 @@ fn scen_benches(c: &mut Criterion) {
             b.iter(|| {
                 for &(s, g) in &qs {
                     let o = pe
-                        .search_into(&fgrid, s.cell, &Target(g), &fgrid.octile(g), &SearchParams::astar(), &mut cpath, &mut ())
+                        .search_into(
+                            &fgrid,
+                            s.cell,
+                            &Target(g),
+                            &fgrid.octile(g),
+                            &SearchParams::astar(),
+                            &mut cpath,
+                            &mut (),
+                        )
                         .unwrap();
                     black_box(o.cost);
                 }

@@ -242,10 +242,7 @@ impl<C: Cost> LatticeCostToGo<C> {
 
     #[inline(always)]
     fn xy(&self, i: usize) -> (i64, i64) {
-        (
-            (i % self.stride) as i64 - 1,
-            (i / self.stride) as i64 - 1,
-        )
+        ((i % self.stride) as i64 - 1, (i / self.stride) as i64 - 1)
     }
 }
 
@@ -320,8 +317,7 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
             // Every 2D move into `v` pays `entry(v)` (`v` is enterable: it was pushed).
             let extra = self.layer.entry_cost(vc).unwrap_or_else(C::zero);
             let (vx, vy) = ctg.xy(v);
-            for h in 0..HEADINGS {
-                let (dx, dy) = PRIMITIVES[h];
+            for (h, &(dx, dy)) in PRIMITIVES.iter().enumerate() {
                 let (ux, uy) = (vx - i64::from(dx), vy - i64::from(dy));
                 if ux < 0 || uy < 0 || ux >= ctg.width || uy >= ctg.height {
                     continue;
@@ -353,7 +349,6 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
         b.exhausted = true;
         None
     }
-
 }
 
 impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
@@ -379,7 +374,7 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
             .map(|e| self.turn.add_saturating(e));
         let h0 = node.heading as usize % HEADINGS;
         let mut best: Option<C> = None;
-        for t in 0..HEADINGS {
+        for (t, &(dx, dy)) in PRIMITIVES.iter().enumerate() {
             let k = (t + HEADINGS - h0) % HEADINGS;
             let k = k.min(HEADINGS - k) as u32;
             let turns = match (k, turn_step) {
@@ -392,7 +387,6 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
                     continue;
                 }
             }
-            let (dx, dy) = PRIMITIVES[t];
             let (nx, ny) = (x + i64::from(dx), y + i64::from(dy));
             if nx < 0 || ny < 0 || nx >= self.ctg.width || ny >= self.ctg.height {
                 continue;

@@ -73,6 +73,7 @@ pub struct LatticeSpace<'a, C = f64> {
     checker: &'a PoseChecker,
     costs: LatticeCosts<C>,
     deltas: [isize; HEADINGS],
+    step: usize,
 }
 
 /// The goal "reach this cell at any heading".
@@ -151,7 +152,48 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
             checker,
             costs,
             deltas,
+            step: 1,
         })
+    }
+
+    /// The 8-connected footprint model with checked turns: only the 8 even headings (the
+    /// grid directions, forward moves of 1 or √2 cells), and a heading change at a cell is a
+    /// turn in place of 45° whose whole sweep is checked (both 22.5° halves, each costing
+    /// `costs.turn`). Unlike [`FootprintGrid`](crate::FootprintGrid), whose heading changes
+    /// are unchecked, every path on it is executable; start poses need an even heading.
+    ///
+    /// # Errors
+    /// As [`LatticeSpace::new`].
+    pub fn eight_headings(
+        grid: &'a GridMap,
+        checker: &'a PoseChecker,
+        costs: LatticeCosts<C>,
+    ) -> Result<Self, FootprintError> {
+        let mut s = Self::new(grid, checker, costs)?;
+        s.step = 2;
+        Ok(s)
+    }
+
+    /// Headings between neighbouring states: 1 (16 headings) or 2 (8 headings, see
+    /// [`LatticeSpace::eight_headings`]).
+    pub fn heading_step(&self) -> usize {
+        self.step
+    }
+
+    /// Whether turning in place at `c` from heading `from` by `step` headings
+    /// anticlockwise sweeps free space.
+    #[inline]
+    fn turn_ok(&self, c: Cell, from: usize) -> bool {
+        (0..self.step).all(|k| self.checker.turn_free(c, (from + k) % HEADINGS))
+    }
+
+    #[inline]
+    fn turn_cost(&self) -> C {
+        if self.step == 1 {
+            self.costs.turn
+        } else {
+            self.costs.turn.times(self.step as u32)
+        }
     }
 
     /// The grid.
@@ -189,6 +231,7 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
     /// Every heading at `cell` whose pose is free, as states.
     pub fn poses_at(&self, cell: Cell) -> impl Iterator<Item = LatticePose> + '_ {
         (0..HEADINGS as u8)
+            .step_by(self.step)
             .map(move |heading| LatticePose { cell, heading })
             .filter(move |p| self.is_valid_node(*p))
     }
@@ -240,24 +283,25 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
                 ));
             }
         }
-        let left = (h + 1) % HEADINGS;
-        if self.checker.turn_free(c, h) {
+        let st = self.step;
+        let left = (h + st) % HEADINGS;
+        if self.turn_ok(c, h) {
             out.push((
                 LatticePose {
                     cell: c,
                     heading: left as u8,
                 },
-                self.costs.turn,
+                self.turn_cost(),
             ));
         }
-        let right = (h + HEADINGS - 1) % HEADINGS;
-        if self.checker.turn_free(c, right) {
+        let right = (h + HEADINGS - st) % HEADINGS;
+        if self.turn_ok(c, right) {
             out.push((
                 LatticePose {
                     cell: c,
                     heading: right as u8,
                 },
-                self.costs.turn,
+                self.turn_cost(),
             ));
         }
     }
@@ -273,6 +317,7 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
 
     fn is_valid_node(&self, node: LatticePose) -> bool {
         (node.heading as usize) < HEADINGS
+            && (node.heading as usize) % self.step == 0
             && self.in_map(node.cell)
             && self.grid.is_free(node.cell)
             && self.checker.pose_free(node.cell, node.heading as usize)
@@ -318,23 +363,24 @@ impl<C: Cost> Predecessors for LatticeSpace<'_, C> {
             }
         }
         // Turns are symmetric: the same sweep in either direction.
-        let right = (h + HEADINGS - 1) % HEADINGS;
-        if self.checker.turn_free(c, right) {
+        let st = self.step;
+        let right = (h + HEADINGS - st) % HEADINGS;
+        if self.turn_ok(c, right) {
             out.push((
                 LatticePose {
                     cell: c,
                     heading: right as u8,
                 },
-                self.costs.turn,
+                self.turn_cost(),
             ));
         }
-        if self.checker.turn_free(c, h) {
+        if self.turn_ok(c, h) {
             out.push((
                 LatticePose {
                     cell: c,
-                    heading: ((h + 1) % HEADINGS) as u8,
+                    heading: ((h + st) % HEADINGS) as u8,
                 },
-                self.costs.turn,
+                self.turn_cost(),
             ));
         }
     }

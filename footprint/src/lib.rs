@@ -40,6 +40,6 @@ pub use footprint::Footprint;
 pub use grid::FootprintGrid;
 pub use headings::{HEADINGS, PRIMITIVES, heading_angle, primitive_length, turn_span};
 pub use lattice::{CellGoal, LatticeCosts, LatticeEuclidean, LatticePose, LatticeSpace, OnCell};
-pub use smooth::{PathSmoother, SmoothError, SmoothPose, SmoothedPath};
 pub use pose::{ExactTest, PoseChecker, TURN_SAMPLE_GAP};
+pub use smooth::{PathSmoother, SmoothError, SmoothPose, SmoothedPath};
 pub mod roadmap;

@@ -112,7 +112,11 @@ impl<'a> PathSmoother<'a> {
     /// checker's distance field, at the sampled points' cells). The raw path is not held to
     /// it.
     pub fn with_min_clearance(mut self, cells: f64) -> Self {
-        self.min_clearance = if cells.is_finite() { cells.max(0.0) } else { 0.0 };
+        self.min_clearance = if cells.is_finite() {
+            cells.max(0.0)
+        } else {
+            0.0
+        };
         self
     }
 

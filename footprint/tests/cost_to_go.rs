@@ -5,8 +5,8 @@
 mod common;
 
 use adfa_footprint::{
-    CellGoal, Footprint, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer,
-    OnCell, PoseChecker,
+    CellGoal, Footprint, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer, OnCell,
+    PoseChecker,
 };
 use adfa_grid_maps::{Cell, ChangeSet, GridMap, ObstacleLevel};
 use adfa_search_core::{
@@ -211,13 +211,11 @@ fn never_above_the_true_lattice_cost() {
                     )
                     .unwrap();
                 let est = h.estimate(p);
-                match truth.path {
-                    Some(path) => {
-                        assert!(est <= path.cost, "h {est} > cost {} at {p:?}", path.cost);
-                        assert!(est >= space.euclidean(g).estimate(p));
-                        checked += 1;
-                    }
-                    None => {} // anything is admissible
+                // Unreachable: any estimate is admissible.
+                if let Some(path) = truth.path {
+                    assert!(est <= path.cost, "h {est} > cost {} at {p:?}", path.cost);
+                    assert!(est >= space.euclidean(g).estimate(p));
+                    checked += 1;
                 }
             }
         }
@@ -247,7 +245,13 @@ fn unreachable_goal_and_reset_after_map_change() {
         let h = ctg.heuristic(&space, NoLayer, goal, start.cell);
         assert_eq!(h.cost_to_go(start.cell), None);
         assert_eq!(h.estimate(start), f64::MAX);
-        assert_eq!(h.estimate(LatticePose { cell: goal, heading: 3 }), 0.0);
+        assert_eq!(
+            h.estimate(LatticePose {
+                cell: goal,
+                heading: 3
+            }),
+            0.0
+        );
         let r = Engine::new()
             .search(&space, start, &CellGoal(goal), &h, &SearchParams::astar())
             .unwrap();

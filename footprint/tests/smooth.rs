@@ -34,10 +34,6 @@ fn assert_motion_free(grid: &GridMap, b: &Body, s: &SmoothedPath) {
             );
         }
     }
-    for w in s.poses.windows(2).skip(1) {
-        // turn at w[0] from the previous heading to w[0].theta
-        let _ = w;
-    }
     for k in 1..s.poses.len().saturating_sub(1) {
         let (prev, here) = (s.poses[k - 1], s.poses[k]);
         let a = prev.theta;
@@ -88,7 +84,13 @@ fn smoothed_paths_never_collide_and_are_never_longer() {
                 let g = poses[rng.below(poses.len() as u64) as usize].cell;
                 let mut paths = Vec::new();
                 if let Some(p) = Engine::new()
-                    .search(&lat, s, &CellGoal(g), &lat.euclidean(g), &SearchParams::astar())
+                    .search(
+                        &lat,
+                        s,
+                        &CellGoal(g),
+                        &lat.euclidean(g),
+                        &SearchParams::astar(),
+                    )
                     .unwrap()
                     .path
                 {
@@ -132,7 +134,10 @@ fn smoothed_paths_never_collide_and_are_never_longer() {
         }
     }
     eprintln!("{smoothed} smoothed ({shorter} shorter, {fewer} fewer turns), {refused} refused");
-    assert!(smoothed >= 30 && shorter > 0 && fewer > 0, "{smoothed} {shorter} {fewer}");
+    assert!(
+        smoothed >= 30 && shorter > 0 && fewer > 0,
+        "{smoothed} {shorter} {fewer}"
+    );
 }
 
 #[test]
@@ -163,9 +168,85 @@ fn raw_path_with_an_impossible_turn_is_refused() {
         "{r:?}"
     );
     let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
-    let start = LatticePose { cell: s, heading: 0 };
+    let start = LatticePose {
+        cell: s,
+        heading: 0,
+    };
     let r = Engine::new()
-        .search(&lat, start, &CellGoal(g), &lat.euclidean(g), &SearchParams::astar())
+        .search(
+            &lat,
+            start,
+            &CellGoal(g),
+            &lat.euclidean(g),
+            &SearchParams::astar(),
+        )
         .unwrap();
     assert!(r.path.is_none());
+    // The 8-connected model with checked turns agrees with the lattice.
+    let g8t = LatticeSpace::eight_headings(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
+    let r = Engine::new()
+        .search(
+            &g8t,
+            start,
+            &CellGoal(g),
+            &g8t.euclidean(g),
+            &SearchParams::astar(),
+        )
+        .unwrap();
+    assert!(r.path.is_none());
+}
+
+#[test]
+fn eight_heading_model_with_checked_turns_is_executable() {
+    // Every path of `LatticeSpace::eight_headings` smooths without refusal (its raw motion,
+    // turns included, is free by the oracle), costs at least the unchecked exact grid's, and
+    // its moves are the grid's 8 directions.
+    let mut rng = Rng(57);
+    let (mut found, mut dearer) = (0, 0);
+    for fp in [
+        Footprint::new(0.6, 0.3, 0.1).unwrap(),
+        Footprint::new(0.5, 0.2, 0.1)
+            .unwrap()
+            .with_offset(0.1, 0.05)
+            .unwrap(),
+    ] {
+        for _ in 0..4 {
+            let grid = random_grid(&mut rng, 40, 30, 2);
+            let pc = PoseChecker::new(&grid, &fp).unwrap();
+            let b = body_of(&fp);
+            let g8t = LatticeSpace::eight_headings(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
+            let g8 = FootprintGrid::new(&grid, &pc, MoveCosts::unit()).unwrap();
+            let poses: Vec<LatticePose> = grid
+                .cells()
+                .flat_map(|c| g8t.poses_at(c).collect::<Vec<_>>())
+                .collect();
+            if poses.len() < 2 {
+                continue;
+            }
+            for _ in 0..8 {
+                let s = poses[rng.below(poses.len() as u64) as usize];
+                let g = poses[rng.below(poses.len() as u64) as usize].cell;
+                let r = Engine::new()
+                    .search(
+                        &g8t,
+                        s,
+                        &CellGoal(g),
+                        &g8t.euclidean(g),
+                        &SearchParams::astar(),
+                    )
+                    .unwrap();
+                let Some(p) = r.path else { continue };
+                found += 1;
+                assert!(p.nodes.iter().all(|q| q.heading % 2 == 0));
+                let cells: Vec<_> = p.nodes.iter().map(|q| q.cell).collect();
+                let sm = PathSmoother::new(&grid, &pc).smooth(&cells).unwrap();
+                assert_motion_free(&grid, &b, &sm);
+                let plain = astar(&g8, s.cell, g, g8.octile(g)).unwrap().path.unwrap();
+                assert!(plain.cost <= p.cost + 1e-9);
+                dearer += usize::from(plain.cost < p.cost - 1e-9);
+            }
+        }
+    }
+    assert!(found >= 15, "{found}");
+    eprintln!("{found} paths, {dearer} dearer than the unchecked exact grid");
 }

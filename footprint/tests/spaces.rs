@@ -318,6 +318,12 @@ fn predecessors_are_the_reverse_edges() {
             .flat_map(|&c| lat.poses_at(c).collect::<Vec<_>>())
             .collect();
         check_predecessors(&lat, &poses);
+        let lat8 = LatticeSpace::eight_headings(&grid, &pc, LatticeCosts::paper(3)).unwrap();
+        let poses8: Vec<LatticePose> = cells
+            .iter()
+            .flat_map(|&c| lat8.poses_at(c).collect::<Vec<_>>())
+            .collect();
+        check_predecessors(&lat8, &poses8);
         for &p in poses.iter().take(50) {
             assert_eq!(lat.node(lat.index(p)), p);
         }
