@@ -5,7 +5,7 @@
 
 use adfa_footprint::{
     CellGoal, ExactTest, Footprint, FootprintGrid, LatticeCostToGo, LatticeCosts, LatticePose,
-    LatticeSpace, NoLayer, PoseChecker,
+    LatticeSpace, NoLayer, PathSmoother, PoseChecker,
 };
 use adfa_grid_maps::{
     Boundary, Cell, Dilation, DistanceField, GridMap, GridSpace, Inflation, InflationParams,
@@ -498,6 +498,13 @@ fn scen_benches(c: &mut Criterion) {
                 .unwrap();
             let (c_cost, c_exp, c_ms) = (o.cost, n.0, ms(t));
             let back = ctg.expansions() - back0;
+            // Smoothing the lattice path (footprint-checked shortcuts).
+            let cells: Vec<Cell> = lpath.iter().map(|q| q.cell).collect();
+            let t = Instant::now();
+            let smooth = PathSmoother::new(grid, &pc)
+                .with_min_clearance(case.fp.inscribed_cells())
+                .smooth(&cells);
+            let s_ms = ms(t);
             ctg.reset();
             let mut n = Count::default();
             let t = Instant::now();
@@ -528,12 +535,34 @@ fn scen_benches(c: &mut Criterion) {
                 )
                 .unwrap();
             let (f_cost, f_exp, f_ms) = (o.cost, n.0, ms(t));
+            let fsmooth = f_cost.map(|_| PathSmoother::new(grid, &pc).smooth(&cpath));
             eprintln!(
                 "  {:?} -> {:?}: point/dilated {p_cost:?} {p_exp} exp {p_ms:.1} ms | lattice euclid {e_cost:?} {e_exp} exp {e_ms:.1} ms | \
                  lattice cost-to-go {c_cost:?} {c_exp} exp (+{back} backward) {c_ms:.1} ms | heading-aware {k_cost:?} {k_exp} exp {k_ms:.1} ms | exact grid {f_cost:?} {f_exp} exp {f_ms:.1} ms",
                 grid.xy(s),
                 grid.xy(g),
             );
+            if let (Some(_), Ok(r)) = (c_cost, &smooth) {
+                eprintln!(
+                    "    smoothed lattice path: length {:.2} -> {:.2} cells, turns {} -> {}, min clearance {:.2} cells (inscribed {:.2}), {s_ms:.1} ms",
+                    r.raw_length,
+                    r.length,
+                    r.raw_turns,
+                    r.turns,
+                    r.min_clearance,
+                    case.fp.inscribed_cells(),
+                );
+            } else if let (Some(_), Err(e)) = (c_cost, &smooth) {
+                eprintln!("    smoothing refused: {e}");
+            }
+            match &fsmooth {
+                Some(Ok(r)) => eprintln!(
+                    "    smoothed exact-grid path: length {:.2} -> {:.2} cells, turns {} -> {}, min clearance {:.2} cells",
+                    r.raw_length, r.length, r.raw_turns, r.turns, r.min_clearance
+                ),
+                Some(Err(e)) => eprintln!("    exact-grid path not executable: {e}"),
+                None => {}
+            }
         }
         let qs: Vec<(LatticePose, Cell)> = case
             .queries

@@ -189,6 +189,44 @@ impl PoseChecker {
         })
     }
 
+    /// The headings (0..16) at which the body stands free at `cell`, decided without building
+    /// a checker (no distance field, no R-tree: each heading tests the obstacle squares under
+    /// the body's bounding box with the same exact test, O(body area)). Lets a caller refuse
+    /// a start or goal before paying for [`PoseChecker::new`]; agrees with
+    /// [`PoseChecker::pose_free`]. Empty for a cell off the map.
+    pub fn free_headings(grid: &GridMap, footprint: &Footprint, cell: Cell) -> Vec<usize> {
+        if !grid.contains(cell) {
+            return Vec::new();
+        }
+        let body = Body::new(footprint);
+        let (cx, cy) = grid.xy(cell);
+        let (x, y) = (f64::from(cx), f64::from(cy));
+        let (w, h) = (f64::from(grid.width()), f64::from(grid.height()));
+        (0..HEADINGS)
+            .filter(|&hd| {
+                let r = body.tested(x, y, heading_angle(hd));
+                let cs = r.corners();
+                let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+                for (px, py) in cs {
+                    x0 = x0.min(px);
+                    x1 = x1.max(px);
+                    y0 = y0.min(py);
+                    y1 = y1.max(py);
+                }
+                if !(x0 >= -0.5 && x1 <= w - 0.5 && y0 >= -0.5 && y1 <= h - 0.5) {
+                    return false;
+                }
+                let (ix0, ix1) = ((x0 - 0.5).ceil() as i64, (x1 + 0.5).floor() as i64);
+                let (iy0, iy1) = ((y0 - 0.5).ceil() as i64, (y1 + 0.5).floor() as i64);
+                !(iy0..=iy1).any(|py| {
+                    (ix0..=ix1).any(|px| {
+                        !grid.is_free_xy(px, py) && r.hits_square(0.0, 0.0, px as f64, py as f64)
+                    })
+                })
+            })
+            .collect()
+    }
+
     /// Chooses how exact tests run (clears the cache).
     pub fn with_exact_test(mut self, mode: ExactTest) -> Self {
         self.mode = mode;

@@ -320,3 +320,26 @@ fn impossible_requests_are_typed_errors() {
     ));
     other.set_free(0, 0, false).unwrap();
 }
+
+#[test]
+fn free_headings_without_a_checker_agree_with_pose_free() {
+    let mut rng = common::Rng(71);
+    for fp in [
+        adfa_footprint::Footprint::new(0.6, 0.3, 0.1).unwrap(),
+        adfa_footprint::Footprint::new(0.5, 0.2, 0.1)
+            .unwrap()
+            .with_offset(0.1, 0.05)
+            .unwrap(),
+    ] {
+        let grid = common::random_grid(&mut rng, 30, 24, 6);
+        let pc = adfa_footprint::PoseChecker::new(&grid, &fp).unwrap();
+        let mut some = 0;
+        for c in grid.cells() {
+            let want: Vec<usize> = (0..16).filter(|&h| pc.pose_free(c, h)).collect();
+            let got = adfa_footprint::PoseChecker::free_headings(&grid, &fp, c);
+            assert_eq!(got, want, "cell {:?}", grid.xy(c));
+            some += usize::from(!got.is_empty() && got.len() < 16);
+        }
+        assert!(some > 10, "{some}");
+    }
+}

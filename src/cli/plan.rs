@@ -554,6 +554,13 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
                 limits.max_cells
             )));
         }
+        // Refuse a start in collision before building the checker (distance field, R-tree).
+        if PoseChecker::free_headings(&grid, &fp, start).is_empty() {
+            return Err(CliError::new(format!(
+                "start ({},{}) is in collision at every heading",
+                start_xy.0, start_xy.1
+            )));
+        }
         let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
         let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
             .map_err(|e| CliError::new(e.to_string()))?;
@@ -568,13 +575,11 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
             cell: start,
             heading,
         };
-        let p = search(
-            &space,
-            (s, &label),
-            &CellGoal(goal),
-            &lattice.euclidean(goal),
-            &method,
-        )?;
+        // The obstacle-aware lattice heuristic (same optimal costs as Euclidean, fewer
+        // expansions): a lazy 2D cost-to-go from the goal with the same layer.
+        let ctg = adfa_footprint::LatticeCostToGo::new(&grid);
+        let h = ctg.heuristic(&lattice, &layer, goal, start);
+        let p = search(&space, (s, &label), &CellGoal(goal), &h, &method)?;
         let report = base_report(&p, args.algo);
         let mut cells: Vec<Cell> = p.path.iter().map(|q| q.cell).collect();
         cells.dedup();
