@@ -1,57 +1,5 @@
-//! [`LatticeCostToGo`]: an obstacle-aware lattice heuristic, a 2D cost-to-go from the goal
-//! computed lazily by a resumable backward A* (reverse resumable A*, Silver 2005).
-//!
-//! # Admissibility
-//!
-//! The 2D graph has one node per map cell and, from each cell `u`, one move per lattice
-//! heading `h` to `u + PRIMITIVES[h]`, costing `forward[h] + entry(v)` (the lattice's forward
-//! cost of that heading plus the cost layer's entry cost of the target `v`). A cell may be
-//! used when it is free on the grid and its distance-field value (the checker's own field) is
-//! at least the inscribed radius the checker tests against
-//! ([`PoseChecker::may_stand`]); a move needs both ends usable and the target enterable by the
-//! layer. `h2d(c)` is the cheapest 2D cost from `c` to the goal cell.
-//!
-//! *Claim*: for every lattice pose `(c, θ)`, `h2d(c)` ≤ the lattice cost from `(c, θ)` to the
-//! goal cell (at any heading), with the same costs and the same layer
-//! ([`OnCell`](crate::OnCell)).
-//!
-//! *Proof*: take any lattice path `(c0, θ0) → … → (ck, θk)` with `ck` the goal. Every pose on
-//! it is a valid lattice node, so the pose is free, so [`PoseChecker::pose_free`] held, which
-//! first rejects every cell whose field value is below the inscribed radius (the same test as
-//! `may_stand`), and the lattice also needs the cell free on the grid: every cell of the path
-//! is usable in 2D. Each step is either a turn in place (same cell, cost `turn + entry(c)`,
-//! both ≥ 0) or a forward move `(u, h) → (u + PRIMITIVES[h], h)` costing
-//! `forward[h] + entry(v)`, exactly the cost of the 2D move from `u` along `h`, which exists
-//! in 2D since both ends are usable and `v` was enterable. Deleting the turns maps the lattice
-//! path to a 2D path from `c0` to the goal whose cost is the lattice cost minus the (non-
-//! negative) turn costs, so `h2d(c0)` ≤ the lattice cost. ∎
-//!
-//! It is also consistent on the lattice: a forward move changes `h2d` by at most its cost
-//! (triangle inequality in 2D, the same move exists there), a turn leaves it unchanged and
-//! costs ≥ 0. The maximum with the (consistent) Euclidean heuristic stays consistent, so A*
-//! with it returns optimal lattice costs and never reopens.
-//!
-//! *Heading-aware variant* ([`LatticeHeuristic::heading_aware`]): from a pose `(c, θ)` away
-//! from the goal, every lattice path first leaves `c`: `k ≥ 0` turns in place (each costing
-//! `turn + entry(c)`, and `k` is at least the shorter heading distance from `θ` to the exit
-//! heading `θ'`), then the forward move along `θ'` to `c' = c + PRIMITIVES[θ']` costing
-//! `forward[θ'] + entry(c')`, then a lattice path from `c'` costing ≥ `h2d(c')`. The minimum
-//! over `θ'` of those sums is therefore a lower bound. It is consistent too: for a lattice
-//! edge `n → m`, `bound(n) ≤ cost(n, m) + h2d(m)` (the edge itself is one of the ways out, or a
-//! turn towards one) and `h2d(m) ≤ bound(m)` (2D triangle inequality), so
-//! `bound(n) ≤ cost(n, m) + bound(m)`.
-//!
-//! (An 8-connected grid distance would not do: the lattice's knight moves cost √5 where
-//! the grid charges 1 + √2 for the same displacement.)
-//!
-//! # Laziness
-//!
-//! The backward search runs A* from the goal towards the lattice query's start cell (with the
-//! Euclidean distance to that cell as its consistent heuristic), and is resumed only until the
-//! cell whose estimate is asked for is closed: closed cells carry exact 2D costs. A cell the
-//! goal cannot reach is known once the backward open list empties; its estimate is
-//! `C::max_value()`. The state lives in flat arrays with generation stamps (no clearing, no
-//! hashing); the heap is reused between queries.
+//! [`LatticeCostToGo`]: an obstacle-aware lattice heuristic, a lazy 2D cost-to-go from the goal
+//! (reverse resumable A*, Silver 2005).
 
 use crate::headings::{HEADINGS, PRIMITIVES};
 use crate::{LatticeEuclidean, LatticePose, LatticeSpace, PoseChecker};
@@ -88,8 +36,63 @@ struct Backward<C> {
 }
 
 /// A reusable obstacle-aware heuristic for [`LatticeSpace`] queries: `max(Euclidean, h2d)`,
-/// with `h2d` the lazily computed 2D cost-to-go from the goal described in the
-/// [module docs](self) (admissible and consistent, proof there).
+/// with `h2d` the lazily computed 2D cost-to-go from the goal (admissible and consistent,
+/// proof below).
+///
+///
+/// # Admissibility
+///
+/// The 2D graph has one node per map cell and, from each cell `u`, one move per lattice
+/// heading `h` to `u + PRIMITIVES[h]`, costing `forward[h] + entry(v)` (the lattice's forward
+/// cost of that heading plus the cost layer's entry cost of the target `v`). A cell may be
+/// used when it is free on the grid and its distance-field value (the checker's own field) is
+/// at least the inscribed radius the checker tests against
+/// ([`PoseChecker::may_stand`]); a move needs both ends usable and the target enterable by the
+/// layer. `h2d(c)` is the cheapest 2D cost from `c` to the goal cell.
+///
+/// *Claim*: for every lattice pose `(c, θ)`, `h2d(c)` ≤ the lattice cost from `(c, θ)` to the
+/// goal cell (at any heading), with the same costs and the same layer
+/// ([`OnCell`](crate::OnCell)).
+///
+/// *Proof*: take any lattice path `(c0, θ0) → … → (ck, θk)` with `ck` the goal. Every pose on
+/// it is a valid lattice node, so the pose is free, so [`PoseChecker::pose_free`] held, which
+/// first rejects every cell whose field value is below the inscribed radius (the same test as
+/// `may_stand`), and the lattice also needs the cell free on the grid: every cell of the path
+/// is usable in 2D. Each step is either a turn in place (same cell, cost `turn + entry(c)`,
+/// both ≥ 0) or a forward move `(u, h) → (u + PRIMITIVES[h], h)` costing
+/// `forward[h] + entry(v)`, exactly the cost of the 2D move from `u` along `h`, which exists
+/// in 2D since both ends are usable and `v` was enterable. Deleting the turns maps the lattice
+/// path to a 2D path from `c0` to the goal whose cost is the lattice cost minus the (non-
+/// negative) turn costs, so `h2d(c0)` ≤ the lattice cost. ∎
+///
+/// It is also consistent on the lattice: a forward move changes `h2d` by at most its cost
+/// (triangle inequality in 2D, the same move exists there), a turn leaves it unchanged and
+/// costs ≥ 0. The maximum with the (consistent) Euclidean heuristic stays consistent, so A*
+/// with it returns optimal lattice costs and never reopens.
+///
+/// *Heading-aware variant* ([`LatticeHeuristic::heading_aware`]): from a pose `(c, θ)` away
+/// from the goal, every lattice path first leaves `c`: `k ≥ 0` turns in place (each costing
+/// `turn + entry(c)`, and `k` is at least the shorter heading distance from `θ` to the exit
+/// heading `θ'`), then the forward move along `θ'` to `c' = c + PRIMITIVES[θ']` costing
+/// `forward[θ'] + entry(c')`, then a lattice path from `c'` costing ≥ `h2d(c')`. The minimum
+/// over `θ'` of those sums is therefore a lower bound. It is consistent too: for a lattice
+/// edge `n → m`, `bound(n) ≤ cost(n, m) + h2d(m)` (the edge itself is one of the ways out, or a
+/// turn towards one) and `h2d(m) ≤ bound(m)` (2D triangle inequality), so
+/// `bound(n) ≤ cost(n, m) + bound(m)`.
+///
+/// (An 8-connected grid distance would not do: the lattice's knight moves cost √5 where
+/// the grid charges 1 + √2 for the same displacement.)
+///
+/// # Laziness
+///
+/// The backward search runs A* from the goal towards the lattice query's start cell (with the
+/// Euclidean distance to that cell as its consistent heuristic), and is resumed only until the
+/// cell whose estimate is asked for is closed: closed cells carry exact 2D costs. A cell the
+/// goal cannot reach is known once the backward open list empties; its estimate is
+/// `C::max_value()`. The state lives in flat arrays with generation stamps (no clearing, no
+/// hashing); the heap is reused between queries.
+///
+/// # Use
 ///
 /// Keep one per map: [`LatticeCostToGo::heuristic`] hands out the heuristic of one query and
 /// keeps the backward search while the goal (and the backward target) stay the same, so
@@ -352,7 +355,7 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
 }
 
 impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
-    /// The heading-aware variant: `max(Euclidean, leave bound)` (see the module docs), up to
+    /// The heading-aware variant: `max(Euclidean, leave bound)` (see [`LatticeCostToGo`]), up to
     /// 17 look-ups per estimate instead of one: fewer expansions (ost100d: 179 k against
     /// 223 k) but, measured, slower per query than the default `max(Euclidean, h2d(cell))`.
     pub fn heading_aware(mut self) -> Self {
@@ -360,7 +363,7 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
         self
     }
 
-    /// The heading-aware bound of the module docs: the cheapest way to leave the cell
+    /// The heading-aware bound (see [`LatticeCostToGo`]): the cheapest way to leave the cell
     /// (`k` turns in place, each paying `turn + entry(c)`, then the forward move of the exit
     /// heading, paying `forward + entry(c')`) plus the 2D cost-to-go of the cell left to.
     fn leave_bound(&self, node: LatticePose) -> Option<C> {
