@@ -22,20 +22,24 @@
 
 mod body;
 mod checker;
+mod cost_to_go;
 mod error;
 mod footprint;
 mod grid;
 mod headings;
 mod lattice;
 mod pose;
+mod smooth;
 mod stencil;
 
 pub use body::CONTACT_TOLERANCE;
 pub use checker::{CollisionChecker, ObstacleIndex};
+pub use cost_to_go::{LatticeCostToGo, LatticeHeuristic, NoLayer};
 pub use error::FootprintError;
 pub use footprint::Footprint;
 pub use grid::FootprintGrid;
 pub use headings::{HEADINGS, PRIMITIVES, heading_angle, primitive_length, turn_span};
 pub use lattice::{CellGoal, LatticeCosts, LatticeEuclidean, LatticePose, LatticeSpace, OnCell};
 pub use pose::{ExactTest, PoseChecker, TURN_SAMPLE_GAP};
+pub use smooth::{PathSmoother, SmoothError, SmoothPose, SmoothedPath};
 pub mod roadmap;
