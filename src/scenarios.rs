@@ -173,6 +173,29 @@ fn find_map(dir: &Path, map_name: &str, base: &str) -> PathBuf {
         .clone()
 }
 
+/// Where the map named by a v1 scen's map column is, for a scen file in `scen_dir`: the file
+/// [`load`] would read (without `--map`). The fuzz target `scen_map` and the property tests
+/// call this.
+///
+/// # Errors
+/// When no candidate is an existing file: the message names the first candidate.
+pub fn resolve_map(scen_dir: &Path, column: &str) -> Result<PathBuf, ScenarioError> {
+    let base = column.rsplit(['/', '\\']).next().unwrap_or(column);
+    let found = find_map(scen_dir, column, base);
+    if found.is_file() {
+        Ok(found)
+    } else {
+        Err(ScenarioError::new(format!(
+            "map '{column}' not found at {}",
+            found.display()
+        )))
+    }
+}
+
+/// The only cost model of a version-2 file's `cost` line that [`load`] accepts
+/// (whitespace-normalised): unit straight moves, √2 diagonals, octile heuristic.
+pub const DYNAMIC_COST_MODEL: &str = "1 octile";
+
 /// Reads a scenario file (v1 or v2, detected from its first line) and what it refers to,
 /// within [`Limits::default`].
 ///
@@ -192,18 +215,9 @@ pub fn load_with(
     map_override: Option<&Path>,
     limits: &Limits,
 ) -> Result<ScenarioFile, ScenarioError> {
-    use std::io::Read as _;
-    let mut bytes = Vec::new();
-    let max_bytes = limits.max_text_bytes();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(max_bytes.saturating_add(1)).read_to_end(&mut bytes))
-        .map_err(|e| ScenarioError::new(format!("{}: cannot read: {e}", path.display())))?;
-    if bytes.len() as u64 > max_bytes {
-        return Err(ScenarioError::new(format!(
-            "{}: file is larger than {max_bytes} bytes, the most the size limit allows",
-            path.display()
-        )));
-    }
+    // A regular file only (a FIFO or device is refused unopened), at most `max_text_bytes`.
+    let bytes = adfa_grid_maps::files::read_capped(path, limits.max_text_bytes())
+        .map_err(|e| ScenarioError::new(format!("{}: {e}", path.display())))?;
     let text = std::str::from_utf8(&bytes)
         .map_err(|_| ScenarioError::new(format!("{}: not valid UTF-8 text", path.display())))?;
     let dir = path.parent().unwrap_or(Path::new("."));
@@ -256,7 +270,20 @@ pub fn load_with(
             })
         }
         ScenKind::Dynamic => {
+            if map_override.is_some() {
+                return Err(ScenarioError::new(format!(
+                    "{}: --map would do nothing here: a version-2 (dynamic) scenario has no map file (its grid starts all passable and changes by its patches); --map is for version-1 files",
+                    path.display()
+                )));
+            }
             let scen = parse_dynamic_scen_with(text, limits).map_err(|e| e.with_file(path))?;
+            if scen.cost_model != DYNAMIC_COST_MODEL {
+                return Err(ScenarioError::new(format!(
+                    "{}: cost model `{}` is not supported: the stored costs are checked against 8-connected unit-cost octile paths, declared as `cost {DYNAMIC_COST_MODEL}`",
+                    path.display(),
+                    scen.cost_model
+                )));
+            }
             let patches = read_patches_with(&dir.join(&scen.patch_file), limits)
                 .map_err(|e| ScenarioError::new(e.to_string()))?;
             Ok(ScenarioFile::Dynamic { scen, patches })

@@ -6,11 +6,13 @@
 
 pub mod changes;
 pub mod error;
+pub mod files;
 pub mod grid;
 pub mod heuristic;
 pub mod layers;
 pub mod limits;
 pub mod movingai;
+pub mod quote;
 pub mod render;
 #[cfg(feature = "ros")]
 pub mod ros;

@@ -1,5 +1,6 @@
 //! `adfa demo`: the paper's experiment on the embedded demo map, with tables and pictures.
 
+use super::output::{out, outln};
 use super::{CliError, CliResult};
 use crate::demo::{self, DemoConfig, DemoReport, DemoScene};
 use crate::demo_map;
@@ -46,6 +47,19 @@ pub struct DemoArgs {
     unknown: super::map::UnknownArg,
 }
 
+impl DemoArgs {
+    /// Refuses flags that would do nothing (before the demo writes anything).
+    pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
+        if given.has("max_cells") && self.map.is_none() {
+            return Err(super::inert(
+                "--max-cells",
+                "the demo plans on its embedded 320x200 map, which is never refused",
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// The demo's scene for `--map` (the embedded map's 0.7 × 0.3 m body).
 fn scene(args: &DemoArgs, limits: &adfa_grid_maps::Limits) -> Result<Option<DemoScene>, CliError> {
     let Some(path) = &args.map else {
@@ -79,9 +93,9 @@ pub fn run(args: DemoArgs, limits: &adfa_grid_maps::Limits) -> CliResult {
     };
     let report = demo::run(&config, &args.out).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        print!("{}", text(&report, &grid, &args.out));
+        out!("{}", text(&report, &grid, &args.out))?;
     }
     Ok(0)
 }
@@ -122,7 +136,7 @@ pub fn text(report: &DemoReport, grid: &GridMap, out: &std::path::Path) -> Strin
     s.push_str(&format!(
         "\n\nwrote {} pictures and index.html to {}\n",
         report.files.len(),
-        out.display()
+        adfa_grid_maps::quote::path(out)
     ));
     s
 }

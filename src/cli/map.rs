@@ -1,6 +1,7 @@
 //! `adfa map info|convert`, and the map loading shared by the commands: Moving AI `.map` or
 //! ROS map_server YAML (by extension), world coordinates in metres on YAML maps.
 
+use super::output::outln;
 use super::{CliError, CliResult};
 use adfa_grid_maps::movingai::{read_map_with, write_map};
 use adfa_grid_maps::ros::{
@@ -388,31 +389,33 @@ fn info(args: &InfoArgs, limits: &Limits) -> CliResult {
         }
     };
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
         return Ok(0);
     }
-    println!(
+    outln!(
         "{}: {} map, {}x{} cells",
         args.file.display(),
         report.format,
         report.width,
         report.height
-    );
+    )?;
     if let (Some(r), Some([x, y, yaw])) = (report.resolution, report.origin) {
-        println!("resolution {r} m/cell, origin ({x}, {y}) m, yaw {yaw} rad");
+        outln!("resolution {r} m/cell, origin ({x}, {y}) m, yaw {yaw} rad")?;
         if let Some([x0, y0, x1, y1]) = report.bounds_m {
-            println!("extent x {x0:.3}..{x1:.3} m, y {y0:.3}..{y1:.3} m (map frame)");
+            outln!("extent x {x0:.3}..{x1:.3} m, y {y0:.3}..{y1:.3} m (map frame)")?;
         }
         if yaw != 0.0 {
-            println!(
+            outln!(
                 "note: non-zero yaw: adfa rotates the grid by it in world<->cell conversions (Nav2's costmaps ignore it)"
-            );
+            )?;
         }
     }
-    println!(
+    outln!(
         "free {}, occupied {}, unknown {}",
-        report.free, report.occupied, report.unknown
-    );
+        report.free,
+        report.occupied,
+        report.unknown
+    )?;
     Ok(0)
 }
 
@@ -433,7 +436,7 @@ fn convert(args: &ConvertArgs, limits: &Limits) -> CliResult {
         };
         let image = write_robot_map(&robot, &args.output)?;
         let c = robot.counts();
-        println!(
+        outln!(
             "wrote {} and {} ({}x{}, free {}, occupied {}, unknown {})",
             args.output.display(),
             image.display(),
@@ -442,7 +445,7 @@ fn convert(args: &ConvertArgs, limits: &Limits) -> CliResult {
             c.free,
             c.occupied,
             c.unknown
-        );
+        )?;
     } else if args
         .output
         .extension()
@@ -452,14 +455,14 @@ fn convert(args: &ConvertArgs, limits: &Limits) -> CliResult {
         std::fs::write(&args.output, write_map(&loaded.grid))
             .map_err(|e| CliError::new(format!("{}: cannot write: {e}", args.output.display())))?;
         let g = &loaded.grid;
-        println!(
+        outln!(
             "wrote {} ({}x{}, free {}, blocked {})",
             args.output.display(),
             g.width(),
             g.height(),
             g.free_count(),
             u64::from(g.width()) * u64::from(g.height()) - g.free_count() as u64
-        );
+        )?;
     } else {
         return Err(CliError::new(format!(
             "{}: unknown output format (use .yaml/.yml for ROS, .map for Moving AI)",

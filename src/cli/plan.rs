@@ -3,6 +3,7 @@
 
 use super::args::{parse_duration, parse_eps, parse_schedule, parse_xy};
 use super::map::{UnknownArg, WorldPoint, parse_world};
+use super::output::outln;
 use super::{CliError, CliResult};
 use crate::graph_file;
 use adfa_footprint::{
@@ -12,7 +13,7 @@ use adfa_footprint::{
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
     Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
-    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
+    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance, quote,
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace, Engine, Goal,
@@ -21,6 +22,7 @@ use adfa_search_core::{
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
+use std::time::Instant;
 
 /// The search algorithm of `adfa plan`.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
@@ -99,10 +101,12 @@ pub struct PlanArgs {
     /// Heuristic weight ε for `wastar` (≥ 1).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
-    /// ε schedule of `ara` and `adfa`: decreasing numbers ending at 1.
+    /// ε schedule of `ara` and `adfa`: decreasing numbers ≥ 1; the last is the final bound
+    /// (usually 1).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
-    /// Wall-clock limit of the search (e.g. 20ms, at least 1us).
+    /// Wall-clock limit of the search itself (e.g. 20ms, at least 1us), counted from its
+    /// start: loading the map and building layers and caches are not charged to it.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_duration)]
     time_limit: Option<std::time::Duration>,
     /// With --time-limit on `ara`/`adfa`: produce a first solution even after the deadline.
@@ -139,6 +143,145 @@ pub struct PlanArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+}
+
+impl PlanArgs {
+    /// Refuses combinations in which a flag would do nothing, before any file is read: one
+    /// line naming the flag and saying what would make it meaningful.
+    pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
+        use super::inert;
+        let anytime = matches!(self.algo, Algo::Ara | Algo::Adfa);
+        if given.has("eps") && self.algo != Algo::Wastar {
+            return Err(inert(
+                "--eps",
+                if anytime {
+                    "it is the weight of --algo wastar (ara and adfa take --eps-schedule)"
+                } else {
+                    "it is the weight of --algo wastar"
+                },
+            ));
+        }
+        if given.has("eps_schedule") && !anytime {
+            return Err(inert(
+                "--eps-schedule",
+                "it is the schedule of --algo ara or adfa (wastar takes --eps)",
+            ));
+        }
+        if given.has("at_least_one") {
+            if !anytime {
+                return Err(inert(
+                    "--at-least-one",
+                    "it applies to --algo ara or adfa with --time-limit",
+                ));
+            }
+            if self.time_limit.is_none() {
+                return Err(inert(
+                    "--at-least-one",
+                    "without --time-limit the search always runs to its first solution; add --time-limit",
+                ));
+            }
+        }
+        if self.graph.is_some() {
+            const GRID_ONLY: [(&str, &str); 15] = [
+                ("start", "--start"),
+                ("goal", "--goal"),
+                ("start_m", "--start-m"),
+                ("goal_m", "--goal-m"),
+                ("unknown", "--unknown"),
+                ("svg", "--svg"),
+                ("footprint", "--footprint"),
+                ("resolution", "--resolution"),
+                ("connectivity", "--connectivity"),
+                ("layer", "--layer"),
+                ("body", "--body"),
+                ("lattice", "--lattice"),
+                ("f0", "--f0"),
+                ("f1", "--f1"),
+                ("rings", "--rings"),
+            ];
+            if let Some((_, flag)) = GRID_ONLY.iter().find(|(id, _)| given.has(id)) {
+                return Err(inert(
+                    flag,
+                    "it applies to plans on a map (--map), not to --graph",
+                ));
+            }
+            if self.algo == Algo::Adfa {
+                return Err(CliError::new(
+                    "--algo adfa needs a map (ADFA* is ARA* over the FA* obstacle level of a grid); on a --graph it would be plain ARA*: use --algo ara",
+                ));
+            }
+            return Ok(());
+        }
+        if given.has("unknown") && !self.map.as_deref().is_some_and(super::map::is_ros_yaml) {
+            return Err(inert(
+                "--unknown",
+                "it applies to ROS YAML maps (--map M.yaml), whose cells can be unknown",
+            ));
+        }
+        for (id, flag) in [("start_node", "--start-node"), ("goal_node", "--goal-node")] {
+            if given.has(id) {
+                return Err(inert(
+                    flag,
+                    "it names a node of --graph; plans on a map take --start/--goal",
+                ));
+            }
+        }
+        let levels = [("f0", "--f0"), ("f1", "--f1"), ("rings", "--rings")];
+        let level_given = levels.iter().find(|(id, _)| given.has(id)).map(|(_, f)| *f);
+        if self.footprint.is_none() {
+            for (id, flag) in [("layer", "--layer"), ("body", "--body")] {
+                if given.has(id) {
+                    return Err(inert(
+                        flag,
+                        "it applies to footprint plans: add --footprint LENGTHxWIDTH --resolution R",
+                    ));
+                }
+            }
+            if let Some(flag) = level_given.filter(|_| self.algo != Algo::Adfa) {
+                return Err(inert(
+                    flag,
+                    "a point robot has no cost layer but with --algo adfa (the paper's F0/F1 rings); or plan a body with --footprint",
+                ));
+            }
+            return Ok(());
+        }
+        if self.lattice {
+            if given.has("body") {
+                return Err(inert(
+                    "--body",
+                    "--lattice always checks the exact body at every heading",
+                ));
+            }
+            if given.has("connectivity") {
+                return Err(inert(
+                    "--connectivity",
+                    "--lattice plans have their own moves (16 headings, turns in place)",
+                ));
+            }
+        } else if self.connectivity == 4 {
+            return Err(CliError::new(
+                "--connectivity 4 does not apply to footprint plans: they are 8-connected (--lattice has its own moves)",
+            ));
+        }
+        match self.layer {
+            LayerChoice::None => {
+                if let Some(flag) = level_given {
+                    return Err(inert(
+                        flag,
+                        "--layer none has no levels; use --layer paper (or inflation, for --f0 and --rings)",
+                    ));
+                }
+            }
+            LayerChoice::Inflation if given.has("f1") => {
+                return Err(inert(
+                    "--f1",
+                    "the inflation layer has no corner level (--f0 is its peak, --rings its width); --f1 is for --layer paper",
+                ));
+            }
+            _ => {}
+        }
+        Ok(())
+    }
 }
 
 /// Parses a connectivity: 4 or 8.
@@ -185,8 +328,11 @@ pub struct PlanReport {
     pub expansions: u64,
     /// Nodes put on the open list.
     pub generated: u64,
-    /// Search time in seconds.
+    /// Search time in seconds (the search only, what `--time-limit` limits).
     pub seconds: f64,
+    /// Seconds spent before the search started: reading the map or graph, building the
+    /// layers, body checkers and caches.
+    pub setup_seconds: f64,
     /// Proven suboptimality bound of the path (`cost ≤ bound × optimal`).
     pub bound: Option<f64>,
     /// Algorithm name.
@@ -225,7 +371,7 @@ pub struct ImprovementReport {
     pub cost: f64,
     /// Proven bound: cost ≤ bound × optimal.
     pub bound: f64,
-    /// Seconds since the search started.
+    /// Seconds since the search started (setup not included).
     pub seconds: f64,
     /// Expansions since the search started.
     pub expansions: u64,
@@ -236,6 +382,8 @@ struct Planned<N> {
     outcome: SearchOutcome<N, f64>,
     path: Vec<N>,
     improvements: Option<Vec<ImprovementReport>>,
+    /// Seconds from the command's start to the search's start.
+    setup_seconds: f64,
 }
 
 /// What `search` runs.
@@ -243,8 +391,11 @@ struct Method<'a> {
     algo: Algo,
     eps: f64,
     schedule: &'a adfa_search_core::EpsList,
+    /// Relative: resolved when the search starts, so setup is not charged to it.
     budget: Budget,
     at_least_one: bool,
+    /// When the command started (setup is measured from here).
+    started: Instant,
 }
 
 /// Runs the selected algorithm on any dense space with `f64` costs.
@@ -268,6 +419,7 @@ where
     let mut engine = Engine::new();
     let mut path = Vec::new();
     let mut improvements = None;
+    let setup_seconds = m.started.elapsed().as_secs_f64();
     let outcome = match m.algo {
         Algo::Dijkstra => engine.search_into(
             space,
@@ -320,6 +472,7 @@ where
         outcome,
         path,
         improvements,
+        setup_seconds,
     })
 }
 
@@ -336,6 +489,7 @@ fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
         expansions: p.outcome.stats.expanded,
         generated: p.outcome.stats.generated,
         seconds: p.outcome.stats.elapsed.as_secs_f64(),
+        setup_seconds: p.setup_seconds,
         bound: found.then_some(p.outcome.bound),
         algo: format!("{algo:?}").to_lowercase(),
         improvements: p.improvements.clone(),
@@ -412,7 +566,7 @@ fn cells_xy(grid: &GridMap, cells: &[Cell]) -> Vec<[u32; 2]> {
         .collect()
 }
 
-fn method(args: &PlanArgs) -> Method<'_> {
+fn method(args: &PlanArgs, started: Instant) -> Method<'_> {
     let mut budget = Budget::unlimited();
     if let Some(limit) = args.time_limit {
         budget = budget.with_time_limit(limit);
@@ -423,18 +577,20 @@ fn method(args: &PlanArgs) -> Method<'_> {
         schedule: &args.eps_schedule,
         budget,
         at_least_one: args.at_least_one,
+        started,
     }
 }
 
 pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
+    let started = Instant::now();
     let report = match &args.graph {
-        Some(file) => plan_graph(file, &args, limits)?,
-        None => plan_grid(&args, limits)?,
+        Some(file) => plan_graph(file, &args, limits, started)?,
+        None => plan_grid(&args, limits, started)?,
     };
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        print_text(&report);
+        print_text(&report)?;
     }
     Ok(0)
 }
@@ -443,9 +599,10 @@ fn plan_graph(
     file: &std::path::Path,
     args: &PlanArgs,
     limits: &Limits,
+    started: Instant,
 ) -> Result<PlanReport, CliError> {
     let g = graph_file::load_with(file, limits)
-        .map_err(|e| CliError::new(format!("{}: {e}", file.display())))?;
+        .map_err(|e| CliError::new(format!("{}: {e}", quote::path(file))))?;
     let node = |id: Option<u64>, role: &str| {
         let id = id.ok_or_else(|| CliError::new(format!("--graph needs --{role}-node")))?;
         g.node_of(id)
@@ -455,7 +612,7 @@ fn plan_graph(
         node(args.start_node, "start")?,
         node(args.goal_node, "goal")?,
     );
-    let method = method(args);
+    let method = method(args, started);
     let p = search(&g, (s, "node"), &Target(t), &g.heuristic(t), &method)?;
     let mut report = base_report(&p, args.algo);
     if report.found {
@@ -466,7 +623,7 @@ fn plan_graph(
     Ok(report)
 }
 
-fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
+fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanReport, CliError> {
     let map = args
         .map
         .as_ref()
@@ -484,7 +641,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
     };
     let (start, goal) = (cell_of(start_xy)?, cell_of(goal_xy)?);
     let label = format!("({},{})", start_xy.0, start_xy.1);
-    let method = method(args);
+    let method = method(args, started);
     let Some(fp_text) = &args.footprint else {
         if args.lattice {
             return Err(CliError::new("--lattice needs --footprint"));
@@ -574,6 +731,13 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
                 limits.max_cells
             )));
         }
+        // Refuse a start in collision before building the checker (distance field, R-tree).
+        if PoseChecker::free_headings(&grid, &fp, start).is_empty() {
+            return Err(CliError::new(format!(
+                "start ({},{}) is in collision at every heading",
+                start_xy.0, start_xy.1
+            )));
+        }
         let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
         let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
             .map_err(|e| CliError::new(e.to_string()))?;
@@ -616,13 +780,11 @@ fn plan_grid(args: &PlanArgs, limits: &Limits) -> Result<PlanReport, CliError> {
             cell: start,
             heading,
         };
-        let p = search(
-            &space,
-            (s, &label),
-            &CellGoal(goal),
-            &lattice.euclidean(goal),
-            &method,
-        )?;
+        // The obstacle-aware lattice heuristic (same optimal costs as Euclidean, fewer
+        // expansions): a lazy 2D cost-to-go from the goal with the same layer.
+        let ctg = adfa_footprint::LatticeCostToGo::new(&grid);
+        let h = ctg.heuristic(&lattice, &layer, goal, start);
+        let p = search(&space, (s, &label), &CellGoal(goal), &h, &method)?;
         let report = base_report(&p, args.algo);
         let mut cells: Vec<Cell> = p.path.iter().map(|q| q.cell).collect();
         cells.dedup();
@@ -763,35 +925,43 @@ fn write_svg(
         .marker(start.0 as u32, start.1 as u32, Marker::Start, "start")
         .marker(goal.0 as u32, goal.1 as u32, Marker::Goal, "goal");
     svg.save(file)
-        .map_err(|e| CliError::new(format!("{}: cannot write: {e}", file.display())))
+        .map_err(|e| CliError::new(format!("{}: cannot write: {e}", quote::path(file))))
 }
 
-fn print_text(r: &PlanReport) {
+fn print_text(r: &PlanReport) -> Result<(), CliError> {
     match r.cost {
         Some(cost) => {
-            print!(
-                "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms ({})",
+            let mut line = format!(
+                "found: cost {cost:.6}, {} steps, bound {:.3}, {} expansions, {:.3} ms search + {:.3} ms setup ({})",
                 r.steps,
                 r.bound.unwrap_or(f64::INFINITY),
                 r.expansions,
                 r.seconds * 1e3,
+                r.setup_seconds * 1e3,
                 r.algo
             );
             if let Some(l) = r.length_m {
-                print!(", length {l:.3} m");
+                line.push_str(&format!(", length {l:.3} m"));
             }
             if let Some(c) = r.min_clearance {
-                print!(", min clearance {c:.3} m");
+                line.push_str(&format!(", min clearance {c:.3} m"));
             }
-            println!();
+            outln!("{line}")?;
             if let Some(ids) = &r.path_ids {
-                println!("path: {ids:?}");
+                outln!("path: {ids:?}")?;
             }
+            Ok(())
         }
-        None => println!(
-            "no path: {} expansions, {:.3} ms ({})",
+        None => outln!(
+            "{}: {} expansions, {:.3} ms search + {:.3} ms setup ({})",
+            // Out of budget is not "no path": a path may exist.
+            match r.status.as_str() {
+                "no_path" => "no path",
+                other => other,
+            },
             r.expansions,
             r.seconds * 1e3,
+            r.setup_seconds * 1e3,
             r.algo
         ),
     }

@@ -482,6 +482,17 @@ fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, RosMapError> {
     let io = |e: std::io::Error| {
         RosMapError::new(RosMapErrorKind::Io(format!("cannot read: {e}"))).with_file(path)
     };
+    // Only regular files: a FIFO or device would block or never end.
+    match std::fs::metadata(path) {
+        Ok(m) if !m.is_file() => {
+            return Err(RosMapError::new(RosMapErrorKind::Io(
+                "cannot read: not a regular file".into(),
+            ))
+            .with_file(path));
+        }
+        Err(e) => return Err(io(e)),
+        Ok(_) => {}
+    }
     let file = std::fs::File::open(path).map_err(io)?;
     if let Ok(meta) = file.metadata() {
         if meta.is_dir() {

@@ -12,6 +12,14 @@
 //!   key modifier), on flat arrays.
 //! - [`FromScratch`]: a fresh search from the robot every time, the honest reference.
 //!
+//! Budgets: each replanner holds a [`Budget`](crate::Budget) that is resolved when each
+//! `plan`/`update` call starts and shared by every inner search of the call, so a relative
+//! [`with_time_limit`](crate::Budget::with_time_limit) is a per-update limit (an absolute
+//! [`with_deadline`](crate::Budget::with_deadline) is the same instant for every call). A
+//! call that runs out of budget never throws away a path it still has: it keeps the longest
+//! still-valid prefix of the old path ([`ReplanAction::KeptPrefix`], status
+//! `BudgetExhausted`), and the next update continues from its end.
+//!
 //! ```
 //! use adfa_search_core::replan::{FromScratch, Replanner, Splicing};
 //! use adfa_search_core::{DenseSpace, SearchSpace};
@@ -47,6 +55,25 @@
 //! assert!(da.update(&space, 3, &[6]).unwrap().cost.is_none());
 //! let mut astar = FromScratch::astar(h);
 //! assert!(astar.plan(&space, 3, 9).unwrap().cost.is_none());
+//!
+//! // Out of time: a wall ahead cannot be searched around in a zero per-update limit, so the
+//! // still-valid prefix of the path is kept (the robot keeps its plan up to the wall).
+//! use adfa_search_core::replan::ReplanAction;
+//! use adfa_search_core::{Budget, SearchStatus};
+//! use std::time::Duration;
+//! space.blocked.clear();
+//! let mut da = Splicing::da(h);
+//! da.plan(&space, 0, 9).unwrap();
+//! da.budget = Budget::unlimited().with_time_limit(Duration::ZERO);
+//! space.blocked.push(6);
+//! let late = da.update(&space, 0, &[6]).unwrap();
+//! assert!(matches!(late.status, SearchStatus::BudgetExhausted(_)));
+//! assert_eq!(late.action, ReplanAction::KeptPrefix { nodes: 6, complete: false });
+//! assert_eq!((da.path(), late.solution()), (&[0, 1, 2, 3, 4, 5][..], None));
+//! // With time again (and the wall gone), the next update searches on from there.
+//! da.budget = Budget::unlimited().with_time_limit(Duration::from_secs(1));
+//! space.blocked.clear();
+//! assert_eq!(da.update(&space, 2, &[6]).unwrap().solution(), Some(7));
 //! ```
 
 mod dstar_lite;
@@ -141,14 +168,26 @@ pub enum ReplanAction {
     Full,
     /// Incremental repair of kept search state (D* Lite).
     Repaired,
+    /// The call ran out of budget (status `BudgetExhausted`): the longest still-valid prefix
+    /// of the old path was kept, from the robot up to the node before its first invalid
+    /// node (the whole old path when nothing on it became invalid). The next update
+    /// continues from there.
+    KeptPrefix {
+        /// Nodes kept, the robot's included (0: there was nothing to keep).
+        nodes: usize,
+        /// Whether the kept path still reaches the goal (the whole old path was valid).
+        complete: bool,
+    },
 }
 
 /// What one [`Replanner::plan`] or [`Replanner::update`] call returns.
 #[derive(Clone, PartialEq, Debug)]
 pub struct ReplanOutcome<N, C> {
     /// `Found` when [`Replanner::path`] leads from the robot to the goal; `NoPath` when the
-    /// goal is unreachable (the path is then empty); `BudgetExhausted` when the search
-    /// budget ended before any path was found (the path is then empty too).
+    /// goal is unreachable (the path is then empty); `BudgetExhausted` when the budget of
+    /// the call ended first: the action is then [`ReplanAction::KeptPrefix`] and the path
+    /// is the old path's still-valid prefix (empty when there was none, e.g. on the first
+    /// plan). [`ReplanOutcome::solution`] says whether the path reaches the goal.
     pub status: SearchStatus,
     /// What was done.
     pub action: ReplanAction,
@@ -163,6 +202,19 @@ pub struct ReplanOutcome<N, C> {
     pub stats: SearchStats,
     /// Number of searches run by this call (0 for a kept path).
     pub searches: u32,
+}
+
+impl<N, C: Copy> ReplanOutcome<N, C> {
+    /// The cost of [`Replanner::path`] when it leads to the goal, `None` otherwise (no path,
+    /// or only a prefix kept when the budget ran out).
+    pub fn solution(&self) -> Option<C> {
+        let complete = match (self.status, self.action) {
+            (SearchStatus::Found, _) => true,
+            (_, ReplanAction::KeptPrefix { complete, .. }) => complete,
+            _ => false,
+        };
+        if complete { self.cost } else { None }
+    }
 }
 
 impl<N, C> ReplanOutcome<N, C> {
@@ -238,8 +290,10 @@ pub trait Replanner<S: SearchSpace> {
         changed: &[S::Node],
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError>;
 
-    /// The current path from the robot's node to the goal, both included (empty when there
-    /// is none).
+    /// The current path from the robot's node toward the goal, both included: it reaches the
+    /// goal iff the last outcome has a [`solution`](ReplanOutcome::solution). After a call
+    /// that ran out of budget it is the old path's still-valid prefix, a valid walk from the
+    /// robot that stops short of the goal (or empty, when nothing could be kept).
     fn path(&self) -> &[S::Node];
 
     /// The goal of the current plan.
