@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Fields that hold wall-clock times.
-const TIMING_FIELDS: &[&str] = &["search_seconds", "seconds"];
+const TIMING_FIELDS: &[&str] = &["search_seconds", "setup_seconds", "seconds"];
 
 /// `json` with the value of every timing field replaced by `0`, byte for byte otherwise.
 fn without_timings(json: &str) -> String {
