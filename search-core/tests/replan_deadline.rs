@@ -312,7 +312,8 @@ proptest! {
 }
 
 /// `n` replanning calls under the replanner's (reused) budget: the robot walks, walls come
-/// and go, a new goal is planned on arrival. Returns how many calls reported a solution;
+/// and go, a new reachable goal is planned on arrival (or when cut off). Returns how many
+/// calls reported a path to the goal;
 /// panics if a path is lost or invalid, or if a call ran out of time before `limit`.
 fn walk_updates(name: &str, r: &mut dyn Subject, n: usize, limit: Duration) -> usize {
     let mut rng = Rng(0x5EED ^ name.len() as u64);
@@ -329,11 +330,27 @@ fn walk_updates(name: &str, r: &mut dyn Subject, n: usize, limit: Duration) -> u
         if robot == goal || path.is_empty() {
             // Arrived (or cut off): a new goal, planned under the same reused budget (a
             // call like the updates: it counts).
-            goal = rng.below(grid.w * grid.h);
-            grid.free[goal] = true;
+            // A reachable goal when there is one (a fresh plan needs no list of changes, so
+            // the walls around an enclosed robot may simply go).
+            let mut tries = 0;
+            goal = loop {
+                let g = rng.below(grid.w * grid.h);
+                tries += 1;
+                if grid.free[g] && optimum(&grid, robot, g).is_some() {
+                    break g;
+                }
+                if tries % 20 == 0 {
+                    for i in 0..grid.w * grid.h {
+                        if grid.octile(i, robot) < 2.0 {
+                            grid.free[i] = true;
+                        }
+                    }
+                }
+            };
             let began = Instant::now();
             let out = r.plan(&grid, robot, goal).unwrap();
             updates += 1;
+            solved += usize::from(out.solution().is_some());
             if let SearchStatus::BudgetExhausted(_) = out.status {
                 assert!(
                     began.elapsed() >= limit,
@@ -343,7 +360,21 @@ fn walk_updates(name: &str, r: &mut dyn Subject, n: usize, limit: Duration) -> u
             }
             continue;
         }
-        let changed = toggle(&mut rng, &mut grid, &path, robot, goal);
+        // Half the time a wall appears on the path ahead, and one wall somewhere vanishes
+        // (the density stays about the same over the 1,000 updates).
+        let mut changed = Vec::new();
+        if rng.chance(0.5) && path.len() > 2 {
+            let cell = path[1 + rng.below(path.len() - 2)];
+            if cell != robot && cell != goal {
+                grid.free[cell] = false;
+                changed.push(cell);
+            }
+        }
+        let cell = rng.below(grid.w * grid.h);
+        if !grid.free[cell] {
+            grid.free[cell] = true;
+            changed.push(cell);
+        }
         let kept = valid_prefix(&grid, &path, robot);
         let began = Instant::now();
         let out = r.update(&grid, robot, &changed).unwrap();
@@ -383,7 +414,7 @@ fn a_thousand_updates_under_a_reused_limit_keep_their_path() {
         r.set_budget(Budget::unlimited().with_time_limit(limit));
         std::thread::sleep(limit + Duration::from_millis(10));
         let solved = walk_updates(name, &mut *r, 1000, limit);
-        println!("{name}: {solved} of 1000 updates with a path to the goal");
+        println!("{name}: {solved} of 1000 calls with a path to the goal");
         assert!(solved > 0, "{name}");
     }
 }
