@@ -24,6 +24,7 @@ use serde::Serialize;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The search algorithm used to answer scenario queries.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -131,8 +132,11 @@ pub enum ScenarioFile {
     V1 {
         /// The queries.
         queries: Vec<adfa_grid_maps::movingai::ScenQuery>,
-        /// Maps by base name.
-        maps: HashMap<String, GridMap>,
+        /// The distinct maps the queries name, each resolved to one file (shared with the
+        /// other files of the run through a [`MapCache`]).
+        maps: Vec<Arc<GridMap>>,
+        /// For each query, its map's index in `maps`.
+        map_of: Vec<usize>,
     },
     /// A GPPC dynamic (version 2) file and its patches.
     Dynamic {
@@ -155,22 +159,182 @@ impl ScenarioFile {
                 .count() as u64,
         }
     }
+
+    /// A v1 file whose queries all use `grid` (for callers that built the map themselves).
+    pub fn v1_on(queries: Vec<ScenQuery>, grid: GridMap) -> Self {
+        let map_of = vec![0; queries.len()];
+        ScenarioFile::V1 {
+            queries,
+            maps: vec![Arc::new(grid)],
+            map_of,
+        }
+    }
+
+    /// Padded cells of the largest grid a search over this file runs on.
+    pub fn largest_padded_cells(&self) -> u64 {
+        match self {
+            ScenarioFile::V1 { maps, .. } => maps
+                .iter()
+                .map(|m| m.padded_len() as u64)
+                .max()
+                .unwrap_or(0),
+            ScenarioFile::Dynamic { scen, .. } => {
+                (u64::from(scen.width) + 2) * (u64::from(scen.height) + 2)
+            }
+        }
+    }
 }
 
-/// Where a v1 scen's map is: next to the scen file by base name, else at the scen's
-/// relative path from its folder, else by base name one folder up (for `alt_scen/`-style
-/// layouts). Returns the first candidate when none exists, for the error message.
-fn find_map(dir: &Path, map_name: &str, base: &str) -> PathBuf {
-    let candidates = [
-        dir.join(base),
-        dir.join(map_name),
-        dir.join("..").join(base),
-    ];
-    candidates
+/// Maps loaded during a run, keyed by their canonical path: each file is read once however
+/// many scen files name it, and shared.
+#[derive(Default)]
+pub struct MapCache {
+    maps: HashMap<PathBuf, Arc<GridMap>>,
+}
+
+impl MapCache {
+    /// An empty cache.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of distinct maps loaded.
+    pub fn len(&self) -> usize {
+        self.maps.len()
+    }
+
+    /// Whether no map is loaded.
+    pub fn is_empty(&self) -> bool {
+        self.maps.is_empty()
+    }
+
+    /// Padded cells of all loaded maps together.
+    pub fn padded_cells(&self) -> u64 {
+        self.maps.values().map(|m| m.padded_len() as u64).sum()
+    }
+
+    /// The map at canonical path `key`, read within `limits` on first use.
+    fn get_or_read(
+        &mut self,
+        key: PathBuf,
+        limits: &Limits,
+        scen: &Path,
+        line: usize,
+    ) -> Result<Arc<GridMap>, ScenarioError> {
+        if let Some(m) = self.maps.get(&key) {
+            return Ok(Arc::clone(m));
+        }
+        let grid = read_map_with(&key, limits).map_err(|e| map_error(scen, line, &key, &e))?;
+        let grid = Arc::new(grid);
+        self.maps.insert(key, Arc::clone(&grid));
+        Ok(grid)
+    }
+}
+
+/// A map that could not be read, naming the scen line and the map file and saying what is
+/// wrong, never quoting the file's content (a map column could name any readable file).
+fn map_error(
+    scen: &Path,
+    line: usize,
+    map: &Path,
+    e: &adfa_grid_maps::movingai::ParseError,
+) -> ScenarioError {
+    use adfa_grid_maps::movingai::ParseErrorKind as K;
+    let what = match &e.kind {
+        K::BadHeader { expected, .. } => format!("expected {expected}"),
+        K::BadNumber { field, .. } => format!("bad {field}"),
+        K::BadVersion { expected, .. } => format!("unsupported version, expected {expected}"),
+        K::UnknownCell { column, .. } => format!("unknown cell character in column {column}"),
+        K::UnknownCommand { .. } | K::UnexpectedLine { .. } => "unexpected text".to_string(),
+        other => other.to_string(),
+    };
+    let at = if e.line > 0 {
+        format!(" (line {})", e.line)
+    } else {
+        String::new()
+    };
+    ScenarioError::new(format!(
+        "{}:{line}: map {} is not a valid Moving AI map{at}: {what}",
+        scen.display(),
+        map.display()
+    ))
+}
+
+/// How [`load_in`] finds the maps a v1 scen names.
+#[derive(Copy, Clone, Debug, Default)]
+pub struct LoadOptions<'a> {
+    /// The map for every v1 query (`--map`), taken as given.
+    pub map: Option<&'a Path>,
+    /// A further folder where map columns are looked up (`--map-dir`).
+    pub map_dir: Option<&'a Path>,
+}
+
+/// Where a v1 scen's map column points: the first existing candidate among the column's
+/// relative path and its base name in the scen's folder, the base name one folder up (for
+/// `alt_scen/`-style layouts), then the relative path and base name in `map_dir`. The file
+/// found must lie, once canonical (symbolic links and `..` resolved), inside one of those
+/// folders; absolute columns are refused. Returns the canonical path.
+fn find_map(
+    scen: &Path,
+    line: usize,
+    map_name: &str,
+    base: &str,
+    map_dir: Option<&Path>,
+) -> Result<PathBuf, ScenarioError> {
+    let fail = |why: String| {
+        ScenarioError::new(format!("{}:{line}: map '{map_name}' {why}", scen.display()))
+    };
+    let column = Path::new(map_name);
+    if column.is_absolute() || column.has_root() || map_name.starts_with(['/', '\\']) {
+        return Err(fail(
+            "is an absolute path: map columns are looked up in the scen's folder, its parent \
+             or --map-dir"
+                .into(),
+        ));
+    }
+    let dir = match scen.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let mut roots: Vec<(PathBuf, bool)> = vec![(dir.to_path_buf(), true), (dir.join(".."), false)];
+    if let Some(m) = map_dir {
+        roots.push((m.to_path_buf(), true));
+    }
+    let canonical_roots: Vec<PathBuf> = roots
         .iter()
-        .find(|p| p.is_file())
-        .unwrap_or(&candidates[0])
-        .clone()
+        .filter_map(|(r, _)| std::fs::canonicalize(r).ok())
+        .collect();
+    // Candidates: (root, relative name); the parent only by base name, as before.
+    let mut candidates: Vec<PathBuf> = Vec::new();
+    for (root, relative_too) in &roots {
+        if *relative_too {
+            candidates.push(root.join(column));
+        }
+        candidates.push(root.join(base));
+    }
+    let mut outside = None;
+    for c in &candidates {
+        if !c.is_file() {
+            continue;
+        }
+        let Ok(canon) = std::fs::canonicalize(c) else {
+            continue;
+        };
+        if canonical_roots.iter().any(|r| canon.starts_with(r)) {
+            return Ok(canon);
+        }
+        outside.get_or_insert(c.clone());
+    }
+    match outside {
+        Some(_) => Err(fail(
+            "resolves outside the scen's folder, its parent and --map-dir: refused".into(),
+        )),
+        None => Err(fail(format!(
+            "not found in {}{} (use --map or --map-dir)",
+            dir.display(),
+            map_dir.map_or(String::new(), |m| format!(", {}", m.display()))
+        ))),
+    }
 }
 
 /// Reads a scenario file (v1 or v2, detected from its first line) and what it refers to,
@@ -192,6 +356,25 @@ pub fn load_with(
     map_override: Option<&Path>,
     limits: &Limits,
 ) -> Result<ScenarioFile, ScenarioError> {
+    let opts = LoadOptions {
+        map: map_override,
+        map_dir: None,
+    };
+    load_in(path, &opts, limits, &mut MapCache::new())
+}
+
+/// As [`load_with`], finding maps as `opts` says and sharing them through `cache` (a map
+/// named by several files, or by several spellings of its path, is read once).
+///
+/// # Errors
+/// As [`load`]; also map columns that are absolute or resolve outside the allowed folders
+/// (see [`LoadOptions`]), and maps that are not valid (named, never quoted).
+pub fn load_in(
+    path: &Path,
+    opts: &LoadOptions<'_>,
+    limits: &Limits,
+    cache: &mut MapCache,
+) -> Result<ScenarioFile, ScenarioError> {
     use std::io::Read as _;
     let mut bytes = Vec::new();
     let max_bytes = limits.max_text_bytes();
@@ -210,33 +393,36 @@ pub fn load_with(
     match detect_scen_kind(text) {
         ScenKind::V1 => {
             let scen = parse_scen(text).map_err(|e| e.with_file(path))?;
-            let mut maps = HashMap::new();
+            // Map column -> index in `maps` (columns naming the same file share it).
+            let mut by_column: HashMap<&str, usize> = HashMap::new();
+            let mut by_file: HashMap<PathBuf, usize> = HashMap::new();
+            let mut maps: Vec<Arc<GridMap>> = Vec::new();
+            let mut map_of = Vec::with_capacity(scen.queries.len());
             for q in &scen.queries {
-                let name = q.map_base_name().to_string();
-                if maps.contains_key(&name) {
+                if let Some(&i) = by_column.get(q.map_name.as_str()) {
+                    map_of.push(i);
                     continue;
                 }
-                let map_path = match map_override {
-                    Some(m) => m.to_path_buf(),
-                    None => find_map(dir, &q.map_name, &name),
+                let key = match opts.map {
+                    Some(m) => std::fs::canonicalize(m).map_err(|e| {
+                        ScenarioError::new(format!("{}: cannot read: {e}", m.display()))
+                    })?,
+                    None => find_map(path, q.line, &q.map_name, q.map_base_name(), opts.map_dir)?,
                 };
-                if !map_path.exists() {
-                    return Err(ScenarioError::new(format!(
-                        "{}:{}: map '{}' not found at {} (use --map)",
-                        path.display(),
-                        q.line,
-                        q.map_name,
-                        map_path.display()
-                    )));
-                }
-                maps.insert(
-                    name,
-                    read_map_with(&map_path, limits)
-                        .map_err(|e| ScenarioError::new(e.to_string()))?,
-                );
+                let i = match by_file.get(&key) {
+                    Some(&i) => i,
+                    None => {
+                        let grid = cache.get_or_read(key.clone(), limits, path, q.line)?;
+                        maps.push(grid);
+                        by_file.insert(key, maps.len() - 1);
+                        maps.len() - 1
+                    }
+                };
+                by_column.insert(q.map_name.as_str(), i);
+                map_of.push(i);
             }
-            for q in &scen.queries {
-                let grid = &maps[q.map_base_name()];
+            for (q, &i) in scen.queries.iter().zip(&map_of) {
+                let grid = &maps[i];
                 if (q.map_width, q.map_height) != (grid.width(), grid.height()) {
                     return Err(ScenarioError::new(format!(
                         "{}:{}: query is for a {}x{} map but {} is {}x{}",
@@ -253,6 +439,7 @@ pub fn load_with(
             Ok(ScenarioFile::V1 {
                 queries: scen.queries,
                 maps,
+                map_of,
             })
         }
         ScenKind::Dynamic => {
@@ -438,24 +625,15 @@ impl FileReport {
     }
 }
 
-/// Runs and checks v1 queries, stopping at the first bad one.
+/// Runs and checks v1 queries (each with its map), stopping at the first bad one.
 fn run_v1_queries(
     runner: &mut Runner,
     file: &Path,
-    maps: &HashMap<String, GridMap>,
-    queries: &[&ScenQuery],
+    queries: &[(&ScenQuery, &GridMap)],
     report: &mut FileReport,
     progress: &mut dyn FnMut(),
 ) -> Result<(), ScenarioError> {
-    for q in queries {
-        let grid = maps.get(q.map_base_name()).ok_or_else(|| {
-            ScenarioError::new(format!(
-                "{}:{}: map '{}' is not loaded",
-                file.display(),
-                q.line,
-                q.map_name
-            ))
-        })?;
+    for &(q, grid) in queries {
         let expected = (!q.expects_no_path()).then_some((q.optimal, q.tolerance));
         let start = cell_of(grid, file, q.line, q.start, "start")?;
         let goal = cell_of(grid, file, q.line, q.goal, "goal")?;
@@ -577,16 +755,29 @@ fn run_file_with(
     report.queries = loaded.query_count();
     let every = every.max(1);
     match loaded {
-        ScenarioFile::V1 { queries, maps } => {
+        ScenarioFile::V1 {
+            queries,
+            maps,
+            map_of,
+        } => {
             report.kind = "v1".into();
-            let selected: Vec<&ScenQuery> = queries
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| *i as u64 % every == 0)
-                .map(|(_, q)| q)
-                .collect();
+            let mut selected: Vec<(&ScenQuery, &GridMap)> = Vec::new();
+            for (i, q) in queries.iter().enumerate() {
+                if i as u64 % every != 0 {
+                    continue;
+                }
+                let grid = map_of.get(i).and_then(|&m| maps.get(m)).ok_or_else(|| {
+                    ScenarioError::new(format!(
+                        "{}:{}: map '{}' is not loaded",
+                        file.display(),
+                        q.line,
+                        q.map_name
+                    ))
+                })?;
+                selected.push((q, grid));
+            }
             exec.run(&selected, &mut report, &|runner, qs, rep, progress| {
-                run_v1_queries(runner, file, maps, qs, rep, progress)
+                run_v1_queries(runner, file, qs, rep, progress)
             })?;
         }
         ScenarioFile::Dynamic { scen, patches } => {

@@ -6,7 +6,6 @@ use adfa::scenarios::{Algo, Runner, ScenarioFile, run_file};
 use adfa_grid_maps::Limits;
 use adfa_grid_maps::movingai::{detect_scen_kind, parse_map_with, parse_scen, printed_tolerance};
 use libfuzzer_sys::fuzz_target;
-use std::collections::HashMap;
 use std::path::Path;
 
 const LIMITS: Limits = Limits::new(1 << 14);
@@ -48,15 +47,7 @@ fuzz_target!(|data: &[u8]| {
     {
         return;
     }
-    let maps: HashMap<String, _> = scen
-        .queries
-        .iter()
-        .map(|q| (q.map_base_name().to_string(), grid.clone()))
-        .collect();
-    let file = ScenarioFile::V1 {
-        queries: scen.queries.into_iter().take(64).collect(),
-        maps,
-    };
+    let file = ScenarioFile::v1_on(scen.queries.into_iter().take(64).collect(), grid);
     let mut runner = Runner::new(Algo::Astar, 1.0);
     let _ = run_file(Path::new("fuzz.scen"), file, 1, &mut runner, &mut || {});
 });

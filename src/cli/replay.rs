@@ -4,7 +4,7 @@
 use super::args::{parse_duration, parse_schedule};
 use super::{CliError, CliResult};
 use crate::replay::{self, AlgoName, Query, ReplayConfig};
-use crate::scenarios::{ScenarioFile, load_with};
+use crate::scenarios::{LoadOptions, MapCache, ScenarioFile, load_in};
 use adfa_grid_maps::{Connectivity, LevelParams, Limits};
 use adfa_search_core::SpliceTarget;
 use adfa_search_core::replan::RelayRule;
@@ -41,6 +41,10 @@ pub struct ReplayArgs {
     /// The map (default: the scen's map name next to it).
     #[arg(long)]
     map: Option<PathBuf>,
+    /// A further folder where the scen's map column is looked up (besides the scen's folder
+    /// and its parent).
+    #[arg(long)]
+    map_dir: Option<PathBuf>,
     /// Number of queries, spread evenly over the longer half of the file (default 10).
     #[arg(long, allow_hyphen_values = true, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     queries: u64,
@@ -108,24 +112,37 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             args.radius
         )));
     }
+    let opts = LoadOptions {
+        map: args.map.as_deref(),
+        map_dir: args.map_dir.as_deref(),
+    };
     let loaded =
-        load_with(&args.scen, args.map.as_deref(), limits).map_err(|e| CliError::new(e.0))?;
-    let ScenarioFile::V1 { queries, maps } = loaded else {
+        load_in(&args.scen, &opts, limits, &mut MapCache::new()).map_err(|e| CliError::new(e.0))?;
+    let ScenarioFile::V1 {
+        queries,
+        maps,
+        map_of,
+    } = loaded
+    else {
         return Err(CliError::new(format!(
             "{}: replay needs a version-1 scenario file",
             args.scen.display()
         )));
     };
-    let Some(first) = queries.first() else {
+    if queries.is_empty() {
         return Err(CliError::new(format!(
             "{}: no queries",
             args.scen.display()
         )));
-    };
-    let grid = &maps[first.map_base_name()];
+    }
+    // The missions are the queries on the first query's map (file, not base name).
+    let first_map = map_of[0];
+    let grid = &*maps[first_map];
     let mut pool: Vec<_> = queries
         .iter()
-        .filter(|q| q.map_base_name() == first.map_base_name())
+        .zip(&map_of)
+        .filter(|&(_, &m)| m == first_map)
+        .map(|(q, _)| q)
         .collect();
     pool.sort_by(|a, b| a.optimal.total_cmp(&b.optimal));
     let longer = &pool[pool.len() / 2..];
@@ -160,6 +177,7 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             SpliceChoice::RejoinCheapest => SpliceTarget::RejoinCheapest,
         },
         keep_goal_reachable: true,
+        min_progress: None,
         level: LevelParams::unit(args.radius),
         time_limit: args.time_limit,
         schedule: args.eps_schedule.clone(),

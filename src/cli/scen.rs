@@ -3,7 +3,9 @@
 use super::args::parse_eps;
 use super::{CliError, CliResult};
 use crate::scenarios::Algo;
-use crate::scenarios::{FileReport, MAX_JOBS, RunOptions, ScenReport, load_with, run_files};
+use crate::scenarios::{
+    FileReport, LoadOptions, MAX_JOBS, MapCache, RunOptions, ScenReport, load_in, run_files,
+};
 use adfa_grid_maps::Limits;
 use clap::Args;
 use std::io::IsTerminal;
@@ -18,6 +20,10 @@ pub struct ScenArgs {
     /// The map to use for every v1 file (default: the scen's map name, next to the scen file).
     #[arg(long)]
     map: Option<PathBuf>,
+    /// A further folder where map columns are looked up (besides each scen's folder and its
+    /// parent; absolute columns and columns resolving elsewhere are refused).
+    #[arg(long)]
+    map_dir: Option<PathBuf>,
     /// Search algorithm (`wastar` will report mismatches: it is not optimal).
     #[arg(long, value_enum, default_value_t = Algo::Astar)]
     algo: Algo,
@@ -49,8 +55,13 @@ fn parse_jobs(s: &str) -> Result<usize, String> {
 pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     let mut loaded = Vec::with_capacity(args.files.len());
     let mut total = 0;
+    let mut cache = MapCache::new();
+    let load_opts = LoadOptions {
+        map: args.map.as_deref(),
+        map_dir: args.map_dir.as_deref(),
+    };
     for f in &args.files {
-        let l = load_with(f, args.map.as_deref(), limits).map_err(|e| CliError::new(e.0))?;
+        let l = load_in(f, &load_opts, limits, &mut cache).map_err(|e| CliError::new(e.0))?;
         total += l.query_count().div_ceil(args.every);
         loaded.push((f.clone(), l));
     }

@@ -4,7 +4,11 @@
 //! current path. Every tick some older obstacle blobs vanish and new ones (small discs or
 //! rectangles) appear within `sensor` cells ahead of the robot, on or next to its remaining
 //! path, never on the robot's cell or the goal, and (by default) never sealing the goal off
-//! (a tick's new blobs are taken back if they would); the replanner then updates. After every
+//! nor holding the robot back: a tick's new blobs are taken back if they would cut the goal
+//! off or leave the optimum from the robot above the initial optimum less
+//! [`ReplayConfig::min_progress`] per tick (blobs dropped ahead of whichever route the robot
+//! takes can otherwise keep it oscillating between detours: on random512-30-0 no mission
+//! finished, A\* included). The replanner then updates. After every
 //! update the path is checked (from the robot to the goal, connected, through free cells,
 //! costed correctly on the current map) and its cost compared with a fresh A* from the robot.
 //!
@@ -18,8 +22,10 @@
 //!
 //! **Expansion ratio.** `expansion_ratio_vs_astar` is `fresh / own`, where `fresh` counts
 //! the expansions of the A* from scratch run at the same states for the optimality check
-//! (on the algorithm's own space: with the cost layer for DFA*, i.e. FA* from scratch). The
-//! `astar` algorithm therefore has ratio exactly 1.
+//! (on the algorithm's own space: with the cost layer for DFA*/ADFA*, i.e. FA* from
+//! scratch; `expansion_ratio_reference` names it). The `astar` algorithm therefore has ratio
+//! exactly 1. Ratios are computed over the missions every algorithm finished
+//! (`ratios_over_missions`); `missions` and `finished` count all of them.
 //!
 //! ```
 //! use adfa::replay::{self, AlgoName, Query, ReplayConfig};
@@ -218,6 +224,13 @@ pub struct ReplayConfig {
     /// makes every planner search its robot's whole component and says nothing about
     /// replanning).
     pub keep_goal_reachable: bool,
+    /// With [`ReplayConfig::keep_goal_reachable`]: the progress every mission is guaranteed,
+    /// in cost units per tick. A tick's new blobs are also taken back when they would leave
+    /// the optimum from the robot above `initial optimum − (tick + 1) × min_progress`, so
+    /// blobs cannot keep the robot from its goal (`None`: half of `step`; `Some(0.0)`: only
+    /// the initial optimum bounds it). Walking its path undisturbed, an optimal robot gains
+    /// `step` or more per tick, so blobs stay possible most of the mission.
+    pub min_progress: Option<f64>,
     /// DFA*/ADFA*'s obstacle level (default: the paper's F0/F1 in unit costs, two rings, no
     /// dilation: benchmark maps are drawn for a point robot).
     pub level: adfa_grid_maps::LevelParams,
@@ -246,6 +259,7 @@ impl Default for ReplayConfig {
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,
             keep_goal_reachable: true,
+            min_progress: None,
             level: adfa_grid_maps::LevelParams::unit(0.0),
             time_limit: None,
             schedule: adfa_search_core::EpsList::paper(),
@@ -289,6 +303,14 @@ impl ReplayConfig {
                 "vanish",
                 format!("{} is not a probability in [0, 1]", self.vanish),
             );
+        }
+        if let Some(m) = self.min_progress {
+            if !m.is_finite() || m < 0.0 {
+                return bad(
+                    "min_progress",
+                    format!("{m} is not a finite number of cost units >= 0"),
+                );
+            }
         }
         if self.max_ticks == Some(0) {
             return bad("max_ticks", "must be at least 1".into());
@@ -434,17 +456,35 @@ where
             })?;
         pool.install(|| tasks.par_iter().map(run_one).collect())
     };
-    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
-    let mut rows = Vec::new();
-    for (&(algo, _), r) in tasks.iter().zip(results) {
+    let mut parts = Vec::with_capacity(tasks.len());
+    for (&(algo, qi), r) in tasks.iter().zip(results) {
         let (t, row) = r?;
-        match totals.last_mut() {
-            Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
-            _ => totals.push((algo.as_str().to_string(), t)),
+        parts.push((algo, qi, t, row));
+    }
+    // Ratios are compared over the missions every algorithm finished (a mission one robot
+    // never finished weighs differently on each algorithm's totals).
+    let finished_by_all: Vec<bool> = (0..cells.len())
+        .map(|q| parts.iter().filter(|p| p.1 == q).all(|p| p.3.reached))
+        .collect();
+    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
+    let mut finished: Vec<(String, AlgoTotals)> = Vec::new();
+    let mut rows = Vec::new();
+    for (algo, qi, t, row) in parts {
+        for (list, take) in [(&mut totals, true), (&mut finished, finished_by_all[qi])] {
+            let t = if take {
+                t.clone()
+            } else {
+                AlgoTotals::default()
+            };
+            match list.last_mut() {
+                Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
+                _ => list.push((algo.as_str().to_string(), t)),
+            }
         }
         rows.push(row);
     }
-    Ok(ReplayReport::new(totals, rows))
+    let common = finished_by_all.iter().filter(|&&f| f).count() as u64;
+    Ok(ReplayReport::with_finished(totals, finished, common, rows))
 }
 
 #[cfg(test)]

@@ -120,32 +120,50 @@ pub struct QueryRow {
 
 /// The result of [`run`](super::run).
 ///
-/// Serialises to exactly the keys `replans`, `reached_goal`, `invalid_paths`, `expansions`,
-/// `expansion_ratio_vs_astar`, `cost_ratio_mean`, `cost_ratio_max`, `seconds`, each a map
-/// from algorithm name to value (each algorithm replays its own robot, so counts such as
-/// `replans` differ between algorithms). Ratios without data are `null`; an infinite
-/// expansion ratio (an algorithm that expanded nothing) is written as `null` too.
+/// Serialises to the keys `missions`, `finished`, `reached_goal` (the same as `finished`,
+/// kept for older readers), `replans`, `invalid_paths`, `expansions`,
+/// `expansion_ratio_vs_astar`, `expansion_ratio_reference`, `cost_ratio_mean`,
+/// `cost_ratio_max`, `seconds`, each a map from algorithm name to value (each algorithm
+/// replays its own robot, so counts such as `replans` differ between algorithms), and
+/// `ratios_over_missions`: the ratios are computed over the missions **every** algorithm
+/// finished, whose number this is. Ratios without data are `null`; an infinite expansion
+/// ratio (an algorithm that expanded nothing) is written as `null` too.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ReplayReport {
+    /// Missions (queries) replayed per algorithm.
+    pub missions: BTreeMap<String, u64>,
+    /// Missions whose robot reached the goal within the tick limit, per algorithm.
+    pub finished: BTreeMap<String, u64>,
     /// Update calls per algorithm.
     pub replans: BTreeMap<String, u64>,
-    /// Queries reaching the goal per algorithm.
+    /// The same as `finished` (the older name).
     pub reached_goal: BTreeMap<String, u64>,
     /// Invalid or missing paths per algorithm (should be 0 everywhere).
     pub invalid_paths: BTreeMap<String, u64>,
-    /// Expansions over all updates per algorithm.
+    /// Expansions over all updates per algorithm (all missions).
     pub expansions: BTreeMap<String, u64>,
-    /// `A* from scratch expansions / algorithm expansions` at the same states.
+    /// `from-scratch expansions / algorithm expansions` at the same states, over the
+    /// missions every algorithm finished. The reference is A\* from scratch on the grid for
+    /// the point algorithms and FA\* from scratch (A\* on the cost layer) for `dfa` and
+    /// `adfa`: see `expansion_ratio_reference`.
     pub expansion_ratio_vs_astar: BTreeMap<String, Option<f64>>,
-    /// Mean of `path cost from the robot / fresh optimum`.
+    /// The reference of each expansion ratio: `astar` or `fa-star` (from scratch).
+    pub expansion_ratio_reference: BTreeMap<String, &'static str>,
+    /// Mean of `path cost from the robot / fresh optimum` (same reference), over the missions
+    /// every algorithm finished.
     pub cost_ratio_mean: BTreeMap<String, Option<f64>>,
     /// Maximum of the same.
     pub cost_ratio_max: BTreeMap<String, Option<f64>>,
-    /// Seconds spent in update calls.
+    /// Missions every algorithm finished: the ratios are over these.
+    pub ratios_over_missions: u64,
+    /// Seconds spent in update calls (all missions).
     pub seconds: BTreeMap<String, f64>,
-    /// Everything, per algorithm in the order given (not serialised).
+    /// Everything, per algorithm in the order given, over all missions (not serialised).
     #[serde(skip)]
     pub totals: Vec<(String, AlgoTotals)>,
+    /// The same over the missions every algorithm finished (not serialised).
+    #[serde(skip)]
+    pub finished_totals: Vec<(String, AlgoTotals)>,
     /// One row per query and algorithm (not serialised).
     #[serde(skip)]
     pub rows: Vec<QueryRow>,
@@ -155,9 +173,31 @@ fn finite(v: Option<f64>) -> Option<f64> {
     v.filter(|x| x.is_finite())
 }
 
+/// The from-scratch search an algorithm's ratios are measured against.
+fn reference_of(algo: &str) -> &'static str {
+    match algo {
+        "dfa" | "adfa" => "fa-star",
+        _ => "astar",
+    }
+}
+
 impl ReplayReport {
-    /// Builds the report from per-algorithm totals and rows.
+    /// Builds the report from per-algorithm totals and rows, every mission counting for
+    /// the ratios (as if every algorithm finished every mission).
     pub fn new(totals: Vec<(String, AlgoTotals)>, rows: Vec<QueryRow>) -> Self {
+        let common = totals.iter().map(|(_, t)| t.queries).min().unwrap_or(0);
+        let finished = totals.clone();
+        Self::with_finished(totals, finished, common, rows)
+    }
+
+    /// Builds the report from per-algorithm totals over all missions, the totals over the
+    /// `common` missions every algorithm finished (for the ratios), and rows.
+    pub fn with_finished(
+        totals: Vec<(String, AlgoTotals)>,
+        finished_totals: Vec<(String, AlgoTotals)>,
+        common: u64,
+        rows: Vec<QueryRow>,
+    ) -> Self {
         let map = |f: &dyn Fn(&AlgoTotals) -> u64| {
             totals
                 .iter()
@@ -165,23 +205,39 @@ impl ReplayReport {
                 .collect::<BTreeMap<_, _>>()
         };
         let fmap = |f: &dyn Fn(&AlgoTotals) -> Option<f64>| {
-            totals
+            finished_totals
                 .iter()
                 .map(|(n, t)| (n.clone(), finite(f(t))))
                 .collect::<BTreeMap<_, _>>()
         };
         ReplayReport {
+            missions: map(&|t| t.queries),
+            finished: map(&|t| t.reached_goal),
             replans: map(&|t| t.replans),
             reached_goal: map(&|t| t.reached_goal),
             invalid_paths: map(&|t| t.invalid_paths),
             expansions: map(&|t| t.expansions),
             expansion_ratio_vs_astar: fmap(&|t| t.expansion_ratio_vs_astar()),
+            expansion_ratio_reference: totals
+                .iter()
+                .map(|(n, _)| (n.clone(), reference_of(n)))
+                .collect(),
             cost_ratio_mean: fmap(&|t| t.cost_ratio_mean()),
             cost_ratio_max: fmap(&|t| t.cost_ratio_max()),
+            ratios_over_missions: common,
             seconds: totals.iter().map(|(n, t)| (n.clone(), t.seconds)).collect(),
             totals,
+            finished_totals,
             rows,
         }
+    }
+
+    /// The totals over the missions every algorithm finished, of one algorithm.
+    pub fn finished_totals_of(&self, algo: &str) -> Option<&AlgoTotals> {
+        self.finished_totals
+            .iter()
+            .find(|(n, _)| n == algo)
+            .map(|(_, t)| t)
     }
 
     /// The totals of one algorithm.
@@ -247,34 +303,41 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 }
 
 impl fmt::Display for ReplayReport {
-    /// A table: one line per algorithm (`walked`: mean length walked per query).
+    /// A table: one line per algorithm (`walked`: mean length walked per mission), then a
+    /// line saying which missions the ratios are over.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8} {:>8}  kept/spliced(rejoin)/full/repaired/none",
+            "{:<11} {:>7} {:>8} {:>7} {:>11} {:>13} {:>9} {:>9} {:>8} {:>8}  kept/spliced(rejoin)/full/repaired/none",
             "algo",
             "replans",
-            "reached",
+            "finished",
             "invalid",
             "expansions",
-            "vs A*",
+            "ratio vs ref",
             "cost mean",
             "cost max",
             "walked",
             "seconds"
         )?;
         for (name, t) in &self.totals {
+            let ft = self.finished_totals_of(name).unwrap_or(t);
+            let r = reference_of(name);
             writeln!(
                 f,
-                "{:<11} {:>7} {:>7} {:>7} {:>11} {:>8} {:>9} {:>9} {:>8.1} {:>8.3}  {}/{}({})/{}/{}/{}",
+                "{:<11} {:>7} {:>8} {:>7} {:>11} {:>13} {:>9} {:>9} {:>8.1} {:>8.3}  {}/{}({})/{}/{}/{}",
                 name,
                 t.replans,
-                t.reached_goal,
+                format!("{}/{}", t.reached_goal, t.queries),
                 t.invalid_paths,
                 t.expansions,
-                opt(t.expansion_ratio_vs_astar(), 2),
-                opt(t.cost_ratio_mean(), 4),
-                opt(t.cost_ratio_max(), 4),
+                format!(
+                    "{} {}",
+                    opt(ft.expansion_ratio_vs_astar(), 2),
+                    if r == "fa-star" { "FA*" } else { "A*" }
+                ),
+                opt(ft.cost_ratio_mean(), 4),
+                opt(ft.cost_ratio_max(), 4),
                 t.travelled / t.queries.max(1) as f64,
                 t.seconds,
                 t.kept,
@@ -285,6 +348,16 @@ impl fmt::Display for ReplayReport {
                 t.no_path
             )?;
         }
-        Ok(())
+        let missions = self
+            .totals
+            .iter()
+            .map(|(_, t)| t.queries)
+            .max()
+            .unwrap_or(0);
+        writeln!(
+            f,
+            "ratios over the {} of {} missions every algorithm finished; reference: A* from scratch (FA* from scratch, on the cost layer, for dfa/adfa)",
+            self.ratios_over_missions, missions
+        )
     }
 }

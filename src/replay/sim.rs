@@ -168,6 +168,10 @@ impl Run<'_> {
             expansions: first.stats.expanded,
             fresh_expansions: fresh0,
         };
+        let progress = cfg
+            .min_progress
+            .unwrap_or(f64::from(cfg.step) / 2.0)
+            .max(0.0);
         let mut robot = self.start;
         for tick in 0..max_ticks {
             if robot == self.goal {
@@ -196,7 +200,19 @@ impl Run<'_> {
             let (mut opt, mut fresh) = agent
                 .fresh(&world, robot, self.goal)
                 .map_err(|e| err(e.into()))?;
-            if opt.is_none() && cfg.keep_goal_reachable {
+            // Progress bound: the optimum from the robot may not exceed the initial optimum
+            // less `min_progress` per tick, or the tick's new blobs are taken back. Blobs
+            // placed ahead of whichever route the robot takes can otherwise keep it
+            // oscillating between detours forever (random512-30-0: no mission finished).
+            let over_bound = match (opt, opt0) {
+                (None, _) => true,
+                (Some(o), Some(o0)) => {
+                    let bound = (o0 - f64::from(tick + 1) * progress).max(0.0);
+                    o > bound + 1e-9
+                }
+                (Some(_), None) => false,
+            };
+            if over_bound && cfg.keep_goal_reachable {
                 changed.extend(world.undo_appeared(tick));
                 changed = world.dedup(changed);
                 (opt, fresh) = agent

@@ -205,20 +205,25 @@ fn json_has_exactly_the_documented_keys() {
     let v = serde_json::to_value(&report).unwrap();
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
     let mut want = vec![
+        "missions",
+        "finished",
         "replans",
         "reached_goal",
         "invalid_paths",
         "expansions",
         "expansion_ratio_vs_astar",
+        "expansion_ratio_reference",
         "cost_ratio_mean",
         "cost_ratio_max",
         "seconds",
+        "ratios_over_missions",
     ];
     want.sort();
     let mut got = keys.clone();
     got.sort();
     assert_eq!(got, want);
-    for k in want {
+    assert!(v["ratios_over_missions"].is_u64());
+    for k in want.iter().filter(|&&k| k != "ratios_over_missions") {
         let m = v[k].as_object().unwrap();
         let mut names: Vec<&str> = m.keys().map(String::as_str).collect();
         names.sort();
@@ -230,7 +235,9 @@ fn json_has_exactly_the_documented_keys() {
     }
     let text = report.to_string();
     assert!(
-        text.lines().count() == 1 + AlgoName::ALL.len() && text.contains("dstar-lite"),
+        text.lines().count() == 2 + AlgoName::ALL.len()
+            && text.contains("dstar-lite")
+            && text.contains("missions every algorithm finished"),
         "{text}"
     );
     let tables = report.paper_tables("astar", "da").unwrap();
