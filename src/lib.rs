@@ -9,6 +9,7 @@ pub mod cli;
 pub mod demo;
 pub mod demo_map;
 pub mod graph_file;
+pub mod memory;
 pub mod scenarios;
 
 /// The README's Rust examples, compiled and run as doc tests.

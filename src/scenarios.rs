@@ -122,6 +122,8 @@ pub struct ScenReport {
     pub max_abs_error: f64,
     /// Algorithm.
     pub algo: String,
+    /// Worker threads run (fewer than `--jobs` when memory is short).
+    pub workers: u64,
     /// Per-file totals.
     pub per_file: Vec<FileReport>,
 }
@@ -837,8 +839,99 @@ pub struct RunOptions {
     pub eps: f64,
     /// Run every `every`-th query of each file (≥ 1).
     pub every: u64,
-    /// Worker threads, 1 to [`MAX_JOBS`]; 0 means one per core.
+    /// Worker threads, 1 to [`MAX_JOBS`]; 0 means one per core. [`run_files`] runs exactly
+    /// this many (see [`worker_plan`] for fitting them into memory).
     pub jobs: usize,
+}
+
+/// Engine bytes per padded cell of the largest map, per worker (`Engine<Cell, f64>`: 16).
+pub const ENGINE_BYTES_PER_CELL: u64 = 16;
+
+/// Bytes per worker besides its engine: its stack and the per-thread runner state.
+pub const WORKER_OVERHEAD_BYTES: u64 = 4 << 20;
+
+/// Address space a worker thread's allocator arena may reserve (glibc reserves 64 MiB per
+/// thread arena): counted only against an address-space limit.
+pub const ARENA_RESERVE_BYTES: u64 = 64 << 20;
+
+/// How many workers of a run fit in memory, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WorkerPlan {
+    /// Workers to run (≥ 1).
+    pub workers: usize,
+    /// Workers asked for.
+    pub wanted: usize,
+    /// Bytes each worker needs.
+    pub per_worker: u64,
+}
+
+/// Fits `wanted` workers (≥ 1) for `files` into the memory `info` reports still free (three
+/// quarters of it, [`crate::memory::SAFETY_NUMERATOR`]): each worker needs
+/// [`ENGINE_BYTES_PER_CELL`] per padded cell of the largest map plus
+/// [`WORKER_OVERHEAD_BYTES`] (plus [`ARENA_RESERVE_BYTES`] under an address-space limit),
+/// and every dynamic file a 2-byte-per-cell grid while it runs. The maps are loaded (and
+/// counted as in use) already.
+///
+/// # Errors
+/// One line when not even one worker fits.
+pub fn worker_plan(
+    files: &[(PathBuf, ScenarioFile)],
+    wanted: usize,
+    info: &crate::memory::MemoryInfo,
+) -> Result<WorkerPlan, ScenarioError> {
+    use crate::memory::{SAFETY_DENOMINATOR, SAFETY_NUMERATOR};
+    let wanted = wanted.max(1);
+    let largest = files
+        .iter()
+        .map(|(_, f)| f.largest_padded_cells())
+        .max()
+        .unwrap_or(0);
+    let grids: u64 = files
+        .iter()
+        .filter(|(_, f)| matches!(f, ScenarioFile::Dynamic { .. }))
+        .map(|(_, f)| f.largest_padded_cells().saturating_mul(2))
+        .sum();
+    let engine = largest
+        .saturating_mul(ENGINE_BYTES_PER_CELL)
+        .saturating_add(WORKER_OVERHEAD_BYTES);
+    let mut workers = wanted;
+    let mut per_worker = engine;
+    let mut tightest: Option<(u64, &str)> = None;
+    let constraints = [
+        (info.physical, 0, "physical memory"),
+        (info.cgroup, 0, "the cgroup limit"),
+        (
+            info.address_space,
+            ARENA_RESERVE_BYTES,
+            "the address-space limit",
+        ),
+    ];
+    for (c, extra, name) in constraints {
+        let Some(c) = c else { continue };
+        let room = c.free() / SAFETY_DENOMINATOR * SAFETY_NUMERATOR;
+        let each = engine.saturating_add(extra);
+        let fit = room.saturating_sub(grids) / each.max(1);
+        let fit = usize::try_from(fit).unwrap_or(usize::MAX);
+        if fit < workers {
+            workers = fit;
+            per_worker = each;
+            tightest = Some((room, name));
+        }
+    }
+    if workers == 0 {
+        let (room, name) = tightest.unwrap_or((0, "memory"));
+        return Err(ScenarioError::new(format!(
+            "not enough memory for one worker: a search on the largest map ({largest} cells) \
+             needs {} MB, {} MB are free under {name}",
+            per_worker.saturating_add(grids).div_ceil(1 << 20),
+            room >> 20
+        )));
+    }
+    Ok(WorkerPlan {
+        workers,
+        wanted,
+        per_worker,
+    })
 }
 
 /// Runs loaded files on `opts.jobs` worker threads, in parallel over files and queries, and

@@ -15,9 +15,9 @@
 //! | footprint collision checker (`adfa_footprint::PoseChecker`) | 21 (37 for an off-centre body) |
 //! | (x, y, θ) lattice search (16 headings × 16 B) | 256 |
 //!
-//! [`Limits::default`] budgets [`BYTES_PER_CELL`] bytes per cell and allows a quarter of the
-//! machine's physical memory (read once from `/proc/meminfo`), or
-//! [`FALLBACK_MAX_CELLS`] when that cannot be read.
+//! [`Limits::default`] is [`FALLBACK_MAX_CELLS`]: this crate does not probe the operating
+//! system. A program that knows its memory (the `adfa` CLI reads the cgroup limit, the
+//! address-space limit and physical memory) passes [`Limits::for_memory`] instead.
 //!
 //! ```
 //! use adfa_grid_maps::{GridError, Limits};
@@ -27,8 +27,6 @@
 //! assert!(Limits::default().max_cells >= 1 << 20);
 //! ```
 
-use std::sync::OnceLock;
-
 use crate::grid::MAX_PADDED_CELLS;
 use crate::{GridError, GridMap};
 
@@ -36,12 +34,8 @@ use crate::{GridError, GridMap};
 /// grid, engine state, a cost layer and slack.
 pub const BYTES_PER_CELL: u64 = 32;
 
-/// The default [`Limits::max_cells`] when physical memory cannot be determined: 2²⁸ cells
-/// (8 GiB at [`BYTES_PER_CELL`]).
+/// The default [`Limits::max_cells`]: 2²⁸ cells (8 GiB at [`BYTES_PER_CELL`]).
 pub const FALLBACK_MAX_CELLS: u64 = 1 << 28;
-
-/// Smallest default limit, whatever the machine reports: 2²⁰ cells (a 1022 × 1022 map).
-const MIN_DEFAULT_CELLS: u64 = 1 << 20;
 
 /// Limits the readers enforce before allocating.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
@@ -100,29 +94,9 @@ impl Limits {
 }
 
 impl Default for Limits {
-    /// A quarter of physical memory at [`BYTES_PER_CELL`] per cell (at least 2²⁰ cells), or
-    /// [`FALLBACK_MAX_CELLS`] when the memory size is unknown.
+    /// [`FALLBACK_MAX_CELLS`] (no operating-system probing here: see the module docs).
     fn default() -> Self {
-        static DEFAULT: OnceLock<Limits> = OnceLock::new();
-        *DEFAULT.get_or_init(|| match physical_memory() {
-            Some(bytes) => {
-                let l = Limits::for_memory(bytes / 4);
-                Limits::new(l.max_cells.max(MIN_DEFAULT_CELLS))
-            }
-            None => Limits::new(FALLBACK_MAX_CELLS),
-        })
-    }
-}
-
-/// `MemTotal` of `/proc/meminfo` in bytes (Linux), else `None`.
-fn physical_memory() -> Option<u64> {
-    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
-    let line = text.lines().find(|l| l.starts_with("MemTotal:"))?;
-    let mut fields = line.split_ascii_whitespace().skip(1);
-    let value: u64 = fields.next()?.parse().ok()?;
-    match fields.next() {
-        Some("kB") => value.checked_mul(1024),
-        _ => None,
+        Limits::new(FALLBACK_MAX_CELLS)
     }
 }
 
@@ -149,6 +123,6 @@ mod tests {
             Err(GridError::TooLarge { .. })
         ));
         let d = Limits::default();
-        assert!(d.max_cells >= MIN_DEFAULT_CELLS && d.max_cells <= MAX_PADDED_CELLS);
+        assert_eq!(d.max_cells, FALLBACK_MAX_CELLS);
     }
 }

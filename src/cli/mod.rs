@@ -62,7 +62,8 @@ struct Cli {
     command: Command,
     /// Largest map (padded cells, `(width+2)·(height+2)`) any command loads; graphs count 4
     /// cells per node or edge, lattice plans 16 per map cell. Larger inputs are refused before
-    /// allocation. Default: a quarter of physical memory at 32 bytes per cell.
+    /// allocation. Default: a quarter of the tightest memory limit (cgroup, address space,
+    /// physical memory) at 32 bytes per cell.
     #[arg(long, global = true, allow_hyphen_values = true, value_parser = parse_max_cells)]
     max_cells: Option<u64>,
 }
@@ -128,7 +129,7 @@ where
     };
     let limits = cli
         .max_cells
-        .map_or_else(adfa_grid_maps::Limits::default, adfa_grid_maps::Limits::new);
+        .map_or_else(crate::memory::default_limits, adfa_grid_maps::Limits::new);
     let result = match cli.command {
         Command::Demo(a) => demo::run(a),
         Command::Plan(a) => plan::run(a, &limits),

@@ -69,6 +69,11 @@ pub struct ReplayArgs {
     /// Share of earlier blobs that vanish each tick (0..1).
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.2)]
     vanish: f64,
+    /// Progress each mission is guaranteed, as a share of its initial plan's pace: a tick's
+    /// new blobs are taken back when they would leave the optimum above the initial one less
+    /// this share of the pace per tick (0: only reachability is kept).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.5)]
+    min_progress: f64,
     /// Stop each query after this many ticks.
     #[arg(long, allow_hyphen_values = true)]
     max_ticks: Option<u32>,
@@ -104,6 +109,12 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
         return Err(CliError::new(format!(
             "--vanish must be in 0..1, got {}",
             args.vanish
+        )));
+    }
+    if !(0.0..=1.0).contains(&args.min_progress) {
+        return Err(CliError::new(format!(
+            "--min-progress must be in 0..1, got {}",
+            args.min_progress
         )));
     }
     if !(0.0..=4096.0).contains(&args.radius) {
@@ -177,7 +188,7 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             SpliceChoice::RejoinCheapest => SpliceTarget::RejoinCheapest,
         },
         keep_goal_reachable: true,
-        min_progress: None,
+        min_progress: args.min_progress,
         level: LevelParams::unit(args.radius),
         time_limit: args.time_limit,
         schedule: args.eps_schedule.clone(),

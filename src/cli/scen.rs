@@ -5,6 +5,7 @@ use super::{CliError, CliResult};
 use crate::scenarios::Algo;
 use crate::scenarios::{
     FileReport, LoadOptions, MAX_JOBS, MapCache, RunOptions, ScenReport, load_in, run_files,
+    worker_plan,
 };
 use adfa_grid_maps::Limits;
 use clap::Args;
@@ -70,17 +71,34 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    // Fit the workers into memory (the maps are loaded and counted as in use already).
+    let wanted = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let plan = worker_plan(&loaded, wanted, &crate::memory::MemoryInfo::probe())
+        .map_err(|e| CliError::new(e.0))?;
+    if plan.workers < plan.wanted {
+        progress.suspend(|| {
+            eprintln!(
+                "adfa: memory: running {} workers instead of {} ({} MB each)",
+                plan.workers,
+                plan.wanted,
+                plan.per_worker.div_ceil(1 << 20)
+            );
+        });
+    }
     let opts = RunOptions {
         algo: args.algo,
         eps: args.eps,
         every: args.every,
-        jobs: args.jobs.unwrap_or(0),
+        jobs: plan.workers,
     };
     let (reports, failure) =
         run_files(&loaded, &opts, &|| progress.inc(1)).map_err(|e| CliError::new(e.0))?;
     drop(loaded);
     let mut report = ScenReport {
         algo: format!("{:?}", args.algo).to_lowercase(),
+        workers: plan.workers as u64,
         ..ScenReport::default()
     };
     for r in reports {

@@ -5,8 +5,8 @@
 //! rectangles) appear within `sensor` cells ahead of the robot, on or next to its remaining
 //! path, never on the robot's cell or the goal, and (by default) never sealing the goal off
 //! nor holding the robot back: a tick's new blobs are taken back if they would cut the goal
-//! off or leave the optimum from the robot above the initial optimum less
-//! [`ReplayConfig::min_progress`] per tick (blobs dropped ahead of whichever route the robot
+//! off or leave the optimum from the robot above the initial optimum less a share
+//! ([`ReplayConfig::min_progress`]) of the initial plan's pace per tick (blobs dropped ahead of whichever route the robot
 //! takes can otherwise keep it oscillating between detours: on random512-30-0 no mission
 //! finished, A\* included). The replanner then updates. After every
 //! update the path is checked (from the robot to the goal, connected, through free cells,
@@ -225,12 +225,14 @@ pub struct ReplayConfig {
     /// replanning).
     pub keep_goal_reachable: bool,
     /// With [`ReplayConfig::keep_goal_reachable`]: the progress every mission is guaranteed,
-    /// in cost units per tick. A tick's new blobs are also taken back when they would leave
-    /// the optimum from the robot above `initial optimum − (tick + 1) × min_progress`, so
-    /// blobs cannot keep the robot from its goal (`None`: half of `step`; `Some(0.0)`: only
-    /// the initial optimum bounds it). Walking its path undisturbed, an optimal robot gains
-    /// `step` or more per tick, so blobs stay possible most of the mission.
-    pub min_progress: Option<f64>,
+    /// as a share (0 to 1) of the pace of the initial plan (its cost per node × `step` per
+    /// tick). A tick's new blobs are also taken back when they would leave the optimum from
+    /// the robot above `initial optimum − (tick + 1) × min_progress × pace`, so blobs cannot
+    /// keep the robot from its goal: the bound reaches 0 after `2 × nodes / step` ticks at
+    /// the default 0.5, within the default tick limit. An optimal robot walking undisturbed
+    /// gains a whole pace per tick, so blobs stay possible most of the mission. 0: only
+    /// the initial optimum bounds it.
+    pub min_progress: f64,
     /// DFA*/ADFA*'s obstacle level (default: the paper's F0/F1 in unit costs, two rings, no
     /// dilation: benchmark maps are drawn for a point robot).
     pub level: adfa_grid_maps::LevelParams,
@@ -259,7 +261,7 @@ impl Default for ReplayConfig {
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,
             keep_goal_reachable: true,
-            min_progress: None,
+            min_progress: 0.5,
             level: adfa_grid_maps::LevelParams::unit(0.0),
             time_limit: None,
             schedule: adfa_search_core::EpsList::paper(),
@@ -304,13 +306,11 @@ impl ReplayConfig {
                 format!("{} is not a probability in [0, 1]", self.vanish),
             );
         }
-        if let Some(m) = self.min_progress {
-            if !m.is_finite() || m < 0.0 {
-                return bad(
-                    "min_progress",
-                    format!("{m} is not a finite number of cost units >= 0"),
-                );
-            }
+        if !(0.0..=1.0).contains(&self.min_progress) {
+            return bad(
+                "min_progress",
+                format!("{} is not a share in [0, 1]", self.min_progress),
+            );
         }
         if self.max_ticks == Some(0) {
             return bad("max_ticks", "must be at least 1".into());

@@ -168,10 +168,11 @@ impl Run<'_> {
             expansions: first.stats.expanded,
             fresh_expansions: fresh0,
         };
-        let progress = cfg
-            .min_progress
-            .unwrap_or(f64::from(cfg.step) / 2.0)
-            .max(0.0);
+        // The pace of the initial plan (cost per tick walking it) times `min_progress`.
+        let nodes0 = agent.path().len().saturating_sub(1).max(1) as f64;
+        let progress = opt0.map_or(0.0, |o0| {
+            o0 / nodes0 * f64::from(cfg.step) * cfg.min_progress.clamp(0.0, 1.0)
+        });
         let mut robot = self.start;
         for tick in 0..max_ticks {
             if robot == self.goal {
@@ -201,7 +202,7 @@ impl Run<'_> {
                 .fresh(&world, robot, self.goal)
                 .map_err(|e| err(e.into()))?;
             // Progress bound: the optimum from the robot may not exceed the initial optimum
-            // less `min_progress` per tick, or the tick's new blobs are taken back. Blobs
+            // less `progress` per tick, or the tick's new blobs are taken back. Blobs
             // placed ahead of whichever route the robot takes can otherwise keep it
             // oscillating between detours forever (random512-30-0: no mission finished).
             let over_bound = match (opt, opt0) {

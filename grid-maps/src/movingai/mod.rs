@@ -5,7 +5,7 @@
 //! typed [`ParseErrorKind`]; the `read_*` functions read a file first (rejecting non-UTF-8 input)
 //! and attach its path to any error. They never panic, and header values are validated before
 //! anything is allocated, so arbitrary input is safe to feed them. Map and patch sizes are
-//! checked against [`Limits::default`](crate::Limits) (a fraction of physical memory); the
+//! checked against [`Limits::default`](crate::Limits) (a fixed 2²⁸ cells); the
 //! `*_with` variants take other [`Limits`].
 //!
 //! Common conventions of every format:
