@@ -131,7 +131,7 @@ fn replays_are_deterministic() {
     let strip = |r: &ReplayReport| {
         let mut r = r.clone();
         r.seconds.clear();
-        for (_, t) in &mut r.totals {
+        for (_, t) in r.totals.iter_mut().chain(r.finished_totals.iter_mut()) {
             t.seconds = 0.0;
         }
         r
@@ -519,4 +519,26 @@ fn measure_replay() {
             print_measurement(name, &map, &queries, &config);
         }
     }
+}
+
+#[test]
+fn ratios_are_over_the_missions_every_algorithm_finished() {
+    let (map, queries) = random_case(5, 40, 32, 0.1, 3, 25.0);
+    // One tick: no robot gets there, so no mission counts for the ratios.
+    let short = ReplayConfig {
+        max_ticks: Some(1),
+        ..all_algos()
+    };
+    let r = run(&map, &queries, &short).unwrap();
+    assert_eq!(r.ratios_over_missions, 0, "{r}");
+    assert!(r.finished.values().all(|&n| n == 0), "{r}");
+    assert!(r.missions.values().all(|&n| n == 3), "{r}");
+    assert!(r.cost_ratio_mean.values().all(Option::is_none), "{r}");
+    assert!(r.to_string().contains("over the 0 of 3 missions"), "{r}");
+    // Unlimited: every mission finishes and counts.
+    let r = run(&map, &queries, &all_algos()).unwrap();
+    assert_eq!(r.ratios_over_missions, 3, "{r}");
+    assert!(r.finished.values().all(|&n| n == 3), "{r}");
+    assert_eq!(r.expansion_ratio_reference["dfa"], "fa-star");
+    assert_eq!(r.expansion_ratio_reference["astar"], "astar");
 }
