@@ -25,7 +25,7 @@ use adfa_search_core::{Cost, NodeCost};
 use std::fmt;
 use std::path::Path as FsPath;
 use svg::Document;
-use svg::node::element::{Circle, Group, Line, Polygon, Polyline, Rectangle, Text};
+use svg::node::element::{Circle, Group, Line, Path, Polygon, Polyline, Rectangle, Text};
 
 /// Kinds of point markers.
 #[derive(Copy, Clone, PartialEq, Eq, Debug, Hash)]
@@ -508,33 +508,67 @@ fn fmt_num(v: f64) -> String {
     format!("{r}")
 }
 
-/// Cells as one group of rectangles, merging horizontal runs.
-fn cell_group(cells: &[(u32, u32)], fill: &str, opacity: f64) -> Group {
+/// Cells as one `<path>` of rectangles: horizontal runs of cells, and equal runs in
+/// consecutive rows merged into one taller rectangle (one element per group, a few bytes per
+/// rectangle, so large maps render in little memory).
+fn cell_group(cells: &[(u32, u32)], fill: &str, opacity: f64) -> Path {
+    use fmt::Write as _;
     let mut sorted = cells.to_vec();
     sorted.sort_unstable_by_key(|&(x, y)| (y, x));
     sorted.dedup();
-    let mut g = Group::new().set("fill", fill);
-    if opacity < 1.0 {
-        g = g.set("fill-opacity", opacity);
-    }
+    // Open rectangles (x0, x1, y0, y1) ending on the previous row, sorted by x0.
+    let mut open: Vec<(u32, u32, u32, u32)> = Vec::new();
+    let mut next: Vec<(u32, u32, u32, u32)> = Vec::new();
+    let mut d = String::new();
+    let emit = |d: &mut String, (x0, x1, y0, y1): (u32, u32, u32, u32)| {
+        let _ = write!(
+            d,
+            "M{x0} {y0}h{}v{}h-{}z",
+            x1 - x0 + 1,
+            y1 - y0 + 1,
+            x1 - x0 + 1
+        );
+    };
     let mut i = 0;
     while i < sorted.len() {
-        let (x0, y) = sorted[i];
-        let mut x1 = x0;
-        while i + 1 < sorted.len() && sorted[i + 1] == (x1 + 1, y) {
-            x1 += 1;
+        let y = sorted[i].1;
+        let mut k = 0; // walk over `open`
+        next.clear();
+        while i < sorted.len() && sorted[i].1 == y {
+            let x0 = sorted[i].0;
+            let mut x1 = x0;
+            while i + 1 < sorted.len() && sorted[i + 1] == (x1 + 1, y) {
+                x1 += 1;
+                i += 1;
+            }
             i += 1;
+            // Close the open rectangles left of this run; extend one that matches it.
+            while k < open.len() && open[k].0 < x0 {
+                emit(&mut d, open[k]);
+                k += 1;
+            }
+            match open.get(k) {
+                Some(&(ox0, ox1, oy0, oy1)) if ox0 == x0 && ox1 == x1 && oy1 + 1 == y => {
+                    next.push((x0, x1, oy0, y));
+                    k += 1;
+                }
+                _ => next.push((x0, x1, y, y)),
+            }
         }
-        g = g.add(
-            Rectangle::new()
-                .set("x", x0)
-                .set("y", y)
-                .set("width", x1 - x0 + 1)
-                .set("height", 1),
-        );
-        i += 1;
+        for &r in &open[k..] {
+            emit(&mut d, r);
+        }
+        // Rectangles that did not reach this row cannot continue.
+        std::mem::swap(&mut open, &mut next);
     }
-    g
+    for &r in &open {
+        emit(&mut d, r);
+    }
+    let mut p = Path::new().set("fill", fill).set("d", d);
+    if opacity < 1.0 {
+        p = p.set("fill-opacity", opacity);
+    }
+    p
 }
 
 #[cfg(test)]
@@ -564,9 +598,7 @@ mod tests {
         assert!(svg.contains("edge (F0)") && svg.contains("FA*"));
         assert!(svg.contains("0.5,0.5 5.5,1.5"));
         // Obstacle run of 4 cells merged into one rectangle.
-        assert!(
-            svg.contains(r#"height="1" width="4" x="3" y="4""#) || svg.contains(r#"width="4""#)
-        );
+        assert!(svg.contains("M3 4h4v1h-4z"), "{svg}");
         // Well-formed enough for the svg parser.
         let mut n = 0;
         for ev in svg::read(&svg).unwrap() {
@@ -578,6 +610,60 @@ mod tests {
         assert!(n > 10);
         let plain = base.to_string();
         assert!(!plain.contains("edge (F0)"));
+    }
+
+    #[test]
+    fn equal_runs_in_consecutive_rows_are_one_rectangle() {
+        // A 3x2 block, a lone cell below it, and a run that differs.
+        let cells = [
+            (1, 1),
+            (2, 1),
+            (3, 1),
+            (1, 2),
+            (2, 2),
+            (3, 2),
+            (1, 3),
+            (5, 3),
+            (6, 3),
+        ];
+        let d = cell_group(&cells, "#000", 1.0).to_string();
+        assert!(d.contains("M1 1h3v2h-3z"), "{d}");
+        assert!(
+            d.contains("M1 3h1v1h-1z") && d.contains("M5 3h2v1h-2z"),
+            "{d}"
+        );
+        assert_eq!(d.matches('M').count(), 3, "{d}");
+        // Every cell is covered exactly once: the area is the cell count.
+        let mut grid = GridMap::new(40, 30).unwrap();
+        let mut rng = 12345u64;
+        let mut blocked = 0;
+        for y in 0..30 {
+            for x in 0..40 {
+                rng = rng
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                if rng >> 62 == 0 || (10..20).contains(&x) && (5..15).contains(&y) {
+                    grid.set_free(x, y, false).unwrap();
+                    blocked += 1;
+                }
+            }
+        }
+        let cells: Vec<(u32, u32)> = grid
+            .cells()
+            .filter(|&c| !grid.is_free(c))
+            .map(|c| grid.xy(c))
+            .collect();
+        let d = cell_group(&cells, "#000", 1.0).to_string();
+        let mut area = 0u64;
+        for part in d.split('M').skip(1) {
+            let nums: Vec<u64> = part
+                .split(|c: char| !c.is_ascii_digit())
+                .filter(|t| !t.is_empty())
+                .map(|t| t.parse().unwrap())
+                .collect();
+            area += nums[2] * nums[3];
+        }
+        assert_eq!(area, blocked);
     }
 
     #[test]
