@@ -250,6 +250,15 @@ fn map_error(
         K::UnknownCommand { .. } | K::UnexpectedLine { .. } => "unexpected text".to_string(),
         other => other.to_string(),
     };
+    if matches!(e.kind, K::Io { .. } | K::FileTooLarge { .. } | K::Grid(_)) {
+        // Not about the content: the reader's own message (file name, size, limit).
+        return ScenarioError::new(format!(
+            "{}:{line}: map {}: {}",
+            scen.display(),
+            map.display(),
+            e.kind
+        ));
+    }
     let at = if e.line > 0 {
         format!(" (line {})", e.line)
     } else {
@@ -283,6 +292,22 @@ fn find_map(
     base: &str,
     map_dir: Option<&Path>,
 ) -> Result<PathBuf, ScenarioError> {
+    let dir = match scen.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    find_map_in(dir, scen, line, map_name, base, map_dir)
+}
+
+/// As [`find_map`] for a scen in `dir` (named `scen` in messages).
+fn find_map_in(
+    dir: &Path,
+    scen: &Path,
+    line: usize,
+    map_name: &str,
+    base: &str,
+    map_dir: Option<&Path>,
+) -> Result<PathBuf, ScenarioError> {
     let fail = |why: String| {
         ScenarioError::new(format!("{}:{line}: map '{map_name}' {why}", scen.display()))
     };
@@ -294,10 +319,6 @@ fn find_map(
                 .into(),
         ));
     }
-    let dir = match scen.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
     let mut roots: Vec<(PathBuf, bool)> = vec![(dir.to_path_buf(), true), (dir.join(".."), false)];
     if let Some(m) = map_dir {
         roots.push((m.to_path_buf(), true));
@@ -337,6 +358,17 @@ fn find_map(
             map_dir.map_or(String::new(), |m| format!(", {}", m.display()))
         ))),
     }
+}
+
+/// Where the map named by a v1 scen's map column is, for a scen file in `scen_dir`: the
+/// canonical file [`load`] would read (without `--map` or a map folder).
+///
+/// # Errors
+/// Absolute columns, columns resolving outside `scen_dir` and its parent, and columns naming
+/// no existing file: one line.
+pub fn resolve_map(scen_dir: &Path, column: &str) -> Result<PathBuf, ScenarioError> {
+    let base = column.rsplit(['/', '\\']).next().unwrap_or(column);
+    find_map_in(scen_dir, &scen_dir.join("<scen>"), 0, column, base, None)
 }
 
 /// Reads a scenario file (v1 or v2, detected from its first line) and what it refers to,
@@ -407,7 +439,7 @@ pub fn load_in(
                 }
                 let key = match opts.map {
                     Some(m) => std::fs::canonicalize(m).map_err(|e| {
-                        ScenarioError::new(format!("{}: cannot read: {e}", m.display()))
+                        ScenarioError::new(format!("{}: map not found: {e}", m.display()))
                     })?,
                     None => find_map(path, q.line, &q.map_name, q.map_base_name(), opts.map_dir)?,
                 };
