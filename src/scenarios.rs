@@ -122,8 +122,6 @@ pub struct ScenReport {
     pub max_abs_error: f64,
     /// Algorithm.
     pub algo: String,
-    /// Worker threads run (fewer than `--jobs` when memory is short).
-    pub workers: u64,
     /// Per-file totals.
     pub per_file: Vec<FileReport>,
 }

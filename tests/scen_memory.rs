@@ -86,19 +86,4 @@ fn eight_jobs_under_an_address_space_limit_never_abort() {
         Some(2) => assert_eq!(err.lines().count(), 1, "{err}"),
         other => panic!("exit {other:?}: {out}{err}"),
     }
-    // The JSON says how many workers ran.
-    let (code, out, err) = limited(&[
-        "scen",
-        scen,
-        "--jobs",
-        "8",
-        "--max-cells",
-        "5000000",
-        "--json",
-    ]);
-    if code == Some(0) {
-        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-        let w = v["workers"].as_u64().unwrap();
-        assert!((1..8).contains(&w), "{out} {err}");
-    }
 }

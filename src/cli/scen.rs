@@ -98,7 +98,6 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     drop(loaded);
     let mut report = ScenReport {
         algo: format!("{:?}", args.algo).to_lowercase(),
-        workers: plan.workers as u64,
         ..ScenReport::default()
     };
     for r in reports {
