@@ -5,7 +5,7 @@ use super::args::{parse_duration, parse_schedule};
 use super::output::outln;
 use super::{CliError, CliResult};
 use crate::replay::{self, AlgoName, Query, ReplayConfig};
-use crate::scenarios::{ScenarioFile, load_with};
+use crate::scenarios::{LoadOptions, MapCache, ScenarioFile, load_in};
 use adfa_grid_maps::{Connectivity, LevelParams, Limits, quote};
 use adfa_search_core::SpliceTarget;
 use adfa_search_core::replan::RelayRule;
@@ -42,6 +42,10 @@ pub struct ReplayArgs {
     /// The map (default: the scen's map name next to it).
     #[arg(long)]
     map: Option<PathBuf>,
+    /// A further folder where the scen's map column is looked up (besides the scen's folder
+    /// and its parent).
+    #[arg(long)]
+    map_dir: Option<PathBuf>,
     /// Number of queries, spread evenly over the longer half of the file (default 10).
     #[arg(long, allow_hyphen_values = true, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     queries: u64,
@@ -66,6 +70,11 @@ pub struct ReplayArgs {
     /// Share of earlier blobs that vanish each tick (0..1).
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.2)]
     vanish: f64,
+    /// Progress each mission is guaranteed, as a share of its initial plan's pace: a tick's
+    /// new blobs are taken back when they would leave the optimum above the initial one less
+    /// this share of the pace per tick (0: only reachability is kept).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.5)]
+    min_progress: f64,
     /// Stop each query after this many ticks.
     #[arg(long, allow_hyphen_values = true)]
     max_ticks: Option<u32>,
@@ -195,30 +204,49 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             args.vanish
         )));
     }
+    if !(0.0..=1.0).contains(&args.min_progress) {
+        return Err(CliError::new(format!(
+            "--min-progress must be in 0..1, got {}",
+            args.min_progress
+        )));
+    }
     if !(0.0..=4096.0).contains(&args.radius) {
         return Err(CliError::new(format!(
             "--radius must be a number from 0 to 4096 cells, got {}",
             args.radius
         )));
     }
+    let opts = LoadOptions {
+        map: args.map.as_deref(),
+        map_dir: args.map_dir.as_deref(),
+    };
     let loaded =
-        load_with(&args.scen, args.map.as_deref(), limits).map_err(|e| CliError::new(e.0))?;
-    let ScenarioFile::V1 { queries, maps } = loaded else {
+        load_in(&args.scen, &opts, limits, &mut MapCache::new()).map_err(|e| CliError::new(e.0))?;
+    let ScenarioFile::V1 {
+        queries,
+        maps,
+        map_of,
+    } = loaded
+    else {
         return Err(CliError::new(format!(
             "{}: replay needs a version-1 scenario file",
             quote::path(&args.scen)
         )));
     };
-    let Some(first) = queries.first() else {
+    if queries.is_empty() {
         return Err(CliError::new(format!(
             "{}: no queries",
             quote::path(&args.scen)
         )));
-    };
-    let grid = &maps[first.map_base_name()];
+    }
+    // The missions are the queries on the first query's map (file, not base name).
+    let first_map = map_of[0];
+    let grid = &*maps[first_map];
     let mut pool: Vec<_> = queries
         .iter()
-        .filter(|q| q.map_base_name() == first.map_base_name())
+        .zip(&map_of)
+        .filter(|&(_, &m)| m == first_map)
+        .map(|(q, _)| q)
         .collect();
     pool.sort_by(|a, b| a.optimal.total_cmp(&b.optimal));
     let longer = &pool[pool.len() / 2..];
@@ -253,6 +281,7 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             SpliceChoice::RejoinCheapest => SpliceTarget::RejoinCheapest,
         },
         keep_goal_reachable: true,
+        min_progress: args.min_progress,
         level: LevelParams::unit(args.radius),
         time_limit: args.time_limit,
         schedule: args.eps_schedule.clone(),

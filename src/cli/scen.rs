@@ -4,7 +4,10 @@ use super::args::parse_eps;
 use super::output::outln;
 use super::{CliError, CliResult};
 use crate::scenarios::Algo;
-use crate::scenarios::{FileReport, MAX_JOBS, RunOptions, ScenReport, load_with, run_files};
+use crate::scenarios::{
+    FileReport, LoadOptions, MAX_JOBS, MapCache, RunOptions, ScenReport, load_in, run_files,
+    worker_plan,
+};
 use adfa_grid_maps::Limits;
 use clap::Args;
 use std::io::IsTerminal;
@@ -19,6 +22,10 @@ pub struct ScenArgs {
     /// The map to use for every v1 file (default: the scen's map name, next to the scen file).
     #[arg(long)]
     map: Option<PathBuf>,
+    /// A further folder where map columns are looked up (besides each scen's folder and its
+    /// parent; absolute columns and columns resolving elsewhere are refused).
+    #[arg(long)]
+    map_dir: Option<PathBuf>,
     /// Search algorithm (`wastar` will report mismatches: it is not optimal).
     #[arg(long, value_enum, default_value_t = Algo::Astar)]
     algo: Algo,
@@ -61,8 +68,13 @@ fn parse_jobs(s: &str) -> Result<usize, String> {
 pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     let mut loaded = Vec::with_capacity(args.files.len());
     let mut total = 0;
+    let mut cache = MapCache::new();
+    let load_opts = LoadOptions {
+        map: args.map.as_deref(),
+        map_dir: args.map_dir.as_deref(),
+    };
     for f in &args.files {
-        let l = load_with(f, args.map.as_deref(), limits).map_err(|e| CliError::new(e.0))?;
+        let l = load_in(f, &load_opts, limits, &mut cache).map_err(|e| CliError::new(e.0))?;
         total += l.query_count().div_ceil(args.every);
         loaded.push((f.clone(), l));
     }
@@ -71,11 +83,27 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    // Fit the workers into memory (the maps are loaded and counted as in use already).
+    let wanted = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let plan = worker_plan(&loaded, wanted, &crate::memory::MemoryInfo::probe())
+        .map_err(|e| CliError::new(e.0))?;
+    if plan.workers < plan.wanted {
+        progress.suspend(|| {
+            eprintln!(
+                "adfa: memory: running {} workers instead of {} ({} MB each)",
+                plan.workers,
+                plan.wanted,
+                plan.per_worker.div_ceil(1 << 20)
+            );
+        });
+    }
     let opts = RunOptions {
         algo: args.algo,
         eps: args.eps,
         every: args.every,
-        jobs: args.jobs.unwrap_or(0),
+        jobs: plan.workers,
     };
     let (reports, failure) =
         run_files(&loaded, &opts, &|| progress.inc(1)).map_err(|e| CliError::new(e.0))?;

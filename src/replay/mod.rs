@@ -4,7 +4,11 @@
 //! current path. Every tick some older obstacle blobs vanish and new ones (small discs or
 //! rectangles) appear within `sensor` cells ahead of the robot, on or next to its remaining
 //! path, never on the robot's cell or the goal, and (by default) never sealing the goal off
-//! (a tick's new blobs are taken back if they would); the replanner then updates. After every
+//! nor holding the robot back: a tick's new blobs are taken back if they would cut the goal
+//! off or leave the optimum from the robot above the initial optimum less a share
+//! ([`ReplayConfig::min_progress`]) of the initial plan's pace per tick (blobs dropped ahead of whichever route the robot
+//! takes can otherwise keep it oscillating between detours: on random512-30-0 no mission
+//! finished, A\* included). The replanner then updates. After every
 //! update the path is checked (from the robot to the goal, connected, through free cells,
 //! costed correctly on the current map) and its cost compared with a fresh A* from the robot.
 //!
@@ -18,8 +22,10 @@
 //!
 //! **Expansion ratio.** `expansion_ratio_vs_astar` is `fresh / own`, where `fresh` counts
 //! the expansions of the A* from scratch run at the same states for the optimality check
-//! (on the algorithm's own space: with the cost layer for DFA*, i.e. FA* from scratch). The
-//! `astar` algorithm therefore has ratio exactly 1.
+//! (on the algorithm's own space: with the cost layer for DFA*/ADFA*, i.e. FA* from
+//! scratch; `expansion_ratio_reference` names it). The `astar` algorithm therefore has ratio
+//! exactly 1. Ratios are computed over the missions every algorithm finished
+//! (`ratios_over_missions`); `missions` and `finished` count all of them.
 //!
 //! ```
 //! use adfa::replay::{self, AlgoName, Query, ReplayConfig};
@@ -224,6 +230,15 @@ pub struct ReplayConfig {
     /// makes every planner search its robot's whole component and says nothing about
     /// replanning).
     pub keep_goal_reachable: bool,
+    /// With [`ReplayConfig::keep_goal_reachable`]: the progress every mission is guaranteed,
+    /// as a share (0 to 1) of the pace of the initial plan (its cost per node × `step` per
+    /// tick). A tick's new blobs are also taken back when they would leave the optimum from
+    /// the robot above `initial optimum − (tick + 1) × min_progress × pace`, so blobs cannot
+    /// keep the robot from its goal: the bound reaches 0 after `2 × nodes / step` ticks at
+    /// the default 0.5, within the default tick limit. An optimal robot walking undisturbed
+    /// gains a whole pace per tick, so blobs stay possible most of the mission. 0: only
+    /// the initial optimum bounds it.
+    pub min_progress: f64,
     /// DFA*/ADFA*'s obstacle level (default: the paper's F0/F1 in unit costs, two rings, no
     /// dilation: benchmark maps are drawn for a point robot).
     pub level: adfa_grid_maps::LevelParams,
@@ -252,6 +267,7 @@ impl Default for ReplayConfig {
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,
             keep_goal_reachable: true,
+            min_progress: 0.5,
             level: adfa_grid_maps::LevelParams::unit(0.0),
             time_limit: None,
             schedule: adfa_search_core::EpsList::paper(),
@@ -294,6 +310,12 @@ impl ReplayConfig {
             return bad(
                 "vanish",
                 format!("{} is not a probability in [0, 1]", self.vanish),
+            );
+        }
+        if !(0.0..=1.0).contains(&self.min_progress) {
+            return bad(
+                "min_progress",
+                format!("{} is not a share in [0, 1]", self.min_progress),
             );
         }
         if self.max_ticks == Some(0) {
@@ -440,17 +462,35 @@ where
             })?;
         pool.install(|| tasks.par_iter().map(run_one).collect())
     };
-    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
-    let mut rows = Vec::new();
-    for (&(algo, _), r) in tasks.iter().zip(results) {
+    let mut parts = Vec::with_capacity(tasks.len());
+    for (&(algo, qi), r) in tasks.iter().zip(results) {
         let (t, row) = r?;
-        match totals.last_mut() {
-            Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
-            _ => totals.push((algo.as_str().to_string(), t)),
+        parts.push((algo, qi, t, row));
+    }
+    // Ratios are compared over the missions every algorithm finished (a mission one robot
+    // never finished weighs differently on each algorithm's totals).
+    let finished_by_all: Vec<bool> = (0..cells.len())
+        .map(|q| parts.iter().filter(|p| p.1 == q).all(|p| p.3.reached))
+        .collect();
+    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
+    let mut finished: Vec<(String, AlgoTotals)> = Vec::new();
+    let mut rows = Vec::new();
+    for (algo, qi, t, row) in parts {
+        for (list, take) in [(&mut totals, true), (&mut finished, finished_by_all[qi])] {
+            let t = if take {
+                t.clone()
+            } else {
+                AlgoTotals::default()
+            };
+            match list.last_mut() {
+                Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
+                _ => list.push((algo.as_str().to_string(), t)),
+            }
         }
         rows.push(row);
     }
-    Ok(ReplayReport::new(totals, rows))
+    let common = finished_by_all.iter().filter(|&&f| f).count() as u64;
+    Ok(ReplayReport::with_finished(totals, finished, common, rows))
 }
 
 #[cfg(test)]
