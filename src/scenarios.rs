@@ -15,7 +15,7 @@
 
 use adfa_grid_maps::movingai::{
     DynamicCommand, ScenKind, ScenQuery, detect_scen_kind, parse_dynamic_scen_with, parse_scen,
-    read_patches_with,
+    read_map_with, read_patches_with,
 };
 use adfa_grid_maps::{Cell, GridMap, GridSpace, Limits, Octile};
 use adfa_search_core::{Engine, SearchParams, Target, ZeroHeuristic};
@@ -24,6 +24,7 @@ use serde::Serialize;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The search algorithm used to answer scenario queries.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -131,8 +132,11 @@ pub enum ScenarioFile {
     V1 {
         /// The queries.
         queries: Vec<adfa_grid_maps::movingai::ScenQuery>,
-        /// Maps by base name.
-        maps: HashMap<String, GridMap>,
+        /// The distinct maps the queries name, each resolved to one file (shared with the
+        /// other files of the run through a [`MapCache`]).
+        maps: Vec<Arc<GridMap>>,
+        /// For each query, its map's index in `maps`.
+        map_of: Vec<usize>,
     },
     /// A GPPC dynamic (version 2) file and its patches.
     Dynamic {
@@ -155,41 +159,225 @@ impl ScenarioFile {
                 .count() as u64,
         }
     }
+
+    /// A v1 file whose queries all use `grid` (for callers that built the map themselves).
+    pub fn v1_on(queries: Vec<ScenQuery>, grid: GridMap) -> Self {
+        let map_of = vec![0; queries.len()];
+        ScenarioFile::V1 {
+            queries,
+            maps: vec![Arc::new(grid)],
+            map_of,
+        }
+    }
+
+    /// Padded cells of the largest grid a search over this file runs on.
+    pub fn largest_padded_cells(&self) -> u64 {
+        match self {
+            ScenarioFile::V1 { maps, .. } => maps
+                .iter()
+                .map(|m| m.padded_len() as u64)
+                .max()
+                .unwrap_or(0),
+            ScenarioFile::Dynamic { scen, .. } => {
+                (u64::from(scen.width) + 2) * (u64::from(scen.height) + 2)
+            }
+        }
+    }
 }
 
-/// Where a v1 scen's map is: next to the scen file by base name, else at the scen's
-/// relative path from its folder, else by base name one folder up (for `alt_scen/`-style
-/// layouts). Returns the first candidate when none exists, for the error message.
-fn find_map(dir: &Path, map_name: &str, base: &str) -> PathBuf {
-    let candidates = [
-        dir.join(base),
-        dir.join(map_name),
-        dir.join("..").join(base),
-    ];
-    candidates
+/// Maps loaded during a run, keyed by their canonical path: each file is read once however
+/// many scen files name it, and shared.
+#[derive(Default)]
+pub struct MapCache {
+    maps: HashMap<PathBuf, Arc<GridMap>>,
+}
+
+impl MapCache {
+    /// An empty cache.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of distinct maps loaded.
+    pub fn len(&self) -> usize {
+        self.maps.len()
+    }
+
+    /// Whether no map is loaded.
+    pub fn is_empty(&self) -> bool {
+        self.maps.is_empty()
+    }
+
+    /// Padded cells of all loaded maps together.
+    pub fn padded_cells(&self) -> u64 {
+        self.maps.values().map(|m| m.padded_len() as u64).sum()
+    }
+
+    /// The map at canonical path `key`, read within `limits` on first use.
+    fn get_or_read(
+        &mut self,
+        key: PathBuf,
+        limits: &Limits,
+        scen: &Path,
+        line: usize,
+    ) -> Result<Arc<GridMap>, ScenarioError> {
+        if let Some(m) = self.maps.get(&key) {
+            return Ok(Arc::clone(m));
+        }
+        let grid = if crate::cli::map::is_ros_yaml(&key) {
+            // A ROS map_server map (YAML + image), unknown cells blocked.
+            crate::cli::map::read_grid(&key, limits).map_err(|m| {
+                ScenarioError::new(format!(
+                    "{}:{line}: map {}: {m}",
+                    scen.display(),
+                    key.display()
+                ))
+            })?
+        } else {
+            read_map_with(&key, limits).map_err(|e| map_error(scen, line, &key, &e))?
+        };
+        let grid = Arc::new(grid);
+        self.maps.insert(key, Arc::clone(&grid));
+        Ok(grid)
+    }
+}
+
+/// A map that could not be read, naming the scen line and the map file and saying what is
+/// wrong, never quoting the file's content (a map column could name any readable file).
+fn map_error(
+    scen: &Path,
+    line: usize,
+    map: &Path,
+    e: &adfa_grid_maps::movingai::ParseError,
+) -> ScenarioError {
+    use adfa_grid_maps::movingai::ParseErrorKind as K;
+    let what = match &e.kind {
+        K::BadHeader { expected, .. } => format!("expected {expected}"),
+        K::BadNumber { field, .. } => format!("bad {field}"),
+        K::BadVersion { expected, .. } => format!("unsupported version, expected {expected}"),
+        K::UnknownCell { column, .. } => format!("unknown cell character in column {column}"),
+        K::UnknownCommand { .. } | K::UnexpectedLine { .. } => "unexpected text".to_string(),
+        other => other.to_string(),
+    };
+    if matches!(e.kind, K::Io { .. } | K::FileTooLarge { .. } | K::Grid(_)) {
+        // Not about the content: the reader's own message (file name, size, limit).
+        return ScenarioError::new(format!(
+            "{}:{line}: map {}: {}",
+            scen.display(),
+            map.display(),
+            e.kind
+        ));
+    }
+    let at = if e.line > 0 {
+        format!(" (line {})", e.line)
+    } else {
+        String::new()
+    };
+    ScenarioError::new(format!(
+        "{}:{line}: map {} is not a valid Moving AI map{at}: {what}",
+        scen.display(),
+        map.display()
+    ))
+}
+
+/// How [`load_in`] finds the maps a v1 scen names.
+#[derive(Copy, Clone, Debug, Default)]
+pub struct LoadOptions<'a> {
+    /// The map for every v1 query (`--map`), taken as given.
+    pub map: Option<&'a Path>,
+    /// A further folder where map columns are looked up (`--map-dir`).
+    pub map_dir: Option<&'a Path>,
+}
+
+/// Where a v1 scen's map column points: the first existing candidate among the column's
+/// relative path and its base name in the scen's folder, the base name one folder up (for
+/// `alt_scen/`-style layouts), then the relative path and base name in `map_dir`. The file
+/// found must lie, once canonical (symbolic links and `..` resolved), inside one of those
+/// folders; absolute columns are refused. Returns the canonical path.
+fn find_map(
+    scen: &Path,
+    line: usize,
+    map_name: &str,
+    base: &str,
+    map_dir: Option<&Path>,
+) -> Result<PathBuf, ScenarioError> {
+    let dir = match scen.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    find_map_in(dir, scen, line, map_name, base, map_dir)
+}
+
+/// As [`find_map`] for a scen in `dir` (named `scen` in messages).
+fn find_map_in(
+    dir: &Path,
+    scen: &Path,
+    line: usize,
+    map_name: &str,
+    base: &str,
+    map_dir: Option<&Path>,
+) -> Result<PathBuf, ScenarioError> {
+    let fail = |why: String| {
+        ScenarioError::new(format!("{}:{line}: map '{map_name}' {why}", scen.display()))
+    };
+    let column = Path::new(map_name);
+    if column.is_absolute() || column.has_root() || map_name.starts_with(['/', '\\']) {
+        return Err(fail(
+            "is an absolute path: map columns are looked up in the scen's folder, its parent \
+             or --map-dir"
+                .into(),
+        ));
+    }
+    let mut roots: Vec<(PathBuf, bool)> = vec![(dir.to_path_buf(), true), (dir.join(".."), false)];
+    if let Some(m) = map_dir {
+        roots.push((m.to_path_buf(), true));
+    }
+    let canonical_roots: Vec<PathBuf> = roots
         .iter()
-        .find(|p| p.is_file())
-        .unwrap_or(&candidates[0])
-        .clone()
+        .filter_map(|(r, _)| std::fs::canonicalize(r).ok())
+        .collect();
+    // Candidates: (root, relative name); the parent only by base name, as before.
+    let mut candidates: Vec<PathBuf> = Vec::new();
+    for (root, relative_too) in &roots {
+        if *relative_too {
+            candidates.push(root.join(column));
+        }
+        candidates.push(root.join(base));
+    }
+    let mut outside = None;
+    for c in &candidates {
+        if !c.is_file() {
+            continue;
+        }
+        let Ok(canon) = std::fs::canonicalize(c) else {
+            continue;
+        };
+        if canonical_roots.iter().any(|r| canon.starts_with(r)) {
+            return Ok(canon);
+        }
+        outside.get_or_insert(c.clone());
+    }
+    match outside {
+        Some(_) => Err(fail(
+            "resolves outside the scen's folder, its parent and --map-dir: refused".into(),
+        )),
+        None => Err(fail(format!(
+            "not found in {}{} (use --map or --map-dir)",
+            dir.display(),
+            map_dir.map_or(String::new(), |m| format!(", {}", m.display()))
+        ))),
+    }
 }
 
-/// Where the map named by a v1 scen's map column is, for a scen file in `scen_dir`: the file
-/// [`load`] would read (without `--map`). The fuzz target `scen_map` and the property tests
-/// call this.
+/// Where the map named by a v1 scen's map column is, for a scen file in `scen_dir`: the
+/// canonical file [`load`] would read (without `--map` or a map folder).
 ///
 /// # Errors
-/// When no candidate is an existing file: the message names the first candidate.
+/// Absolute columns, columns resolving outside `scen_dir` and its parent, and columns naming
+/// no existing file: one line.
 pub fn resolve_map(scen_dir: &Path, column: &str) -> Result<PathBuf, ScenarioError> {
     let base = column.rsplit(['/', '\\']).next().unwrap_or(column);
-    let found = find_map(scen_dir, column, base);
-    if found.is_file() {
-        Ok(found)
-    } else {
-        Err(ScenarioError::new(format!(
-            "map '{column}' not found at {}",
-            found.display()
-        )))
-    }
+    find_map_in(scen_dir, &scen_dir.join("<scen>"), 0, column, base, None)
 }
 
 /// The only cost model of a version-2 file's `cost` line that [`load`] accepts
@@ -215,6 +403,25 @@ pub fn load_with(
     map_override: Option<&Path>,
     limits: &Limits,
 ) -> Result<ScenarioFile, ScenarioError> {
+    let opts = LoadOptions {
+        map: map_override,
+        map_dir: None,
+    };
+    load_in(path, &opts, limits, &mut MapCache::new())
+}
+
+/// As [`load_with`], finding maps as `opts` says and sharing them through `cache` (a map
+/// named by several files, or by several spellings of its path, is read once).
+///
+/// # Errors
+/// As [`load`]; also map columns that are absolute or resolve outside the allowed folders
+/// (see [`LoadOptions`]), and maps that are not valid (named, never quoted).
+pub fn load_in(
+    path: &Path,
+    opts: &LoadOptions<'_>,
+    limits: &Limits,
+    cache: &mut MapCache,
+) -> Result<ScenarioFile, ScenarioError> {
     // A regular file only (a FIFO or device is refused unopened), at most `max_text_bytes`.
     let bytes = adfa_grid_maps::files::read_capped(path, limits.max_text_bytes())
         .map_err(|e| ScenarioError::new(format!("{}: {e}", path.display())))?;
@@ -224,33 +431,36 @@ pub fn load_with(
     match detect_scen_kind(text) {
         ScenKind::V1 => {
             let scen = parse_scen(text).map_err(|e| e.with_file(path))?;
-            let mut maps = HashMap::new();
+            // Map column -> index in `maps` (columns naming the same file share it).
+            let mut by_column: HashMap<&str, usize> = HashMap::new();
+            let mut by_file: HashMap<PathBuf, usize> = HashMap::new();
+            let mut maps: Vec<Arc<GridMap>> = Vec::new();
+            let mut map_of = Vec::with_capacity(scen.queries.len());
             for q in &scen.queries {
-                let name = q.map_base_name().to_string();
-                if maps.contains_key(&name) {
+                if let Some(&i) = by_column.get(q.map_name.as_str()) {
+                    map_of.push(i);
                     continue;
                 }
-                let map_path = match map_override {
-                    Some(m) => m.to_path_buf(),
-                    None => find_map(dir, &q.map_name, &name),
+                let key = match opts.map {
+                    Some(m) => std::fs::canonicalize(m).map_err(|e| {
+                        ScenarioError::new(format!("{}: map not found: {e}", m.display()))
+                    })?,
+                    None => find_map(path, q.line, &q.map_name, q.map_base_name(), opts.map_dir)?,
                 };
-                if !map_path.exists() {
-                    return Err(ScenarioError::new(format!(
-                        "{}:{}: map '{}' not found at {} (use --map)",
-                        path.display(),
-                        q.line,
-                        q.map_name,
-                        map_path.display()
-                    )));
-                }
-                maps.insert(
-                    name,
-                    // A ROS map_server YAML (by extension) or a Moving AI map.
-                    crate::cli::map::read_grid(&map_path, limits).map_err(ScenarioError::new)?,
-                );
+                let i = match by_file.get(&key) {
+                    Some(&i) => i,
+                    None => {
+                        let grid = cache.get_or_read(key.clone(), limits, path, q.line)?;
+                        maps.push(grid);
+                        by_file.insert(key, maps.len() - 1);
+                        maps.len() - 1
+                    }
+                };
+                by_column.insert(q.map_name.as_str(), i);
+                map_of.push(i);
             }
-            for q in &scen.queries {
-                let grid = &maps[q.map_base_name()];
+            for (q, &i) in scen.queries.iter().zip(&map_of) {
+                let grid = &maps[i];
                 if (q.map_width, q.map_height) != (grid.width(), grid.height()) {
                     return Err(ScenarioError::new(format!(
                         "{}:{}: query is for a {}x{} map but {} is {}x{}",
@@ -267,10 +477,11 @@ pub fn load_with(
             Ok(ScenarioFile::V1 {
                 queries: scen.queries,
                 maps,
+                map_of,
             })
         }
         ScenKind::Dynamic => {
-            if map_override.is_some() {
+            if opts.map.is_some() {
                 return Err(ScenarioError::new(format!(
                     "{}: --map would do nothing here: a version-2 (dynamic) scenario has no map file (its grid starts all passable and changes by its patches); --map is for version-1 files",
                     path.display()
@@ -465,24 +676,15 @@ impl FileReport {
     }
 }
 
-/// Runs and checks v1 queries, stopping at the first bad one.
+/// Runs and checks v1 queries (each with its map), stopping at the first bad one.
 fn run_v1_queries(
     runner: &mut Runner,
     file: &Path,
-    maps: &HashMap<String, GridMap>,
-    queries: &[&ScenQuery],
+    queries: &[(&ScenQuery, &GridMap)],
     report: &mut FileReport,
     progress: &mut dyn FnMut(),
 ) -> Result<(), ScenarioError> {
-    for q in queries {
-        let grid = maps.get(q.map_base_name()).ok_or_else(|| {
-            ScenarioError::new(format!(
-                "{}:{}: map '{}' is not loaded",
-                file.display(),
-                q.line,
-                q.map_name
-            ))
-        })?;
+    for &(q, grid) in queries {
         let expected = (!q.expects_no_path()).then_some((q.optimal, q.tolerance));
         let start = cell_of(grid, file, q.line, q.start, "start")?;
         let goal = cell_of(grid, file, q.line, q.goal, "goal")?;
@@ -604,16 +806,29 @@ fn run_file_with(
     report.queries = loaded.query_count();
     let every = every.max(1);
     match loaded {
-        ScenarioFile::V1 { queries, maps } => {
+        ScenarioFile::V1 {
+            queries,
+            maps,
+            map_of,
+        } => {
             report.kind = "v1".into();
-            let selected: Vec<&ScenQuery> = queries
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| *i as u64 % every == 0)
-                .map(|(_, q)| q)
-                .collect();
+            let mut selected: Vec<(&ScenQuery, &GridMap)> = Vec::new();
+            for (i, q) in queries.iter().enumerate() {
+                if i as u64 % every != 0 {
+                    continue;
+                }
+                let grid = map_of.get(i).and_then(|&m| maps.get(m)).ok_or_else(|| {
+                    ScenarioError::new(format!(
+                        "{}:{}: map '{}' is not loaded",
+                        file.display(),
+                        q.line,
+                        q.map_name
+                    ))
+                })?;
+                selected.push((q, grid));
+            }
             exec.run(&selected, &mut report, &|runner, qs, rep, progress| {
-                run_v1_queries(runner, file, maps, qs, rep, progress)
+                run_v1_queries(runner, file, qs, rep, progress)
             })?;
         }
         ScenarioFile::Dynamic { scen, patches } => {
@@ -673,8 +888,99 @@ pub struct RunOptions {
     pub eps: f64,
     /// Run every `every`-th query of each file (≥ 1).
     pub every: u64,
-    /// Worker threads, 1 to [`MAX_JOBS`]; 0 means one per core.
+    /// Worker threads, 1 to [`MAX_JOBS`]; 0 means one per core. [`run_files`] runs exactly
+    /// this many (see [`worker_plan`] for fitting them into memory).
     pub jobs: usize,
+}
+
+/// Engine bytes per padded cell of the largest map, per worker (`Engine<Cell, f64>`: 16).
+pub const ENGINE_BYTES_PER_CELL: u64 = 16;
+
+/// Bytes per worker besides its engine: its stack and the per-thread runner state.
+pub const WORKER_OVERHEAD_BYTES: u64 = 4 << 20;
+
+/// Address space a worker thread's allocator arena may reserve (glibc reserves 64 MiB per
+/// thread arena): counted only against an address-space limit.
+pub const ARENA_RESERVE_BYTES: u64 = 64 << 20;
+
+/// How many workers of a run fit in memory, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WorkerPlan {
+    /// Workers to run (≥ 1).
+    pub workers: usize,
+    /// Workers asked for.
+    pub wanted: usize,
+    /// Bytes each worker needs.
+    pub per_worker: u64,
+}
+
+/// Fits `wanted` workers (≥ 1) for `files` into the memory `info` reports still free (three
+/// quarters of it, [`crate::memory::SAFETY_NUMERATOR`]): each worker needs
+/// [`ENGINE_BYTES_PER_CELL`] per padded cell of the largest map plus
+/// [`WORKER_OVERHEAD_BYTES`] (plus [`ARENA_RESERVE_BYTES`] under an address-space limit),
+/// and every dynamic file a 2-byte-per-cell grid while it runs. The maps are loaded (and
+/// counted as in use) already.
+///
+/// # Errors
+/// One line when not even one worker fits.
+pub fn worker_plan(
+    files: &[(PathBuf, ScenarioFile)],
+    wanted: usize,
+    info: &crate::memory::MemoryInfo,
+) -> Result<WorkerPlan, ScenarioError> {
+    use crate::memory::{SAFETY_DENOMINATOR, SAFETY_NUMERATOR};
+    let wanted = wanted.max(1);
+    let largest = files
+        .iter()
+        .map(|(_, f)| f.largest_padded_cells())
+        .max()
+        .unwrap_or(0);
+    let grids: u64 = files
+        .iter()
+        .filter(|(_, f)| matches!(f, ScenarioFile::Dynamic { .. }))
+        .map(|(_, f)| f.largest_padded_cells().saturating_mul(2))
+        .sum();
+    let engine = largest
+        .saturating_mul(ENGINE_BYTES_PER_CELL)
+        .saturating_add(WORKER_OVERHEAD_BYTES);
+    let mut workers = wanted;
+    let mut per_worker = engine;
+    let mut tightest: Option<(u64, &str)> = None;
+    let constraints = [
+        (info.physical, 0, "physical memory"),
+        (info.cgroup, 0, "the cgroup limit"),
+        (
+            info.address_space,
+            ARENA_RESERVE_BYTES,
+            "the address-space limit",
+        ),
+    ];
+    for (c, extra, name) in constraints {
+        let Some(c) = c else { continue };
+        let room = c.free() / SAFETY_DENOMINATOR * SAFETY_NUMERATOR;
+        let each = engine.saturating_add(extra);
+        let fit = room.saturating_sub(grids) / each.max(1);
+        let fit = usize::try_from(fit).unwrap_or(usize::MAX);
+        if fit < workers {
+            workers = fit;
+            per_worker = each;
+            tightest = Some((room, name));
+        }
+    }
+    if workers == 0 {
+        let (room, name) = tightest.unwrap_or((0, "memory"));
+        return Err(ScenarioError::new(format!(
+            "not enough memory for one worker: a search on the largest map ({largest} cells) \
+             needs {} MB, {} MB are free under {name}",
+            per_worker.saturating_add(grids).div_ceil(1 << 20),
+            room >> 20
+        )));
+    }
+    Ok(WorkerPlan {
+        workers,
+        wanted,
+        per_worker,
+    })
 }
 
 /// Runs loaded files on `opts.jobs` worker threads, in parallel over files and queries, and

@@ -168,6 +168,11 @@ impl Run<'_> {
             expansions: first.stats.expanded,
             fresh_expansions: fresh0,
         };
+        // The pace of the initial plan (cost per tick walking it) times `min_progress`.
+        let nodes0 = agent.path().len().saturating_sub(1).max(1) as f64;
+        let progress = opt0.map_or(0.0, |o0| {
+            o0 / nodes0 * f64::from(cfg.step) * cfg.min_progress.clamp(0.0, 1.0)
+        });
         let mut robot = self.start;
         for tick in 0..max_ticks {
             if robot == self.goal {
@@ -196,7 +201,19 @@ impl Run<'_> {
             let (mut opt, mut fresh) = agent
                 .fresh(&world, robot, self.goal)
                 .map_err(|e| err(e.into()))?;
-            if opt.is_none() && cfg.keep_goal_reachable {
+            // Progress bound: the optimum from the robot may not exceed the initial optimum
+            // less `progress` per tick, or the tick's new blobs are taken back. Blobs
+            // placed ahead of whichever route the robot takes can otherwise keep it
+            // oscillating between detours forever (random512-30-0: no mission finished).
+            let over_bound = match (opt, opt0) {
+                (None, _) => true,
+                (Some(o), Some(o0)) => {
+                    let bound = (o0 - f64::from(tick + 1) * progress).max(0.0);
+                    o > bound + 1e-9
+                }
+                (Some(_), None) => false,
+            };
+            if over_bound && cfg.keep_goal_reachable {
                 changed.extend(world.undo_appeared(tick));
                 changed = world.dedup(changed);
                 (opt, fresh) = agent

@@ -8,7 +8,7 @@
 //! than its header allows. Input text repeated in an error message has its control characters
 //! escaped ([`crate::quote`]). They never panic, and header values are validated before
 //! anything is allocated, so arbitrary input is safe to feed them. Map and patch sizes are
-//! checked against [`Limits::default`](crate::Limits) (a fraction of physical memory); the
+//! checked against [`Limits::default`](crate::Limits) (a fixed 2²⁸ cells); the
 //! `*_with` variants take other [`Limits`].
 //!
 //! Common conventions of every format:
