@@ -224,7 +224,18 @@ impl MapCache {
         if let Some(m) = self.maps.get(&key) {
             return Ok(Arc::clone(m));
         }
-        let grid = read_map_with(&key, limits).map_err(|e| map_error(scen, line, &key, &e))?;
+        let grid = if crate::cli::map::is_ros_yaml(&key) {
+            // A ROS map_server map (YAML + image), unknown cells blocked.
+            crate::cli::map::read_grid(&key, limits).map_err(|m| {
+                ScenarioError::new(format!(
+                    "{}:{line}: map {}: {m}",
+                    scen.display(),
+                    key.display()
+                ))
+            })?
+        } else {
+            read_map_with(&key, limits).map_err(|e| map_error(scen, line, &key, &e))?
+        };
         let grid = Arc::new(grid);
         self.maps.insert(key, Arc::clone(&grid));
         Ok(grid)

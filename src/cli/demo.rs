@@ -2,7 +2,7 @@
 
 use super::output::{out, outln};
 use super::{CliError, CliResult};
-use crate::demo::{self, DemoConfig, DemoReport};
+use crate::demo::{self, DemoConfig, DemoReport, DemoScene};
 use crate::demo_map;
 use adfa_grid_maps::GridMap;
 use clap::Args;
@@ -23,12 +23,34 @@ pub struct DemoArgs {
     /// Print one JSON object (the report) instead of the map and tables.
     #[arg(long)]
     json: bool,
+    /// Run on this map instead of the embedded one: ROS map_server `.yaml` or Moving AI `.map`
+    /// (needs a start and a goal).
+    #[arg(long, requires_all = ["goal_any", "start_any"])]
+    map: Option<PathBuf>,
+    /// Start cell X,Y (with --map).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::args::parse_xy, requires = "map", group = "start_any")]
+    start: Option<(i64, i64)>,
+    /// Goal cell X,Y (with --map).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::args::parse_xy, requires = "map", group = "goal_any")]
+    goal: Option<(i64, i64)>,
+    /// Start X,Y in metres in the map frame (ROS maps).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::map::parse_world, requires = "map", group = "start_any")]
+    start_m: Option<super::map::WorldPoint>,
+    /// Goal X,Y in metres in the map frame (ROS maps).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::map::parse_world, requires = "map", group = "goal_any")]
+    goal_m: Option<super::map::WorldPoint>,
+    /// Cell size in metres of a Moving AI map (ROS maps: from the YAML).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::plan::parse_positive, requires = "map")]
+    resolution: Option<f64>,
+    /// What unknown cells of a ROS map are.
+    #[arg(long, value_enum, default_value_t = super::map::UnknownArg::Obstacle)]
+    unknown: super::map::UnknownArg,
 }
 
 impl DemoArgs {
     /// Refuses flags that would do nothing (before the demo writes anything).
     pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
-        if given.has("max_cells") {
+        if given.has("max_cells") && self.map.is_none() {
             return Err(super::inert(
                 "--max-cells",
                 "the demo plans on its embedded 320x200 map, which is never refused",
@@ -38,17 +60,42 @@ impl DemoArgs {
     }
 }
 
-pub fn run(args: DemoArgs) -> CliResult {
+/// The demo's scene for `--map` (the embedded map's 0.7 × 0.3 m body).
+fn scene(args: &DemoArgs, limits: &adfa_grid_maps::Limits) -> Result<Option<DemoScene>, CliError> {
+    let Some(path) = &args.map else {
+        return Ok(None);
+    };
+    let loaded = super::map::load_map(path, limits, args.unknown)?;
+    let start = super::map::endpoint(&loaded, args.start, args.start_m, "start")?;
+    let goal = super::map::endpoint(&loaded, args.goal, args.goal_m, "goal")?;
+    let resolution = super::map::resolution(args.resolution, &loaded)?.ok_or_else(|| {
+        CliError::new("--resolution is needed with a Moving AI map (ROS maps carry theirs)")
+    })?;
+    Ok(Some(DemoScene {
+        grid: loaded.grid,
+        resolution,
+        start: start.xy,
+        goal: goal.xy,
+        body: crate::demo_map::BODY,
+    }))
+}
+
+pub fn run(args: DemoArgs, limits: &adfa_grid_maps::Limits) -> CliResult {
+    let scene = scene(&args, limits)?;
+    let grid = scene
+        .as_ref()
+        .map_or_else(demo_map::grid, |s| s.grid.clone());
     let config = DemoConfig {
         seed: args.seed,
         runs: args.runs as usize,
+        scene,
         ..DemoConfig::default()
     };
     let report = demo::run(&config, &args.out).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
         outln!("{}", serde_json::to_string(&report)?)?;
     } else {
-        out!("{}", text(&report, &demo_map::grid(), &args.out))?;
+        out!("{}", text(&report, &grid, &args.out))?;
     }
     Ok(0)
 }

@@ -1,4 +1,4 @@
-//! The `adfa` command line: `demo`, `plan`, `scen` (and, as the issues land, `replay`).
+//! The `adfa` command line: `demo`, `plan`, `scen`, `replay` and `map`.
 //!
 //! Every command returns an exit code: 0 success, 1 a check failed (benchmark mismatches),
 //! 2 bad input (or output that cannot be written). Errors are printed as one line on stderr,
@@ -6,6 +6,7 @@
 
 pub mod args;
 mod demo;
+pub(crate) mod map;
 mod output;
 mod plan;
 mod replay;
@@ -120,7 +121,7 @@ fn parse_max_cells(s: &str) -> Result<u64, String> {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Plan on the embedded demo map and show the result.
+    /// Plan on the embedded demo map (or --map) and show the result.
     Demo(demo::DemoArgs),
     /// Plan one path on a Moving AI map.
     Plan(plan::PlanArgs),
@@ -128,6 +129,8 @@ enum Command {
     Scen(scen::ScenArgs),
     /// Replay the paper's dynamic experiment: a robot walks while obstacles appear.
     Replay(replay::ReplayArgs),
+    /// Inspect a map, or convert between ROS map_server YAML and Moving AI `.map`.
+    Map(map::MapArgs),
 }
 
 /// A clap error as one line: its message lines up to the usage, joined, without tips.
@@ -182,10 +185,11 @@ where
         .map_or_else(crate::memory::default_limits, adfa_grid_maps::Limits::new);
     // Every command checks its flags before any work: one that would do nothing is an error.
     let result = match cli.command {
-        Command::Demo(a) => a.validate(&given).and_then(|()| demo::run(a)),
+        Command::Demo(a) => a.validate(&given).and_then(|()| demo::run(a, &limits)),
         Command::Plan(a) => a.validate(&given).and_then(|()| plan::run(a, &limits)),
         Command::Scen(a) => a.validate(&given).and_then(|()| scen::run(a, &limits)),
         Command::Replay(a) => a.validate(&given).and_then(|()| replay::run(a, &limits)),
+        Command::Map(a) => map::run(a, &limits),
     };
     match result {
         Ok(code) => code,
