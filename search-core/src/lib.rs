@@ -71,8 +71,8 @@ pub use outcome::{Path, SearchOutcome, SearchResult, SearchStats, SearchStatus};
 pub use paths::{costs_agree, path_cost};
 pub use prefetch::prefetch;
 pub use replan::{
-    DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner,
-    SpliceTarget, Splicing,
+    AdStar, DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome,
+    Replanner, SpliceTarget, Splicing,
 };
 pub use search::{BestFirst, PathSearch, TimeLimited};
 pub use space::{DenseSpace, Predecessors, SearchSpace};

@@ -86,6 +86,16 @@ impl<K: Ord + Copy> KeyedHeap<K> {
         }
     }
 
+    /// Gives every entry the key `f(index)` and restores the heap order, in O(n).
+    pub(crate) fn rekey(&mut self, mut f: impl FnMut(u32) -> K) {
+        for e in &mut self.heap {
+            e.0 = f(e.1);
+        }
+        for i in (0..self.heap.len() / 2).rev() {
+            self.sift_down(i);
+        }
+    }
+
     fn sift_up(&mut self, mut i: usize) {
         while i > 0 {
             let parent = (i - 1) / 2;

@@ -76,6 +76,7 @@
 //! assert_eq!(da.update(&space, 2, &[6]).unwrap().solution(), Some(7));
 //! ```
 
+mod adstar;
 mod dstar_lite;
 mod keyed_heap;
 mod marks;
@@ -83,6 +84,7 @@ mod relay;
 mod scratch;
 mod splice;
 
+pub use adstar::{AdStar, DEFAULT_SIGNIFICANT_CHANGE};
 pub use dstar_lite::DStarLite;
 pub use relay::{
     LastBefore, MinF, RelayCandidate, RelayPolicy, RelayRule, SecondDifference, TurningRule,

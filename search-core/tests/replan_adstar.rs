@@ -1,0 +1,456 @@
+//! AD*: every path it reports is valid and within its proven bound of a fresh Dijkstra; once
+//! ε reaches 1 it equals Dijkstra after every update; an update out of budget keeps a valid
+//! path and the next one resumes.
+
+mod replan_common;
+
+use adfa_search_core::{
+    AdStar, Budget, DStarLite, DenseSpace, EpsList, Layered, ReplanAction, ReplanError,
+    ReplanOutcome, Replanner, SearchStatus, costs_agree, dijkstra, path_cost,
+};
+use proptest::prelude::*;
+use replan_common::{Grid, Rng, octile_to, random_grid};
+use std::time::Duration;
+
+fn optimum<S: DenseSpace<Node = usize, Cost = f64>>(
+    space: &S,
+    from: usize,
+    goal: usize,
+) -> Option<f64> {
+    dijkstra(space, from, goal)
+        .unwrap()
+        .solution()
+        .map(|p| p.cost)
+}
+
+/// The outcome against Dijkstra: same reachability, a valid path from the robot to the
+/// goal costing `cost`, `cost ≤ bound × optimum`, and `cost = optimum` when the bound is 1.
+fn check<S, R>(
+    space: &S,
+    replanner: &R,
+    out: &ReplanOutcome<usize, f64>,
+    robot: usize,
+    goal: usize,
+) -> Result<(), TestCaseError>
+where
+    S: DenseSpace<Node = usize, Cost = f64>,
+    R: Replanner<S>,
+{
+    let opt = optimum(space, robot, goal);
+    prop_assert_eq!(
+        out.cost.is_some(),
+        opt.is_some(),
+        "cost {:?} vs optimum {:?}",
+        out.cost,
+        opt
+    );
+    match (out.cost, opt) {
+        (Some(c), Some(o)) => {
+            prop_assert_eq!(out.status, SearchStatus::Found);
+            prop_assert!(out.bound >= 1.0 && out.bound.is_finite());
+            prop_assert!(
+                c <= out.bound * o * (1.0 + 1e-9) + 1e-9,
+                "AD* {} > bound {} x Dijkstra {}",
+                c,
+                out.bound,
+                o
+            );
+            if out.bound == 1.0 {
+                prop_assert!(costs_agree(c, o, 1e-9), "AD* {} vs Dijkstra {}", c, o);
+            }
+            let p = replanner.path();
+            prop_assert_eq!(p.first(), Some(&robot));
+            prop_assert_eq!(p.last(), Some(&goal));
+            let walked = path_cost(space, p);
+            prop_assert!(
+                walked.is_some_and(|w| costs_agree(w, c, 1e-9)),
+                "path {:?}",
+                p
+            );
+        }
+        _ => {
+            prop_assert_eq!(out.status, SearchStatus::NoPath);
+            prop_assert!(replanner.path().is_empty());
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// Walls appear (mostly on the path) and vanish, the robot walks, and ε falls; some
+    /// updates change nothing (the anytime step), some change many cells (ε raised again).
+    #[test]
+    fn adstar_within_bound_and_exact_at_one(seed in any::<u64>()) {
+        plain_case(seed)?;
+    }
+
+    /// Entry costs change (a cost layer), including cells becoming impassable.
+    #[test]
+    fn adstar_on_a_changing_cost_layer(seed in any::<u64>()) {
+        layer_case(seed)?;
+    }
+
+    /// Out of budget (zero time or a few expansions) every call keeps a valid walk from the
+    /// robot; with the budget back, the next call completes within its bound.
+    #[test]
+    fn adstar_out_of_budget_keeps_a_valid_path(seed in any::<u64>()) {
+        budget_case(seed)?;
+    }
+}
+
+fn plain_case(seed: u64) -> Result<(), TestCaseError> {
+    let mut rng = Rng(seed);
+    let (mut grid, start, goal) = random_grid(&mut rng, 13, 11, 0.2);
+    let schedule = EpsList::new(vec![3.0, 2.0, 1.5, 1.0]).unwrap();
+    let mut d = AdStar::new(octile_to)
+        .with_schedule(&schedule)
+        .unwrap()
+        .with_significant_change(4);
+    let out = d.plan(&grid, start, goal).unwrap();
+    prop_assert_eq!(d.epsilon(), 3.0);
+    check(&grid, &d, &out, start, goal)?;
+    let mut robot = start;
+    let mut eps = 3.0;
+    for _ in 0..16 {
+        let path = d.path().to_vec();
+        if path.len() > 1 && rng.chance(0.7) {
+            robot = path[(1 + rng.below(3)).min(path.len() - 1)];
+        }
+        if robot == goal {
+            break;
+        }
+        let mut changed = Vec::new();
+        let n_changes = if rng.chance(0.15) {
+            4 + rng.below(6)
+        } else {
+            rng.below(3)
+        };
+        for _ in 0..n_changes {
+            let cell = if path.len() > 2 && rng.chance(0.6) {
+                path[rng.below(path.len())]
+            } else {
+                rng.below(grid.w * grid.h)
+            };
+            if cell != robot && !changed.contains(&cell) {
+                grid.free[cell] = !grid.free[cell];
+                changed.push(cell);
+            }
+        }
+        let out = d.update(&grid, robot, &changed).unwrap();
+        prop_assert_eq!(out.action, ReplanAction::Repaired);
+        // The paper's Fig. 4: raised on significant changes, else one step lower.
+        let expected = if changed.len() >= 4 {
+            3.0
+        } else {
+            match eps {
+                3.0 => 2.0,
+                2.0 => 1.5,
+                _ => 1.0,
+            }
+        };
+        prop_assert_eq!(d.epsilon(), expected);
+        eps = expected;
+        if out.cost.is_some() {
+            prop_assert_eq!(out.bound, expected);
+            prop_assert_eq!(d.proven_bound(), expected);
+        }
+        check(&grid, &d, &out, robot, goal)?;
+    }
+    Ok(())
+}
+
+fn layer_case(seed: u64) -> Result<(), TestCaseError> {
+    let mut rng = Rng(seed);
+    let (grid, start, goal) = random_grid(&mut rng, 12, 10, 0.1);
+    let n = grid.w * grid.h;
+    let mut layer: Vec<Option<f64>> = (0..n)
+        .map(|_| {
+            Some(if rng.chance(0.3) {
+                0.5 * rng.below(4) as f64
+            } else {
+                0.0
+            })
+        })
+        .collect();
+    let factory =
+        |s: &Layered<&Grid, &dyn Fn(usize) -> Option<f64>>, t: usize| octile_to(s.inner, t);
+    let mut d = AdStar::new(factory).with_significant_change(usize::MAX);
+    {
+        let l = |i: usize| layer[i];
+        let space = Layered::new(&grid, &l as &dyn Fn(usize) -> Option<f64>);
+        let out = d.plan(&space, start, goal).unwrap();
+        check(&space, &d, &out, start, goal)?;
+    }
+    let mut robot = start;
+    let mut updates = 0;
+    for _ in 0..12 {
+        let path = d.path().to_vec();
+        if path.len() > 1 {
+            robot = path[1.min(path.len() - 1)];
+        }
+        if robot == goal {
+            break;
+        }
+        let mut changed = Vec::new();
+        for _ in 0..1 + rng.below(4) {
+            let cell = if path.len() > 2 && rng.chance(0.6) {
+                path[1 + rng.below(path.len() - 1)]
+            } else {
+                rng.below(n)
+            };
+            if cell == robot {
+                continue;
+            }
+            layer[cell] = match rng.below(4) {
+                0 => None,
+                k => Some(0.75 * (k - 1) as f64),
+            };
+            changed.push(cell);
+        }
+        let l = |i: usize| layer[i];
+        let space = Layered::new(&grid, &l as &dyn Fn(usize) -> Option<f64>);
+        let out = d.update(&space, robot, &changed).unwrap();
+        updates += 1;
+        check(&space, &d, &out, robot, goal)?;
+    }
+    // Never raised: ε reached 1 after two updates and stayed.
+    if updates >= 2 {
+        prop_assert_eq!(d.epsilon(), 1.0);
+    }
+    Ok(())
+}
+
+fn budget_case(seed: u64) -> Result<(), TestCaseError> {
+    let mut rng = Rng(seed);
+    let (mut grid, start, goal) = random_grid(&mut rng, 13, 11, 0.15);
+    let mut d = AdStar::new(octile_to);
+    let out = d.plan(&grid, start, goal).unwrap();
+    check(&grid, &d, &out, start, goal)?;
+    let mut robot = start;
+    for round in 0..10 {
+        let path = d.path().to_vec();
+        if path.len() > 1 {
+            robot = path[1];
+        }
+        if robot == goal {
+            break;
+        }
+        let mut changed = Vec::new();
+        for _ in 0..1 + rng.below(3) {
+            let cell = if path.len() > 2 && rng.chance(0.7) {
+                path[1 + rng.below(path.len() - 1)]
+            } else {
+                rng.below(grid.w * grid.h)
+            };
+            if cell != robot && !changed.contains(&cell) {
+                grid.free[cell] = !grid.free[cell];
+                changed.push(cell);
+            }
+        }
+        d.budget = if round % 2 == 0 {
+            Budget::unlimited().with_time_limit(Duration::ZERO)
+        } else {
+            Budget::unlimited().with_max_expansions(rng.below(4) as u64)
+        };
+        let eps_before = d.epsilon();
+        let old = d.path().to_vec();
+        let out = d.update(&grid, robot, &changed).unwrap();
+        match out.status {
+            SearchStatus::BudgetExhausted(_) => {
+                let ReplanAction::KeptPrefix { nodes, complete } = out.action else {
+                    return Err(TestCaseError::fail(format!("action {:?}", out.action)));
+                };
+                let p = d.path();
+                prop_assert_eq!(p.len(), nodes);
+                prop_assert_eq!(out.bound, f64::INFINITY);
+                prop_assert_eq!(d.proven_bound(), f64::INFINITY);
+                if let Some(r) = old.iter().position(|&n| n == robot) {
+                    // A prefix of the old path from the robot, valid on the new map.
+                    prop_assert_eq!(p, &old[r..r + nodes]);
+                    prop_assert!(nodes >= 1);
+                    prop_assert_eq!(p[0], robot);
+                    prop_assert!(path_cost(&grid, p).is_some(), "invalid kept path {:?}", p);
+                    prop_assert_eq!(complete, p.last() == Some(&goal));
+                } else {
+                    prop_assert!(p.is_empty());
+                }
+                // An interrupted iteration keeps its ε (unless raised by many changes).
+                prop_assert!(d.epsilon() <= eps_before || changed.len() >= 64);
+            }
+            _ => check(&grid, &d, &out, robot, goal)?,
+        }
+        // With the budget back, the next call (no new changes) completes within its bound.
+        d.budget = Budget::unlimited();
+        let out = d.update(&grid, robot, &[]).unwrap();
+        check(&grid, &d, &out, robot, goal)?;
+    }
+    Ok(())
+}
+
+/// Seeds that failed while closed under-consistent nodes were deferred to INCONS (float
+/// ties close a node an ulp before the node it depends on; its too-low `g` then led the
+/// path into a dead end or a costlier detour).
+#[test]
+fn reopening_regressions() {
+    for seed in [4381228766636763696, 10279534869515371383] {
+        plain_case(seed).unwrap();
+        layer_case(seed).unwrap();
+        budget_case(seed).unwrap();
+    }
+}
+
+#[test]
+fn anytime_steps_on_a_still_map_reach_the_optimum() {
+    let mut rng = Rng(11);
+    let (grid, start, goal) = random_grid(&mut rng, 40, 30, 0.25);
+    let opt = optimum(&grid, start, goal);
+    let mut d = AdStar::new(octile_to);
+    let mut out = d.plan(&grid, start, goal).unwrap();
+    let mut bounds = vec![out.bound];
+    let mut costs = vec![out.cost];
+    while d.epsilon() > 1.0 {
+        out = d.improve(&grid).unwrap();
+        bounds.push(out.bound);
+        costs.push(out.cost);
+    }
+    assert_eq!(out.cost.is_some(), opt.is_some());
+    if let Some(o) = opt {
+        assert_eq!(bounds, [2.5, 1.5, 1.0]);
+        for (c, b) in costs.iter().zip(&bounds) {
+            assert!(c.unwrap() <= b * o + 1e-9, "{c:?} > {b} x {o}");
+        }
+        assert!(costs_agree(out.cost.unwrap(), o, 1e-9));
+    }
+    // Further steps on a still map cost nothing and change nothing.
+    let again = d.improve(&grid).unwrap();
+    assert_eq!(
+        (again.cost, again.bound, again.stats.expanded),
+        (out.cost, 1.0, 0)
+    );
+}
+
+#[test]
+fn zero_time_first_plan_then_resume() {
+    let mut rng = Rng(5);
+    let (grid, start, goal) = random_grid(&mut rng, 20, 20, 0.1);
+    let mut d =
+        AdStar::new(octile_to).with_budget(Budget::unlimited().with_time_limit(Duration::ZERO));
+    let out = d.plan(&grid, start, goal).unwrap();
+    assert!(matches!(out.status, SearchStatus::BudgetExhausted(_)));
+    assert_eq!(
+        out.action,
+        ReplanAction::KeptPrefix {
+            nodes: 0,
+            complete: false
+        }
+    );
+    assert!(d.path().is_empty() && out.solution().is_none());
+    assert_eq!(d.epsilon(), 2.5);
+    // Resumed with time: the interrupted first iteration completes at its ε.
+    d.budget = Budget::unlimited();
+    let out = d.update(&grid, start, &[]).unwrap();
+    assert_eq!(out.bound, 2.5);
+    let opt = optimum(&grid, start, goal);
+    assert_eq!(out.cost.is_some(), opt.is_some());
+    if let (Some(c), Some(o)) = (out.cost, opt) {
+        assert!(c <= 2.5 * o + 1e-9);
+    }
+}
+
+#[test]
+fn errors_and_bad_schedules() {
+    let grid = Grid::open(6, 6);
+    let mut d = AdStar::new(octile_to);
+    assert_eq!(d.update(&grid, 0, &[]), Err(ReplanError::NotPlanned));
+    assert_eq!(d.improve(&grid), Err(ReplanError::NotPlanned));
+    assert!(matches!(
+        d.plan(&grid, 0, 99),
+        Err(ReplanError::InvalidGoal(_))
+    ));
+    d.plan(&grid, 0, 35).unwrap();
+    assert!(d.update(&grid, 0, &[1000]).is_err());
+    // Nothing was touched by the failed call.
+    assert!(d.update(&grid, 0, &[]).unwrap().cost.is_some());
+    let bad = EpsList::new(vec![2.0, 1.0]).unwrap();
+    assert!(
+        AdStar::<usize, f64, _>::new(octile_to)
+            .with_schedule(&bad)
+            .is_ok()
+    );
+    struct Rising;
+    impl std::fmt::Debug for Rising {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("Rising")
+        }
+    }
+    impl adfa_search_core::EpsSchedule for Rising {
+        fn epsilon(&self, step: usize) -> Option<f64> {
+            Some(1.0 + step as f64)
+        }
+    }
+    assert!(
+        AdStar::<usize, f64, _>::new(octile_to)
+            .with_schedule(&Rising)
+            .is_err()
+    );
+}
+
+/// Not a timed test: prints AD*'s and D* Lite's expansions over the same random change
+/// sequences (`cargo test -p adfa-search-core --test replan_adstar -- --nocapture
+/// expansions`), and checks both against Dijkstra at ε = 1.
+#[test]
+fn expansions_against_dstar_lite() {
+    for seed in [1u64, 2, 3, 4, 5] {
+        let mut rng = Rng(seed);
+        let (mut grid, start, goal) = random_grid(&mut rng, 120, 90, 0.2);
+        let mut ad = AdStar::new(octile_to);
+        let mut ds = DStarLite::new(octile_to);
+        let a = ad.plan(&grid, start, goal).unwrap();
+        let b = ds.plan(&grid, start, goal).unwrap();
+        let (first_ad, first_ds) = (a.stats.expanded, b.stats.expanded);
+        let (mut sum_ad, mut sum_ds) = (first_ad, first_ds);
+        let mut ticks = 0;
+        for _ in 0..40 {
+            let path = ds.path().to_vec();
+            if path.len() < 3 {
+                break;
+            }
+            let robot = path[1];
+            let mut changed = Vec::new();
+            for _ in 0..3 {
+                let cell = if rng.chance(0.5) {
+                    path[2 + rng.below(path.len() - 2)]
+                } else {
+                    rng.below(grid.w * grid.h)
+                };
+                if cell != robot && cell != goal && !changed.contains(&cell) {
+                    grid.free[cell] = !grid.free[cell];
+                    changed.push(cell);
+                }
+            }
+            let a = ad.update(&grid, robot, &changed).unwrap();
+            let b = ds.update(&grid, robot, &changed).unwrap();
+            sum_ad += a.stats.expanded;
+            sum_ds += b.stats.expanded;
+            ticks += 1;
+            if a.bound == 1.0 {
+                assert_eq!(a.cost.is_some(), b.cost.is_some());
+                if let (Some(x), Some(y)) = (a.cost, b.cost) {
+                    assert!(
+                        costs_agree(x, y, 1e-9),
+                        "seed {seed}: AD* {x} vs D* Lite {y}"
+                    );
+                }
+            } else if let (Some(x), Some(y)) = (a.cost, b.cost) {
+                assert!(x <= a.bound * y + 1e-9);
+            }
+        }
+        println!(
+            "seed {seed}: 120x90, {ticks} updates: first plan AD* {first_ad} vs D* Lite \
+             {first_ds}; total AD* {sum_ad} vs D* Lite {sum_ds} ({:.2}x)",
+            sum_ad as f64 / sum_ds.max(1) as f64
+        );
+    }
+}
