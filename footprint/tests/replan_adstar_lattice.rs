@@ -48,8 +48,7 @@ fn case(seed: u64) -> Result<(usize, usize), TestCaseError> {
         let space: Space<'_> = Layered::new(lat, OnCell(&l as Layer<'_>));
         let mut changed = Vec::new();
         let out = if round == 0 {
-            let o = d.plan(&space, start, goal).unwrap();
-            o
+            d.plan(&space, start, goal).unwrap()
         } else {
             let path = d.path().to_vec();
             if path.len() > 1 {
