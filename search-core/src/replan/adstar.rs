@@ -51,6 +51,17 @@ pub const DEFAULT_SIGNIFICANT_CHANGE: usize = 64;
 /// robot's node), so it runs over grids, [`Layered`](crate::Layered) cost layers, lattices
 /// and roadmaps alike.
 ///
+/// Changes: as for D* Lite, the `rhs` of each changed node, of its predecessors and of its
+/// successors *on the new space* is recomputed. On a space whose edges are not symmetric
+/// (the lattice) under a [`Layered`](crate::Layered) layer that makes a node impassable,
+/// the edges into that node are gone from the new space, so list its old predecessors in
+/// `changed` too.
+///
+/// Closed nodes that become over-consistent go to INCONS (as in the paper); closed nodes
+/// that become under-consistent are reopened and repaired in the same iteration (float
+/// round-off can close a node an ulp before the under-consistent node its `g` depends on,
+/// which would otherwise leave a dead end in the path).
+///
 /// Budget: [`AdStar::budget`] is resolved when each call starts; the clock is read every
 /// [`CHECK_INTERVAL`](crate::budget::CHECK_INTERVAL) expansions and the expansion limit
 /// counts the call's expansions. An interrupted iteration keeps its queue (and its ε) and

@@ -10,6 +10,14 @@
 //!   over the inner [`PathSearch`](crate::PathSearch), so the anytime driver plugs in too.
 //! - [`DStarLite`]: Koenig & Likhachev's optimal incremental search (backward, with the `km`
 //!   key modifier), on flat arrays.
+//! - [`AdStar`]: Anytime Dynamic A* (Likhachev et al. 2005): D* Lite's backward repair
+//!   with an ε-inflated heuristic and ARA*'s INCONS list. One iteration per call; ε falls one
+//!   step of its schedule per call while the map is still ([`AdStar::improve`]) and is
+//!   raised again after a significant change; every path carries its proven bound
+//!   ([`ReplanOutcome::bound`] = ε of the completed iteration). At ε = 1 it is D* Lite (the
+//!   `km` modifier re-bases its queue; no re-keying), and on the first plan at ε = 2.5 it
+//!   expands far fewer nodes (measured in `tests/replan_adstar.rs`,
+//!   `expansions_against_dstar_lite`).
 //! - [`FromScratch`]: a fresh search from the robot every time, the honest reference.
 //!
 //! Budgets: each replanner holds a [`Budget`](crate::Budget) that is resolved when each
