@@ -37,6 +37,26 @@ impl ObstacleIndex {
         }
     }
 
+    /// Indexes the obstacle cells of padded free flags (`width + 2` per row, one border
+    /// cell around the map, as [`GridMap::raw`]).
+    pub(crate) fn from_free(free: &[bool], width: u32, height: u32) -> Self {
+        let stride = width as usize + 2;
+        let mut pts = Vec::new();
+        for y in 0..height as usize {
+            let row = (y + 1) * stride + 1;
+            for x in 0..width as usize {
+                if !free[row + x] {
+                    pts.push([x as i32, y as i32]);
+                }
+            }
+        }
+        ObstacleIndex {
+            tree: RTree::bulk_load(pts),
+            width,
+            height,
+        }
+    }
+
     /// Number of obstacle cells.
     pub fn len(&self) -> usize {
         self.tree.size()
@@ -107,6 +127,14 @@ impl CollisionChecker {
             body: Body::new(footprint),
             index: ObstacleIndex::new(grid),
         })
+    }
+
+    /// [`CollisionChecker::new`] from padded free flags (the footprint already checked).
+    pub(crate) fn from_free(body: &Body, free: &[bool], width: u32, height: u32) -> Self {
+        CollisionChecker {
+            body: *body,
+            index: ObstacleIndex::from_free(free, width, height),
+        }
     }
 
     /// The obstacle index.

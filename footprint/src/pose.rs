@@ -7,6 +7,7 @@ use crate::headings::{HEADINGS, PRIMITIVES, heading_angle, primitive_length, tur
 use crate::stencil::{Rect, Stencil};
 use crate::{Footprint, FootprintError};
 use adfa_grid_maps::{Boundary, Cell, CellChange, CellRect, DistanceField, GridMap};
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU8, AtomicU64, Ordering::Relaxed};
 
 const UNKNOWN: u8 = 0;
@@ -72,23 +73,27 @@ pub struct PoseChecker {
     turn_margin: f64,
     sweeps: Vec<Option<(Stencil, Vec<f64>)>>,
     states: Vec<AtomicU8>,
-    geo: CollisionChecker,
+    /// Built on first use (the R-tree bulk load is most of a 1024² map's setup otherwise).
+    geo: OnceLock<CollisionChecker>,
     mode: ExactTest,
     exact_tests: AtomicU64,
     inval_reach: u32,
 }
 
 impl PoseChecker {
-    /// Builds the checker for `footprint` on `grid` (stencils, distance field, R-tree).
+    /// Builds the checker for `footprint` on `grid`: stencils and the capped distance field
+    /// (one linear-time pass); the per-(cell, heading) states start unknown and are decided on
+    /// first query, and the R-tree behind [`PoseChecker::geometric`] is built only when first
+    /// asked for (or when [`ExactTest::Geometric`] runs its first exact test).
     ///
     /// Memory per padded cell: 5 bytes (free flags, distance field) plus one byte per heading
-    /// class (16 for a centred body, 32 otherwise); plus the R-tree, roughly 20 bytes per
-    /// obstacle cell.
+    /// class (16 for a centred body, 32 otherwise); plus, once built, the R-tree, roughly 20
+    /// bytes per obstacle cell.
     ///
     /// # Errors
     /// [`FootprintError::LargerThanMap`] when the body cannot fit the map.
     pub fn new(grid: &GridMap, footprint: &Footprint) -> Result<Self, FootprintError> {
-        let geo = CollisionChecker::new(grid, footprint)?;
+        footprint.check_fits(grid)?;
         let body = Body::new(footprint);
         let stride = grid.stride();
         let centred = footprint.is_centred();
@@ -182,7 +187,7 @@ impl PoseChecker {
             turn_margin,
             sweeps,
             states,
-            geo,
+            geo: OnceLock::new(),
             mode: ExactTest::Stencil,
             exact_tests: AtomicU64::new(0),
             inval_reach: reach as u32 + 1,
@@ -253,9 +258,41 @@ impl PoseChecker {
         &self.body
     }
 
-    /// The exact pose checker (R-tree + parry2d), for arbitrary poses.
+    /// The exact pose checker (R-tree + parry2d), for arbitrary poses; built from the
+    /// checker's current obstacles on the first call (on ost100d that bulk load costs about
+    /// ten times the rest of [`PoseChecker::new`]), then kept up to date by
+    /// [`PoseChecker::update`].
     pub fn geometric(&self) -> &CollisionChecker {
-        &self.geo
+        self.geo.get_or_init(|| {
+            CollisionChecker::from_free(&self.body, &self.free, self.width, self.height)
+        })
+    }
+
+    /// Whether the (tested) rectangle `r` leaves the map or overlaps an obstacle cell's
+    /// square: the test of [`CollisionChecker`] with the R-tree's broad phase replaced by a
+    /// scan of the obstacle flags under the rectangle's bounding box (same answers, no index).
+    pub(crate) fn rect_collides(&self, r: &Rect) -> bool {
+        let (w, h) = (f64::from(self.width), f64::from(self.height));
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for (x, y) in r.corners() {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        if !(x0 >= -0.5 && x1 <= w - 0.5 && y0 >= -0.5 && y1 <= h - 0.5) {
+            return true; // leaves the map (or NaN)
+        }
+        let (ix0, ix1) = ((x0 - 0.5).ceil() as i64, (x1 + 0.5).floor() as i64);
+        let (iy0, iy1) = ((y0 - 0.5).ceil() as i64, (y1 + 0.5).floor() as i64);
+        let (ix0, iy0) = (ix0.max(0), iy0.max(0));
+        let (ix1, iy1) = (ix1.min(w as i64 - 1), iy1.min(h as i64 - 1));
+        (iy0..=iy1).any(|py| {
+            let row = (py as usize + 1) * self.stride + 1;
+            (ix0..=ix1).any(|px| {
+                !self.free[row + px as usize] && r.hits_square(0.0, 0.0, px as f64, py as f64)
+            })
+        })
     }
 
     /// Map width and height in cells.
@@ -372,10 +409,9 @@ impl PoseChecker {
                     ExactTest::Geometric => {
                         let (dx, dy) = PRIMITIVES[heading % HEADINGS];
                         let a = heading_angle(heading);
-                        !ts.iter().any(|&t| {
-                            self.geo
-                                .collides(x + t * f64::from(dx), y + t * f64::from(dy), a)
-                        })
+                        let geo = self.geometric();
+                        !ts.iter()
+                            .any(|&t| geo.collides(x + t * f64::from(dx), y + t * f64::from(dy), a))
                     }
                 }
             }
@@ -417,14 +453,14 @@ impl PoseChecker {
                 st.collides(&self.free, i, (x, y), (w, h), d)
             }
             ExactTest::Geometric => {
+                let geo = self.geometric();
                 if class < self.n_pose {
-                    self.geo.collides(x, y, heading_angle(class))
+                    geo.collides(x, y, heading_angle(class))
                 } else {
                     let t = class - self.n_pose;
                     let grow = self.turn_grow(t);
                     self.turn_samples[t].iter().any(|&a| {
-                        self.geo
-                            .rect_collides(&self.body.rect(x, y, a, grow - CONTACT_TOLERANCE))
+                        geo.rect_collides(&self.body.rect(x, y, a, grow - CONTACT_TOLERANCE))
                     })
                 }
             }
@@ -473,7 +509,9 @@ impl PoseChecker {
             });
         }
         self.field.update(grid, changes)?;
-        self.geo.update(changes);
+        if let Some(geo) = self.geo.get_mut() {
+            geo.update(changes);
+        }
         let mut rects: Vec<CellRect> = Vec::new();
         for c in changes {
             if let Some(cell) = grid.cell(i64::from(c.x), i64::from(c.y)) {

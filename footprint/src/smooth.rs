@@ -129,7 +129,6 @@ impl<'a> PathSmoother<'a> {
     /// (with `clear`) keeps the clearance; returns the smallest field value seen.
     fn segment(&self, p: (f64, f64), q: (f64, f64), clear: bool) -> Option<f64> {
         let body = self.checker.body();
-        let geo = self.checker.geometric();
         let (dx, dy) = (q.0 - p.0, q.1 - p.1);
         let len = dx.hypot(dy);
         let th = dy.atan2(dx);
@@ -139,7 +138,7 @@ impl<'a> PathSmoother<'a> {
         for j in 0..=n {
             let t = j as f64 / n as f64;
             let (x, y) = (p.0 + t * dx, p.1 + t * dy);
-            if geo.rect_collides(&body.tested(x, y, th)) {
+            if self.checker.rect_collides(&body.tested(x, y, th)) {
                 return None;
             }
             let d = self
@@ -161,7 +160,6 @@ impl<'a> PathSmoother<'a> {
             return true;
         }
         let body = self.checker.body();
-        let geo = self.checker.geometric();
         let r = body.r_circ.max(1e-9);
         let max_step = 4.0 * (TURN_SAMPLE_GAP / (2.0 * r)).min(1.0).asin();
         let n = (d.abs() / max_step).ceil().max(1.0) as usize;
@@ -169,7 +167,9 @@ impl<'a> PathSmoother<'a> {
         let grow = 2.0 * r * (step.abs() / 4.0).sin();
         (0..=n).all(|j| {
             let th = a + step * j as f64;
-            !geo.rect_collides(&body.rect(p.0, p.1, th, grow - CONTACT_TOLERANCE))
+            !self
+                .checker
+                .rect_collides(&body.rect(p.0, p.1, th, grow - CONTACT_TOLERANCE))
         })
     }
 

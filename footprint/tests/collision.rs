@@ -256,6 +256,71 @@ fn local_invalidation_matches_a_fresh_checker() {
     }
 }
 
+/// The R-tree behind `geometric()` is built on first use: whether it was built before the
+/// changes (then updated) or after them (from the checker's updated copy of the obstacles),
+/// it and the geometric-mode states equal a fresh checker's after random changes.
+#[test]
+fn lazy_index_and_cache_after_changes_match_a_fresh_checker() {
+    let mut rng = Rng(33);
+    for fp in footprints() {
+        let mut grid = random_grid(&mut rng, 30, 24, 6);
+        let mut early = PoseChecker::new(&grid, &fp)
+            .unwrap()
+            .with_exact_test(ExactTest::Geometric);
+        let mut late = PoseChecker::new(&grid, &fp)
+            .unwrap()
+            .with_exact_test(ExactTest::Geometric);
+        // `early` builds its index and warms half of its cache now; `late` builds nothing.
+        assert_eq!(early.geometric().index().len(), late_count(&grid));
+        for c in grid.cells().step_by(2) {
+            for h in 0..HEADINGS {
+                early.pose_free(c, h);
+                early.turn_free(c, h);
+            }
+        }
+        for round in 0..3 {
+            let mut cs = ChangeSet::default();
+            for _ in 0..6 {
+                let (x, y) = (rng.below(30) as u32, rng.below(24) as u32);
+                if rng.below(2) == 0 {
+                    cs.block(x, y)
+                } else {
+                    cs.free(x, y)
+                }
+            }
+            let applied = cs.apply(&mut grid).unwrap();
+            early.update(&grid, &applied).unwrap();
+            late.update(&grid, &applied).unwrap();
+            let fresh = PoseChecker::new(&grid, &fp).unwrap();
+            let oracle = CollisionChecker::new(&grid, &fp).unwrap();
+            assert_eq!(early.geometric().index().len(), oracle.index().len());
+            if round == 2 {
+                assert_eq!(late.geometric().index().len(), oracle.index().len());
+            }
+            for c in grid.cells() {
+                let (x, y) = grid.xy(c);
+                let (x, y) = (f64::from(x), f64::from(y));
+                for h in 0..HEADINGS {
+                    assert_eq!(early.pose_free(c, h), fresh.pose_free(c, h));
+                    assert_eq!(late.pose_free(c, h), fresh.pose_free(c, h));
+                    assert_eq!(early.turn_free(c, h), fresh.turn_free(c, h));
+                    assert_eq!(late.turn_free(c, h), fresh.turn_free(c, h));
+                    assert_eq!(late.sweep_free(c, h), fresh.sweep_free(c, h));
+                    let th = heading_angle(h) + 0.3;
+                    assert_eq!(
+                        early.geometric().collides(x + 0.25, y - 0.4, th),
+                        oracle.collides(x + 0.25, y - 0.4, th)
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn late_count(grid: &GridMap) -> usize {
+    grid.cells().filter(|&c| !grid.is_free(c)).count()
+}
+
 #[test]
 fn impossible_requests_are_typed_errors() {
     assert!(matches!(
