@@ -104,7 +104,10 @@ impl<C: Cost> Heuristic<LatticePose, C> for LatticeEuclidean<C> {
     fn estimate(&self, node: LatticePose) -> C {
         let i = node.cell.index();
         let (x, y) = ((i % self.stride) as f64, (i / self.stride) as f64);
-        let d = (x - self.gx).hypot(y - self.gy) * self.scale;
+        // Integral coordinates: the sum of squares is exact, so `sqrt` is correctly rounded
+        // (as accurate as `hypot`, which costs ~5% of a long cost-to-go query in libm).
+        let (dx, dy) = (x - self.gx, y - self.gy);
+        let d = (dx * dx + dy * dy).sqrt() * self.scale;
         // Integer costs round to nearest in `from_f64`: floor first to stay admissible.
         let d = if self.integral { d.floor() } else { d };
         C::from_f64(d).unwrap_or_else(C::zero)
