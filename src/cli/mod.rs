@@ -9,6 +9,7 @@ mod demo;
 mod output;
 mod plan;
 mod replay;
+mod replay_lattice;
 mod scen;
 
 use clap::parser::ValueSource;

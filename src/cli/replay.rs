@@ -103,6 +103,17 @@ pub struct ReplayArgs {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     json: bool,
+    /// Rectangular body LENGTHxWIDTH in metres (e.g. 0.7x0.3): replay on the footprint
+    /// lattice (needs --resolution and --lattice).
+    #[arg(long, allow_hyphen_values = true, requires = "resolution")]
+    footprint: Option<String>,
+    /// Cell size in metres (with --footprint).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::plan::parse_positive, requires = "footprint")]
+    resolution: Option<f64>,
+    /// Run every algorithm over (x, y, θ) with 16 headings (with --footprint); --step is
+    /// then lattice moves per tick.
+    #[arg(long, requires = "footprint")]
+    lattice: bool,
 }
 
 impl ReplayArgs {
@@ -175,6 +186,16 @@ impl ReplayArgs {
             .find(|(id, _, applies, _)| !applies && given.has(id))
         {
             return Err(inert(flag, hint));
+        }
+        if self.footprint.is_some() {
+            if !self.lattice {
+                return Err(CliError::new(
+                    "--footprint needs --lattice: the footprint replay runs on the (x, y, θ) lattice only (for a dilated point robot, use dfa with --radius)",
+                ));
+            }
+            if given.has("jobs") {
+                return Err(inert("--jobs", "the lattice replay runs sequentially"));
+            }
         }
         if let Some(other) = &self.tables {
             if self.json {
@@ -290,6 +311,15 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             .map(|j| j as usize)
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
     };
+    if let Some(fp) = &args.footprint {
+        let out = super::replay_lattice::Output {
+            json: args.json,
+            tables: args.tables.as_deref(),
+            scen: &args.scen,
+        };
+        let res = args.resolution.unwrap_or(1.0);
+        return super::replay_lattice::run(fp, res, grid, &picked, &config, &out);
+    }
     let report = replay::run(grid, &picked, &config).map_err(|e| CliError::new(e.to_string()))?;
     if args.json {
         outln!("{}", serde_json::to_string(&report)?)?;

@@ -47,6 +47,7 @@
 
 mod agent;
 mod fa_layer;
+mod lattice;
 pub mod layer;
 mod report;
 pub mod rng;
@@ -55,6 +56,7 @@ mod world;
 
 pub use agent::OctileTo;
 pub use fa_layer::FaLayer;
+pub use lattice::{LatticeReplay, run_lattice};
 pub use layer::{CostLayer, LayerRef};
 pub use report::{AlgoTotals, QueryRow, ReplayReport};
 

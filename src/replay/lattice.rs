@@ -1,0 +1,663 @@
+//! The replay on the footprint lattice (`adfa replay --footprint LxW --resolution R
+//! --lattice`): the robot is a pose (cell, heading) of a rectangular body, blobs change
+//! cells, and every replanner runs over [`LatticeSpace`] (DFA*/ADFA* with the obstacle level
+//! on it), told the exact lattice poses each change affects ([`LatticeChanges`]).
+//!
+//! After every update each path is checked: it starts at the robot's pose and ends at the
+//! goal pose, every step is a lattice move, its cost is the sum of its edges, every pose and
+//! sampled intermediate pose of every move is collision-free by the R-tree/parry
+//! [`CollisionChecker`] (not the cached stencils the lattice searches with), and its cost is
+//! compared with a fresh lattice A*.
+
+use super::layer::{CostLayer, LayerRef, NoLayer};
+use super::report::{AlgoTotals, QueryRow, ReplayReport};
+use super::rng::SplitMix64;
+use super::world::{BlobParams, World};
+use super::{AlgoName, FaLayer, Query, ReplayConfig, ReplayError};
+use adfa_footprint::{
+    CollisionChecker, EuclideanTo, Footprint, LatticeChanges, LatticeCosts, LatticePose,
+    LatticeSpace, OnCell, PoseChecker, heading_angle,
+};
+use adfa_grid_maps::{Cell, CellChange, GridMap};
+use adfa_search_core::{
+    AnytimeConfig, AraStar, BestFirst, DStarLite, Engine, FromScratch, Layered, ReplanAction,
+    ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace, SearchStatus,
+    Splicing, Target, TimeLimited, costs_agree, path_cost,
+};
+use std::time::Instant;
+
+/// Turn cost of one heading step (22.5°), in cells: as `adfa plan --lattice`.
+const TURN: f64 = 0.25;
+
+/// The world on the lattice: the cell world, plus the collision caches kept in step.
+struct LatWorld<L> {
+    w: World<L>,
+    checker: PoseChecker,
+    geo: CollisionChecker,
+    free: Vec<bool>,
+    changes: LatticeChanges,
+    scratch: Vec<CellChange>,
+}
+
+impl<L: CostLayer> LatWorld<L> {
+    fn new(map: &GridMap, layer: L, fp: &Footprint) -> Result<Self, ReplayError> {
+        let bad = |e: adfa_footprint::FootprintError| ReplayError::InvalidParameter {
+            name: "footprint",
+            reason: e.to_string(),
+        };
+        Ok(LatWorld {
+            w: World::new(map, layer),
+            checker: PoseChecker::new(map, fp).map_err(bad)?,
+            geo: CollisionChecker::new(map, fp).map_err(bad)?,
+            free: map.raw().to_vec(),
+            changes: LatticeChanges::new(1),
+            scratch: Vec::new(),
+        })
+    }
+
+    /// Brings the caches up to date after the world changed `cells` (flipped cells and
+    /// layer-cost changes) and records the affected poses.
+    fn sync(&mut self, cells: &[Cell]) {
+        self.scratch.clear();
+        for &c in cells {
+            let now = self.w.grid.is_free(c);
+            if self.free[c.index()] != now {
+                self.free[c.index()] = now;
+                let (x, y) = self.w.grid.xy(c);
+                self.scratch.push(CellChange { x, y, free: now });
+            }
+        }
+        // Same grid: the update cannot fail (a size mismatch is the only error).
+        let _ = self
+            .changes
+            .apply(&self.w.grid, &mut self.checker, &self.scratch);
+        self.geo.update(&self.scratch);
+        self.changes.add_cells(cells);
+    }
+
+    fn lattice(&self) -> LatticeSpace<'_, f64> {
+        // The checker was built for this grid: `new` cannot fail.
+        LatticeSpace::new(&self.w.grid, &self.checker, LatticeCosts::unit(TURN))
+            .expect("checker built for this grid")
+    }
+}
+
+type Level<'a, L> = Layered<LatticeSpace<'a, f64>, OnCell<LayerRef<'a, L>>>;
+
+/// A replanner on the lattice world, with or without the world's cost layer.
+trait LatAgent<L> {
+    fn plan(
+        &mut self,
+        w: &LatWorld<L>,
+        s: LatticePose,
+        g: LatticePose,
+    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError>;
+    fn update(
+        &mut self,
+        w: &LatWorld<L>,
+        r: LatticePose,
+        changed: &[LatticePose],
+    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError>;
+    fn path(&self) -> &[LatticePose];
+    fn path_cost(&self, w: &LatWorld<L>) -> Option<f64>;
+    fn fresh(
+        &mut self,
+        w: &LatWorld<L>,
+        from: LatticePose,
+        goal: LatticePose,
+    ) -> Result<(Option<f64>, u64), SearchError>;
+}
+
+struct Plain<R> {
+    r: R,
+    oracle: Engine<LatticePose, f64>,
+    scratch: Vec<LatticePose>,
+}
+
+struct WithLevel<R>(Plain<R>);
+
+fn plain<R>(r: R) -> Plain<R> {
+    Plain {
+        r,
+        oracle: Engine::new(),
+        scratch: Vec::new(),
+    }
+}
+
+impl<L: CostLayer, R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent<L> for Plain<R> {
+    fn plan(
+        &mut self,
+        w: &LatWorld<L>,
+        s: LatticePose,
+        g: LatticePose,
+    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
+        self.r.plan(&w.lattice(), s, g)
+    }
+    fn update(
+        &mut self,
+        w: &LatWorld<L>,
+        r: LatticePose,
+        changed: &[LatticePose],
+    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
+        self.r.update(&w.lattice(), r, changed)
+    }
+    fn path(&self) -> &[LatticePose] {
+        self.r.path()
+    }
+    fn path_cost(&self, w: &LatWorld<L>) -> Option<f64> {
+        path_cost(&w.lattice(), self.r.path())
+    }
+    fn fresh(
+        &mut self,
+        w: &LatWorld<L>,
+        from: LatticePose,
+        goal: LatticePose,
+    ) -> Result<(Option<f64>, u64), SearchError> {
+        let s = w.lattice();
+        fresh_on(&s, &mut self.oracle, &mut self.scratch, from, goal)
+    }
+}
+
+fn with_level<L: CostLayer>(w: &LatWorld<L>) -> Level<'_, L> {
+    Layered::new(w.lattice(), OnCell(LayerRef(&w.w.layer)))
+}
+
+impl<L, R> LatAgent<L> for WithLevel<R>
+where
+    L: CostLayer + 'static,
+    R: for<'a> Replanner<Level<'a, L>>,
+{
+    fn plan(
+        &mut self,
+        w: &LatWorld<L>,
+        s: LatticePose,
+        g: LatticePose,
+    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
+        self.0.r.plan(&with_level(w), s, g)
+    }
+    fn update(
+        &mut self,
+        w: &LatWorld<L>,
+        r: LatticePose,
+        changed: &[LatticePose],
+    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
+        self.0.r.update(&with_level(w), r, changed)
+    }
+    fn path(&self) -> &[LatticePose] {
+        self.0.r.path()
+    }
+    fn path_cost(&self, w: &LatWorld<L>) -> Option<f64> {
+        path_cost(&with_level(w), self.0.r.path())
+    }
+    fn fresh(
+        &mut self,
+        w: &LatWorld<L>,
+        from: LatticePose,
+        goal: LatticePose,
+    ) -> Result<(Option<f64>, u64), SearchError> {
+        let s = with_level(w);
+        fresh_on(&s, &mut self.0.oracle, &mut self.0.scratch, from, goal)
+    }
+}
+
+/// A fresh lattice A* (Euclidean heuristic) to the goal pose: optimal cost and expansions.
+fn fresh_on<S>(
+    s: &S,
+    oracle: &mut Engine<LatticePose, f64>,
+    scratch: &mut Vec<LatticePose>,
+    from: LatticePose,
+    goal: LatticePose,
+) -> Result<(Option<f64>, u64), SearchError>
+where
+    S: adfa_search_core::DenseSpace<Node = LatticePose, Cost = f64>,
+    EuclideanTo: adfa_search_core::HeuristicFactory<S>,
+{
+    use adfa_search_core::HeuristicFactory;
+    let h = EuclideanTo.toward(s, goal);
+    let o = oracle.search_into(
+        s,
+        from,
+        &Target(goal),
+        &h,
+        &SearchParams::astar(),
+        scratch,
+        &mut (),
+    )?;
+    Ok((
+        o.status.is_found().then_some(o.cost).flatten(),
+        o.stats.expanded,
+    ))
+}
+
+/// The first free heading at `cell`, preferring the one closest to the direction of `toward`.
+fn pose_at(checker: &PoseChecker, grid: &GridMap, cell: Cell, toward: Cell) -> Option<LatticePose> {
+    let (x, y) = grid.xy(cell);
+    let (tx, ty) = grid.xy(toward);
+    let want = (f64::from(ty) - f64::from(y)).atan2(f64::from(tx) - f64::from(x));
+    (0..16usize)
+        .filter(|&h| grid.is_free(cell) && checker.pose_free(cell, h))
+        .min_by(|&a, &b| {
+            let d = |h: usize| {
+                let mut d = (heading_angle(h) - want).abs() % (2.0 * std::f64::consts::PI);
+                if d > std::f64::consts::PI {
+                    d = 2.0 * std::f64::consts::PI - d;
+                }
+                d
+            };
+            d(a).total_cmp(&d(b))
+        })
+        .map(|h| LatticePose {
+            cell,
+            heading: h as u8,
+        })
+}
+
+/// [`pose_at`] at the nearest cell to `cell` (rings of growing Chebyshev radius up to
+/// `reach`) where the body has a free pose: benchmark queries are drawn for point robots.
+fn near_pose(
+    checker: &PoseChecker,
+    grid: &GridMap,
+    cell: Cell,
+    toward: Cell,
+    reach: i64,
+) -> Option<LatticePose> {
+    let (x, y) = grid.xy(cell);
+    let (x, y) = (i64::from(x), i64::from(y));
+    for r in 0..=reach {
+        for dy in -r..=r {
+            for dx in -r..=r {
+                if dx.abs().max(dy.abs()) != r {
+                    continue;
+                }
+                if let Some(c) = grid.cell(x + dx, y + dy) {
+                    if let Some(p) = pose_at(checker, grid, c, toward) {
+                        return Some(p);
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Whether the body stays collision-free along `path` by the geometric checker: every pose,
+/// and 8 intermediate poses of every move (translation or rotation).
+fn body_free(geo: &CollisionChecker, grid: &GridMap, path: &[LatticePose]) -> bool {
+    let at = |p: LatticePose| {
+        let (x, y) = grid.xy(p.cell);
+        (
+            f64::from(x),
+            f64::from(y),
+            heading_angle(p.heading as usize),
+        )
+    };
+    if let Some(&p) = path.first() {
+        let (x, y, a) = at(p);
+        if geo.collides(x, y, a) {
+            return false;
+        }
+    }
+    path.windows(2).all(|w| {
+        let ((x0, y0, a0), (x1, y1, a1)) = (at(w[0]), at(w[1]));
+        let mut d = a1 - a0;
+        while d > std::f64::consts::PI {
+            d -= 2.0 * std::f64::consts::PI;
+        }
+        while d < -std::f64::consts::PI {
+            d += 2.0 * std::f64::consts::PI;
+        }
+        (1..=8).all(|k| {
+            let t = f64::from(k) / 8.0;
+            !geo.collides(x0 + t * (x1 - x0), y0 + t * (y1 - y0), a0 + t * d)
+        })
+    })
+}
+
+/// What [`run_lattice`] returns: the report and the queries it left out.
+#[derive(Debug)]
+pub struct LatticeReplay {
+    /// The report, with the keys of [`super::run`]'s.
+    pub report: ReplayReport,
+    /// Indices of the queries left out: no free pose of the body near the start or the goal,
+    /// or the goal pose unreachable on the base map.
+    pub skipped: Vec<usize>,
+}
+
+/// Replays `queries` on `map` with the body `fp` on the 16-heading lattice, every algorithm
+/// of `config` (DFA*/ADFA* with the obstacle level of [`ReplayConfig::level`]). `step` is
+/// lattice moves (forward moves and turn steps) per tick. Sequential (`jobs` is ignored).
+///
+/// Benchmark queries are drawn for point robots: each start and goal moves to the nearest
+/// cell (within twice the body's circumscribed radius, plus 2) where the body has a free
+/// pose, with the heading closest to the direction of the other end.
+///
+/// # Errors
+/// As [`super::run`]; [`ReplayError::InvalidParameter`] for a body that does not fit.
+pub fn run_lattice(
+    map: &GridMap,
+    queries: &[Query],
+    config: &ReplayConfig,
+    fp: &Footprint,
+) -> Result<LatticeReplay, ReplayError> {
+    config.validate()?;
+    FaLayer::check(map, config.level).map_err(|reason| ReplayError::InvalidParameter {
+        name: "level",
+        reason,
+    })?;
+    if queries.is_empty() {
+        return Err(ReplayError::NoQueries);
+    }
+    let n = config.queries.unwrap_or(queries.len()).min(queries.len());
+    let base = LatWorld::new(map, NoLayer, fp)?;
+    let mut picked = Vec::new();
+    let mut skipped = Vec::new();
+    for (index, q) in queries[..n].iter().enumerate() {
+        let cell = |(x, y): (u32, u32), what: &str| {
+            map.free_cell(i64::from(x), i64::from(y))
+                .map_err(|e| ReplayError::InvalidQuery {
+                    index,
+                    reason: format!("{what} ({x}, {y}): {e}"),
+                })
+        };
+        let (s, g) = (cell(q.start, "start")?, cell(q.goal, "goal")?);
+        let reach = 2 * fp.circumscribed_cells().ceil() as i64 + 2;
+        let poses = near_pose(&base.checker, map, s, g, reach).zip(near_pose(
+            &base.checker,
+            map,
+            g,
+            s,
+            reach,
+        ));
+        let reachable = poses.is_some_and(|(sp, gp)| {
+            let mut a = plain(FromScratch::astar(EuclideanTo));
+            matches!(
+                LatAgent::<NoLayer>::fresh(&mut a, &base, sp, gp),
+                Ok((Some(_), _))
+            )
+        });
+        match poses {
+            Some(p) if reachable && p.0.cell != p.1.cell => picked.push((index, p)),
+            _ => skipped.push(index),
+        }
+    }
+    if picked.is_empty() {
+        return Err(ReplayError::InvalidParameter {
+            name: "footprint",
+            reason: format!(
+                "the body has no free pose, or no path, for any of the {n} queries (try a smaller body)"
+            ),
+        });
+    }
+    let limit = config
+        .time_limit
+        .unwrap_or(std::time::Duration::from_secs(86_400));
+    let ara = || {
+        let cfg = AnytimeConfig::new(config.schedule.clone()).with_at_least_one_solution(true);
+        TimeLimited::new(AraStar::new(cfg), limit)
+    };
+    let splicing =
+        || Splicing::new(BestFirst::astar(), config.relay, EuclideanTo).with_target(config.splice);
+    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
+    let mut rows = Vec::new();
+    let mut parts = Vec::new();
+    for &algo in &config.algos {
+        for &(qi, (start, goal)) in &picked {
+            let run = LatRun {
+                qi,
+                start,
+                goal,
+                algo,
+                config,
+            };
+            let mut t = AlgoTotals::default();
+            let plain_world = || LatWorld::new(map, NoLayer, fp);
+            let level_world = || LatWorld::new(map, FaLayer::new(map, config.level), fp);
+            let row = match algo {
+                AlgoName::Astar => run.simulate(
+                    plain_world()?,
+                    &mut plain(FromScratch::astar(EuclideanTo)),
+                    &mut t,
+                ),
+                AlgoName::Da => run.simulate(plain_world()?, &mut plain(splicing()), &mut t),
+                AlgoName::DstarLite => run.simulate(
+                    plain_world()?,
+                    &mut plain(DStarLite::new(EuclideanTo)),
+                    &mut t,
+                ),
+                AlgoName::Ara => run.simulate(
+                    plain_world()?,
+                    &mut plain(FromScratch::new(ara(), EuclideanTo)),
+                    &mut t,
+                ),
+                AlgoName::Dfa => {
+                    run.simulate(level_world()?, &mut WithLevel(plain(splicing())), &mut t)
+                }
+                AlgoName::Adfa => run.simulate(
+                    level_world()?,
+                    &mut WithLevel(plain(
+                        Splicing::new(ara(), config.relay, EuclideanTo).with_target(config.splice),
+                    )),
+                    &mut t,
+                ),
+            }?;
+            parts.push((algo, qi, t, row));
+        }
+    }
+    let finished_by_all: Vec<bool> = picked
+        .iter()
+        .map(|&(q, _)| parts.iter().filter(|p| p.1 == q).all(|p| p.3.reached))
+        .collect();
+    let mut finished: Vec<(String, AlgoTotals)> = Vec::new();
+    for (algo, qi, t, row) in parts {
+        let all = picked
+            .iter()
+            .position(|p| p.0 == qi)
+            .is_some_and(|i| finished_by_all[i]);
+        for (list, take) in [(&mut totals, true), (&mut finished, all)] {
+            let t = if take {
+                t.clone()
+            } else {
+                AlgoTotals::default()
+            };
+            match list.last_mut() {
+                Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
+                _ => list.push((algo.as_str().to_string(), t)),
+            }
+        }
+        rows.push(row);
+    }
+    let common = finished_by_all.iter().filter(|&&f| f).count() as u64;
+    Ok(LatticeReplay {
+        report: ReplayReport::with_finished(totals, finished, common, rows),
+        skipped,
+    })
+}
+
+struct LatRun<'c> {
+    qi: usize,
+    start: LatticePose,
+    goal: LatticePose,
+    algo: AlgoName,
+    config: &'c ReplayConfig,
+}
+
+/// Length of a walk in cells (turns in place add nothing).
+fn walked_length(grid: &GridMap, poses: &[LatticePose]) -> f64 {
+    poses
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (grid.xy(w[0].cell), grid.xy(w[1].cell));
+            (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
+        })
+        .sum()
+}
+
+impl LatRun<'_> {
+    fn path_ok<L, A: LatAgent<L>>(
+        &self,
+        w: &LatWorld<L>,
+        agent: &A,
+        out: &ReplanOutcome<LatticePose, f64>,
+        robot: LatticePose,
+    ) -> bool {
+        let Some(cost) = out.cost else {
+            return agent.path().is_empty();
+        };
+        let p = agent.path();
+        out.status == SearchStatus::Found
+            && p.first() == Some(&robot)
+            && p.last() == Some(&self.goal)
+            && agent
+                .path_cost(w)
+                .is_some_and(|c| costs_agree(c, cost, 1e-9))
+            && body_free(&w.geo, &w.w.grid, p)
+    }
+
+    fn simulate<L: CostLayer, A: LatAgent<L>>(
+        &self,
+        mut world: LatWorld<L>,
+        agent: &mut A,
+        t: &mut AlgoTotals,
+    ) -> Result<QueryRow, ReplayError> {
+        let err = |e| ReplayError::Replan {
+            algo: self.algo,
+            source: e,
+        };
+        let serr = |e: SearchError| err(e.into());
+        let cfg = self.config;
+        let params = BlobParams {
+            per_tick: cfg.blobs_per_tick,
+            max_radius: cfg.blob_radius,
+            sensor: cfg.sensor,
+            vanish: cfg.vanish,
+        };
+        let first = agent.plan(&world, self.start, self.goal).map_err(err)?;
+        let (opt0, fresh0) = agent.fresh(&world, self.start, self.goal).map_err(serr)?;
+        t.plan_expansions += first.stats.expanded;
+        if !self.path_ok(&world, agent, &first, self.start)
+            || first.cost.is_some() != opt0.is_some()
+        {
+            t.invalid_paths += 1;
+        }
+        let max_ticks = cfg.max_ticks.unwrap_or_else(|| {
+            let n = agent.path().len() as u64;
+            (4 * n / u64::from(cfg.step) + 50).min(u64::from(u32::MAX)) as u32
+        });
+        let mut row = QueryRow {
+            query: self.qi,
+            algo: self.algo.as_str().to_string(),
+            reached: false,
+            ticks: 0,
+            travelled: 0.0,
+            initial_cost: first.cost,
+            expansions: first.stats.expanded,
+            fresh_expansions: fresh0,
+        };
+        let nodes0 = agent.path().len().saturating_sub(1).max(1) as f64;
+        let progress = opt0.map_or(0.0, |o0| {
+            o0 / nodes0 * f64::from(cfg.step) * cfg.min_progress.clamp(0.0, 1.0)
+        });
+        let mut robot = self.start;
+        let goal_cell = self.goal.cell;
+        for tick in 0..max_ticks {
+            if robot == self.goal {
+                break;
+            }
+            row.ticks = tick + 1;
+            let path = agent.path();
+            if path.len() > 1 {
+                let k = (cfg.step as usize).min(path.len() - 1);
+                row.travelled += walked_length(&world.w.grid, &path[..=k]);
+                robot = path[k];
+            }
+            if robot == self.goal {
+                break;
+            }
+            // The cells ahead on the path (the world draws blobs there).
+            let mut remaining: Vec<Cell> = Vec::new();
+            if let Some(r) = agent.path().iter().position(|&p| p == robot) {
+                for p in &agent.path()[r..] {
+                    if remaining.last() != Some(&p.cell) {
+                        remaining.push(p.cell);
+                    }
+                }
+            }
+            let mut rng = SplitMix64::for_tick(cfg.seed, self.qi, tick);
+            world.changes.clear();
+            let changed = world
+                .w
+                .tick(&mut rng, tick, robot.cell, goal_cell, &remaining, &params);
+            world.sync(&changed);
+            let (mut opt, mut fresh) = (None, 0);
+            let valid_ends = {
+                let s = world.lattice();
+                s.is_valid_node(robot) && s.is_valid_node(self.goal)
+            };
+            if valid_ends {
+                (opt, fresh) = agent.fresh(&world, robot, self.goal).map_err(serr)?;
+            }
+            let over_bound = match (opt, opt0) {
+                (None, _) => true,
+                (Some(o), Some(o0)) => {
+                    let bound = (o0 - f64::from(tick + 1) * progress).max(0.0);
+                    o > bound + 1e-9
+                }
+                (Some(_), None) => false,
+            };
+            // Blobs under the body are always taken back (the robot stands there).
+            if !valid_ends || (over_bound && cfg.keep_goal_reachable) {
+                let back = world.w.undo_appeared(tick);
+                world.sync(&back);
+                (opt, fresh) = agent.fresh(&world, robot, self.goal).map_err(serr)?;
+            }
+            let changed_poses = world.changes.poses_for(&world.w.grid).to_vec();
+            let t0 = Instant::now();
+            let out = agent.update(&world, robot, &changed_poses).map_err(err)?;
+            t.seconds += t0.elapsed().as_secs_f64();
+            t.replans += 1;
+            t.expansions += out.stats.expanded;
+            row.expansions += out.stats.expanded;
+            match out.action {
+                _ if out.solution().is_none() => t.no_path += 1,
+                ReplanAction::Kept | ReplanAction::KeptPrefix { .. } => t.kept += 1,
+                ReplanAction::Spliced { target } => {
+                    t.spliced += 1;
+                    if target == adfa_search_core::SpliceTarget::Rejoin {
+                        t.rejoined += 1;
+                    }
+                }
+                ReplanAction::Full => t.full += 1,
+                ReplanAction::Repaired => t.repaired += 1,
+            }
+            t.fresh_expansions += fresh;
+            row.fresh_expansions += fresh;
+            let mut valid = self.path_ok(&world, agent, &out, robot);
+            match (out.solution(), opt) {
+                (Some(c), Some(o)) => {
+                    let r = if costs_agree(c, o, 1e-9) {
+                        1.0
+                    } else if o > 0.0 {
+                        c / o
+                    } else {
+                        f64::INFINITY
+                    };
+                    t.ratio_sum += r;
+                    t.ratio_count += 1;
+                    t.ratio_max = t.ratio_max.max(r);
+                }
+                (None, None) => {}
+                _ => valid = false,
+            }
+            if !valid {
+                t.invalid_paths += 1;
+            }
+        }
+        row.reached = robot == self.goal;
+        t.queries += 1;
+        t.travelled += row.travelled;
+        if row.reached {
+            t.reached_goal += 1;
+        }
+        Ok(row)
+    }
+}
