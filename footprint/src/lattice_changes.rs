@@ -90,6 +90,12 @@ impl LatticeChanges {
     /// Every affected pose, each once, sorted; valid until the next call on `self`.
     pub fn poses_for(&mut self, grid: &GridMap) -> &[LatticePose] {
         self.poses.clear();
+        // A pose that became invalid lists no predecessors any more, so the sources of the
+        // forward moves into the region (up to 2 cells behind) are listed too.
+        let (w, h) = (grid.width(), grid.height());
+        for r in &mut self.rects {
+            *r = r.grown(MOVE_REACH, w, h);
+        }
         CellRect::merge_touching(&mut self.rects);
         for r in &self.rects {
             for cell in r.cells(grid) {
@@ -98,7 +104,16 @@ impl LatticeChanges {
         }
         for &cell in &self.cells {
             if grid.contains(cell) {
-                push_cell(&mut self.poses, cell, self.step);
+                let r = CellRect::new(
+                    grid.xy(cell).0,
+                    grid.xy(cell).1,
+                    grid.xy(cell).0,
+                    grid.xy(cell).1,
+                )
+                .grown(MOVE_REACH, w, h);
+                for c in r.cells(grid) {
+                    push_cell(&mut self.poses, c, self.step);
+                }
             }
         }
         self.poses.sort_unstable();
@@ -111,6 +126,9 @@ impl LatticeChanges {
         &self.poses
     }
 }
+
+/// Cells per axis of the longest forward move (the 26.6° primitives, (2, 1)).
+const MOVE_REACH: u32 = 2;
 
 fn push_cell(out: &mut Vec<LatticePose>, cell: Cell, step: usize) {
     out.extend((0..HEADINGS).step_by(step).map(|h| LatticePose {

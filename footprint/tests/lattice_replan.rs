@@ -151,13 +151,22 @@ fn first_free(s: &Space, grid: &GridMap, rng: &mut Rng) -> Option<LatticePose> {
 
 #[test]
 fn replanners_on_the_lattice_follow_map_changes() {
-    let mut rng = Rng(17);
+    follow(Rng(17), 2.6, 1.4, (24, 20), 6);
+}
+
+/// A long body on larger maps: the region a change affects is smaller than the map.
+#[test]
+fn replanners_follow_map_changes_with_a_long_body() {
+    follow(Rng(5), 6.0, 2.4, (40, 30), 1);
+}
+
+fn follow(mut rng: Rng, length: f64, width: f64, (w0, h0): (u32, u32), percent: u64) {
     let mut cases = 0;
     let mut compared = 0;
-    for _case in 0..12 {
-        let (w, h) = (18 + rng.below(8) as u32, 18 + rng.below(8) as u32);
-        let mut grid = common::random_grid(&mut rng, w, h, 6);
-        let fp = Footprint::new(2.6, 1.4, 1.0).unwrap();
+    for _case in 0..16 {
+        let (w, h) = (w0 + rng.below(16) as u32, h0 + rng.below(12) as u32);
+        let mut grid = common::random_grid(&mut rng, w, h, percent);
+        let fp = Footprint::new(length, width, 1.0).unwrap();
         let body = oracle_body(&fp);
         let mut checker = PoseChecker::new(&grid, &fp).unwrap();
         let params = LevelParams::unit(0.0);
@@ -197,7 +206,7 @@ fn replanners_on_the_lattice_follow_map_changes() {
             adfa.plan(&s, start, goal).unwrap();
         }
         let mut lc = LatticeChanges::new(1);
-        for _step in 0..8 {
+        for _step in 0..12 {
             // Move the robot along D* Lite's path (a step or two).
             let p = Replanner::<Space>::path(&dstar);
             if p.len() > 2 {
@@ -205,11 +214,23 @@ fn replanners_on_the_lattice_follow_map_changes() {
             }
             // A few random cells flip; keep the robot's and the goal's poses valid.
             let mut set = ChangeSet::default();
-            for _ in 0..(1 + rng.below(4)) {
-                let (x, y) = (
-                    rng.below(u64::from(w)) as u32,
-                    rng.below(u64::from(h)) as u32,
-                );
+            for _ in 0..(1 + rng.below(6)) {
+                // Mostly near D* Lite's path, where changes matter.
+                let near = Replanner::<Space>::path(&dstar).to_vec();
+                let (x, y) = if near.is_empty() || rng.below(4) == 0 {
+                    (
+                        rng.below(u64::from(w)) as u32,
+                        rng.below(u64::from(h)) as u32,
+                    )
+                } else {
+                    let (px, py) = grid.xy(near[rng.below(near.len() as u64) as usize].cell);
+                    let dx = rng.below(9) as i64 - 4;
+                    let dy = rng.below(9) as i64 - 4;
+                    (
+                        (i64::from(px) + dx).clamp(0, i64::from(w) - 1) as u32,
+                        (i64::from(py) + dy).clamp(0, i64::from(h) - 1) as u32,
+                    )
+                };
                 if grid.is_free_xy(i64::from(x), i64::from(y)) {
                     set.block(x, y);
                 } else {
