@@ -311,6 +311,9 @@ const BAD: &[Case] = &[
     bad!("replay: radius huge", "--radius", "replay", "@room.scen", "--radius", "1e308"),
     bad!("replay: max ticks 0", "max_ticks", "replay", "@room.scen", "--max-ticks", "0"),
     bad!("replay: unknown algorithm", "unknown algorithm", "replay", "@room.scen", "--algo", "nope"),
+    bad!("replay: footprint without lattice", "--lattice", "replay", "@room.scen", "--footprint", "0.3x0.2", "--resolution", "0.1"),
+    bad!("replay: footprint larger than the map", "footprint", "replay", "@room.scen", "--footprint", "5x5", "--resolution", "1", "--lattice"),
+    bad!("replay: footprint with jobs", "--jobs", "replay", "@room.scen", "--footprint", "0.3x0.2", "--resolution", "0.1", "--lattice", "--jobs", "2"),
     bad!("replay: schedule huge", "--eps-schedule", "replay", "@room.scen", "--algo", "ara", "--eps-schedule", "1e308,1"),
     // --- command line
     bad!("cli: unknown command", "unrecognized subcommand", "fly"),
@@ -333,6 +336,7 @@ const ACCEPTED: &[Case] = &[
     ok!("footprint: huge resolution", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--footprint", "0.3x0.2", "--resolution", "1e300"),
     ok!("graph: good", "found: cost 1", "plan", "--graph", "@good.json", "--start-node", "1", "--goal-node", "2"),
     ok!("anytime: shortest deadline, first solution", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--algo", "ara", "--time-limit", "1us", "--at-least-one"),
+    ok!("replay: on the lattice", "replay on the lattice", "replay", "@room.scen", "--footprint", "0.3x0.2", "--resolution", "0.1", "--lattice", "--algo", "astar,da,dstar-lite"),
     ok!("replay: one query", "replay: 1 queries", "replay", "@room.scen", "--queries", "1", "--algo", "astar,ara", "--time-limit", "1us"),
     ok!("scen: good v1", "0 mismatches", "scen", "@good.scen", "--jobs", "1024"),
     ok!("scen: good dynamic", "0 mismatches", "scen", "@dyn_good.scen", "--every", "18446744073709551615"),

@@ -229,11 +229,28 @@ where
     ))
 }
 
-/// The first free heading at `cell`, preferring the one closest to the direction of `toward`.
-fn pose_at(checker: &PoseChecker, grid: &GridMap, cell: Cell, toward: Cell) -> Option<LatticePose> {
+/// The free heading at `cell` closest to the direction of `toward`, and the one closest to the
+/// opposite direction (the heading of arriving from `toward`).
+fn pose_at(
+    checker: &PoseChecker,
+    grid: &GridMap,
+    cell: Cell,
+    toward: Cell,
+) -> Option<(LatticePose, LatticePose)> {
     let (x, y) = grid.xy(cell);
     let (tx, ty) = grid.xy(toward);
     let want = (f64::from(ty) - f64::from(y)).atan2(f64::from(tx) - f64::from(x));
+    let there = best_heading(checker, grid, cell, want)?;
+    let back = best_heading(checker, grid, cell, want + std::f64::consts::PI)?;
+    Some((there, back))
+}
+
+fn best_heading(
+    checker: &PoseChecker,
+    grid: &GridMap,
+    cell: Cell,
+    want: f64,
+) -> Option<LatticePose> {
     (0..16usize)
         .filter(|&h| grid.is_free(cell) && checker.pose_free(cell, h))
         .min_by(|&a, &b| {
@@ -260,9 +277,26 @@ fn near_pose(
     cell: Cell,
     toward: Cell,
     reach: i64,
-) -> Option<LatticePose> {
+) -> Option<(LatticePose, LatticePose)> {
     let (x, y) = grid.xy(cell);
     let (x, y) = (i64::from(x), i64::from(y));
+    // First where the body can turn all the way round (a pose by a wall may only drive
+    // straight on), then anywhere it stands free.
+    let spins = |c: Cell| grid.is_free(c) && (0..16).all(|t| checker.turn_free(c, t));
+    for r in 0..=reach {
+        for dy in -r..=r {
+            for dx in -r..=r {
+                if dx.abs().max(dy.abs()) != r {
+                    continue;
+                }
+                if let Some(c) = grid.cell(x + dx, y + dy).filter(|&c| spins(c)) {
+                    if let Some(p) = pose_at(checker, grid, c, toward) {
+                        return Some(p);
+                    }
+                }
+            }
+        }
+    }
     for r in 0..=reach {
         for dy in -r..=r {
             for dx in -r..=r {
@@ -328,8 +362,9 @@ pub struct LatticeReplay {
 /// lattice moves (forward moves and turn steps) per tick. Sequential (`jobs` is ignored).
 ///
 /// Benchmark queries are drawn for point robots: each start and goal moves to the nearest
-/// cell (within twice the body's circumscribed radius, plus 2) where the body has a free
-/// pose, with the heading closest to the direction of the other end.
+/// cell (within twice the body's circumscribed radius, plus 2) where the body can turn in
+/// place all the way round (else where it has a free pose); the start faces the goal and the goal pose faces away from the start (the heading
+/// of arriving from it), as near as free headings allow.
 ///
 /// # Errors
 /// As [`super::run`]; [`ReplayError::InvalidParameter`] for a body that does not fit.
@@ -361,13 +396,9 @@ pub fn run_lattice(
         };
         let (s, g) = (cell(q.start, "start")?, cell(q.goal, "goal")?);
         let reach = 2 * fp.circumscribed_cells().ceil() as i64 + 2;
-        let poses = near_pose(&base.checker, map, s, g, reach).zip(near_pose(
-            &base.checker,
-            map,
-            g,
-            s,
-            reach,
-        ));
+        let there = near_pose(&base.checker, map, s, g, reach).map(|p| p.0);
+        let back = near_pose(&base.checker, map, g, s, reach).map(|p| p.1);
+        let poses = there.zip(back);
         let reachable = poses.is_some_and(|(sp, gp)| {
             let mut a = plain(FromScratch::astar(EuclideanTo));
             matches!(
