@@ -312,7 +312,7 @@ const BAD: &[Case] = &[
     bad!("replay: max ticks 0", "max_ticks", "replay", "@room.scen", "--max-ticks", "0"),
     bad!("replay: unknown algorithm", "unknown algorithm", "replay", "@room.scen", "--algo", "nope"),
     bad!("replay: footprint without lattice", "--lattice", "replay", "@room.scen", "--footprint", "0.3x0.2", "--resolution", "0.1"),
-    bad!("replay: footprint larger than the map", "footprint", "replay", "@room.scen", "--footprint", "5x5", "--resolution", "1", "--lattice"),
+    bad!("replay: footprint larger than the map", "footprint", "replay", "@room.scen", "--footprint", "30x30", "--resolution", "1", "--lattice"),
     bad!("replay: footprint with jobs", "--jobs", "replay", "@room.scen", "--footprint", "0.3x0.2", "--resolution", "0.1", "--lattice", "--jobs", "2"),
     bad!("replay: schedule huge", "--eps-schedule", "replay", "@room.scen", "--algo", "ara", "--eps-schedule", "1e308,1"),
     // --- command line
