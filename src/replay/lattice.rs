@@ -692,3 +692,70 @@ impl LatRun<'_> {
         Ok(row)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 48×40 room with walls and gaps; the replay on the lattice for every algorithm.
+    #[test]
+    fn every_algorithm_is_valid_on_the_lattice_and_dstar_lite_is_optimal() {
+        let mut grid = GridMap::new(48, 40).unwrap();
+        for y in 0..28 {
+            grid.set_free(16, y, false).unwrap();
+        }
+        for y in 12..40 {
+            grid.set_free(32, y, false).unwrap();
+        }
+        let fp = Footprint::new(0.4, 0.2, 0.1).unwrap();
+        let queries = [
+            Query {
+                start: (4, 4),
+                goal: (44, 36),
+            },
+            Query {
+                start: (6, 34),
+                goal: (42, 6),
+            },
+        ];
+        let config = ReplayConfig {
+            blobs_per_tick: 2,
+            ..ReplayConfig::default()
+        };
+        let r = run_lattice(&grid, &queries, &config, &fp).unwrap();
+        assert!(r.skipped.is_empty(), "skipped {:?}", r.skipped);
+        let rep = r.report;
+        for a in AlgoName::ALL {
+            let name = a.as_str();
+            assert_eq!(rep.invalid_paths[name], 0, "{name}");
+            assert_eq!(rep.missions[name], 2, "{name}");
+            assert!(rep.replans[name] > 10, "{name}");
+        }
+        assert_eq!(rep.cost_ratio_max["dstar-lite"], Some(1.0));
+        assert!(rep.expansion_ratio_vs_astar["dstar-lite"].unwrap() > 1.0);
+        // Blobs did change the map: A* from scratch ran on every update.
+        assert!(rep.expansions["astar"] > rep.expansions["dstar-lite"]);
+    }
+
+    /// A body that fits nowhere near the queries is refused with a typed error.
+    #[test]
+    fn a_body_that_fits_nowhere_is_an_error() {
+        let grid = GridMap::new(20, 20).unwrap();
+        let fp = Footprint::new(1.9, 1.9, 0.1).unwrap();
+        let q = [Query {
+            start: (1, 1),
+            goal: (18, 18),
+        }];
+        let e = run_lattice(&grid, &q, &ReplayConfig::default(), &fp).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ReplayError::InvalidParameter {
+                    name: "footprint",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+    }
+}
