@@ -15,8 +15,11 @@ use adfa_search_core::{Cost, HeuristicFactory, Layered, NodeCost};
 /// the sweep from `p`; a turn at `c` on the sweep at `c`. Each of these is a test of cells
 /// within the checker's reach of the pose's own cell, so every pose whose validity or
 /// incident edges can change lies at a cell of the rectangles [`PoseChecker::update`]
-/// invalidates (each changed cell grown by the checker's reach). A cell cost layer (the
-/// obstacle level) adds the poses at each cell whose entry cost changed.
+/// invalidates (each changed cell grown by the checker's reach). Those rectangles are grown
+/// by 2 more cells (the longest forward move): D\* Lite finds the predecessors of a changed
+/// pose on the new map, and a pose that became invalid has none, so the sources of the moves
+/// into it must be listed themselves. A cell cost layer (the obstacle level) adds the poses
+/// within 2 cells of each cell whose entry cost changed, for the same reason.
 ///
 /// ```
 /// use adfa_footprint::{Footprint, LatticeChanges, PoseChecker};
