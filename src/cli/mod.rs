@@ -10,6 +10,7 @@ pub(crate) mod map;
 mod output;
 mod plan;
 mod replay;
+mod replay_lattice;
 mod scen;
 
 use clap::parser::ValueSource;
