@@ -409,6 +409,29 @@ impl<N, C> Observer<N, C> for Count {
 /// the exact-grid model on the same long ost100d and arena2 queries (unit costs in cells,
 /// turn step 0.25, as `adfa plan`), with a printed table of costs, expansions and one-shot
 /// times, then criterion timings.
+/// One lattice A* query to any pose on `goal`'s cell; its cost.
+fn lattice_cost<H: adfa_search_core::Heuristic<LatticePose, f64>>(
+    engine: &mut Engine<LatticePose, f64>,
+    lattice: &LatticeSpace<'_, f64>,
+    start: LatticePose,
+    goal: Cell,
+    heuristic: &H,
+    path: &mut Vec<LatticePose>,
+) -> Option<f64> {
+    engine
+        .search_into(
+            lattice,
+            start,
+            &CellGoal(goal),
+            heuristic,
+            &SearchParams::astar(),
+            path,
+            &mut (),
+        )
+        .unwrap()
+        .cost
+}
+
 fn scen_benches(c: &mut Criterion) {
     let cases = [
         scen_case("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[], 3),
@@ -592,18 +615,14 @@ fn scen_benches(c: &mut Criterion) {
         gr.bench_function("lattice_euclidean", |b| {
             b.iter(|| {
                 for &(s, g) in &qs {
-                    let o = le
-                        .search_into(
-                            &lattice,
-                            s,
-                            &CellGoal(g),
-                            &lattice.euclidean(g),
-                            &SearchParams::astar(),
-                            &mut lpath,
-                            &mut (),
-                        )
-                        .unwrap();
-                    black_box(o.cost);
+                    black_box(lattice_cost(
+                        &mut le,
+                        &lattice,
+                        s,
+                        g,
+                        &lattice.euclidean(g),
+                        &mut lpath,
+                    ));
                 }
             })
         });
@@ -613,18 +632,7 @@ fn scen_benches(c: &mut Criterion) {
                     // A new goal every query: the backward search is paid in full.
                     ctg.reset();
                     let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
-                    let o = le
-                        .search_into(
-                            &lattice,
-                            s,
-                            &CellGoal(g),
-                            &h,
-                            &SearchParams::astar(),
-                            &mut lpath,
-                            &mut (),
-                        )
-                        .unwrap();
-                    black_box(o.cost);
+                    black_box(lattice_cost(&mut le, &lattice, s, g, &h, &mut lpath));
                 }
             })
         });
@@ -633,18 +641,7 @@ fn scen_benches(c: &mut Criterion) {
                 for &(s, g) in &qs {
                     ctg.reset();
                     let h = ctg.heuristic(&lattice, NoLayer, g, s.cell).heading_aware();
-                    let o = le
-                        .search_into(
-                            &lattice,
-                            s,
-                            &CellGoal(g),
-                            &h,
-                            &SearchParams::astar(),
-                            &mut lpath,
-                            &mut (),
-                        )
-                        .unwrap();
-                    black_box(o.cost);
+                    black_box(lattice_cost(&mut le, &lattice, s, g, &h, &mut lpath));
                 }
             })
         });
@@ -653,18 +650,7 @@ fn scen_benches(c: &mut Criterion) {
             b.iter(|| {
                 for &(s, g) in &qs[..1] {
                     let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
-                    let o = le
-                        .search_into(
-                            &lattice,
-                            s,
-                            &CellGoal(g),
-                            &h,
-                            &SearchParams::astar(),
-                            &mut lpath,
-                            &mut (),
-                        )
-                        .unwrap();
-                    black_box(o.cost);
+                    black_box(lattice_cost(&mut le, &lattice, s, g, &h, &mut lpath));
                 }
             })
         });
