@@ -1,19 +1,23 @@
 //! adfa: anytime, footprint-aware, incremental path planning.
+//!
+//! The library is a facade over three crates, re-exported under short names:
+//! - [`core`] (`adfa-search-core`): the search engine, the anytime drivers and the replanners,
+//!   generic over any search space;
+//! - [`grid`] (`adfa-grid-maps`): occupancy grids, cost layers (the FA* obstacle level,
+//!   inflation, dilation), map formats and change sets;
+//! - [`footprint`] (`adfa-footprint`): the robot's rectangular body, collision checks and the
+//!   footprint-aware spaces (the exact-body grid and the (x, y, θ) lattice).
+//!
+//! The `adfa` command-line tool is a separate package (`adfa-cli`, in `cli/`): depending on
+//! `adfa` compiles no command-line machinery.
 #![deny(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub use adfa_footprint as footprint;
 pub use adfa_grid_maps as grid;
 pub use adfa_search_core as core;
 
-pub mod cli;
-pub mod demo;
-pub mod demo_map;
-pub mod graph_file;
-pub mod memory;
-pub mod scenarios;
-
 /// The README's Rust examples, compiled and run as doc tests.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
-pub mod replay;

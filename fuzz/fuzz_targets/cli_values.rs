@@ -1,4 +1,4 @@
-//! The value parsers of the `adfa` command line (`adfa::cli`): durations (`--time-limit`), ε
+//! The value parsers of the `adfa` command line (`adfa_cli::cli`): durations (`--time-limit`), ε
 //! (`--eps`), ε schedules (`--eps-schedule`), coordinates (`--start`/`--goal`),
 //! `--connectivity`, `--resolution`, layer levels (`--f0`/`--f1`) and footprints
 //! (`--footprint` at a few resolutions). Input: the value text. Checks: no panic, accepted
@@ -6,8 +6,8 @@
 //! back to it. `tests/cli_values_prop.rs` checks the same with proptest.
 #![no_main]
 
-use adfa::cli::args::{MAX_EPS, parse_duration, parse_eps, parse_schedule, parse_xy};
-use adfa::cli::{MAX_LEVEL, parse_connectivity, parse_non_negative, parse_positive};
+use adfa_cli::cli::args::{MAX_EPS, parse_duration, parse_eps, parse_schedule, parse_xy};
+use adfa_cli::cli::{MAX_LEVEL, parse_connectivity, parse_non_negative, parse_positive};
 use adfa_footprint::Footprint;
 use libfuzzer_sys::fuzz_target;
 use std::time::Duration;

@@ -2,7 +2,7 @@
 //! version-2 scenario, a NUL byte, then its `.patch` file.
 #![no_main]
 
-use adfa::scenarios::{Algo, Runner, ScenarioFile, run_file};
+use adfa_cli::scenarios::{Algo, Runner, ScenarioFile, run_file};
 use adfa_grid_maps::Limits;
 use adfa_grid_maps::movingai::{parse_dynamic_scen_with, parse_patches_with};
 use libfuzzer_sys::fuzz_target;

@@ -3,7 +3,7 @@
 //! admissible whatever the coordinates and costs).
 #![no_main]
 
-use adfa::graph_file::{GraphQuery, JsonGraph};
+use adfa_cli::graph_file::{GraphQuery, JsonGraph};
 use adfa_grid_maps::Limits;
 use adfa_search_core::costs_agree;
 use libfuzzer_sys::fuzz_target;
@@ -22,7 +22,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let ids: Vec<u64> = (0..n as u32)
-        .map(|i| g.id(adfa::graph_file::GraphNode(i)).expect("dense ids"))
+        .map(|i| g.id(adfa_cli::graph_file::GraphNode(i)).expect("dense ids"))
         .collect();
     let (s, t) = (ids[0], ids[n - 1]);
     let a = g

@@ -5,9 +5,9 @@
 //! the README's rule). `tests/cli_values_prop.rs` checks the same with proptest.
 #![no_main]
 
-use adfa::cli::{ImprovementReport, PlanReport};
-use adfa::replay::{AlgoTotals, ReplayReport};
-use adfa::scenarios::{FileReport, Mismatch, ScenReport};
+use adfa_cli::cli::{ImprovementReport, PlanReport};
+use adfa_cli::replay::{AlgoTotals, ReplayReport};
+use adfa_cli::scenarios::{FileReport, Mismatch, ScenReport};
 use libfuzzer_sys::fuzz_target;
 
 fn all_finite(v: &serde_json::Value) -> bool {

@@ -2,7 +2,7 @@
 //! byte, then a `.scen` whose queries all use that map (as `adfa scen --map` does).
 #![no_main]
 
-use adfa::scenarios::{Algo, Runner, ScenarioFile, run_file};
+use adfa_cli::scenarios::{Algo, Runner, ScenarioFile, run_file};
 use adfa_grid_maps::Limits;
 use adfa_grid_maps::movingai::{detect_scen_kind, parse_map_with, parse_scen, printed_tolerance};
 use libfuzzer_sys::fuzz_target;

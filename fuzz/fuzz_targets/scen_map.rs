@@ -1,10 +1,10 @@
-//! The scen loader's map lookup (`adfa::scenarios::resolve_map`): where the map named by a v1
+//! The scen loader's map lookup (`adfa_cli::scenarios::resolve_map`): where the map named by a v1
 //! scen's map column is. Input: the column text. A fixture folder holds `scen/room.map`,
 //! `scen/sub/deep.map` and `up.map` (one folder up, for `alt_scen/` layouts). Checks: no
 //! panic, one-line errors, and a found map is an existing file.
 #![no_main]
 
-use adfa::scenarios::resolve_map;
+use adfa_cli::scenarios::resolve_map;
 use libfuzzer_sys::fuzz_target;
 use std::path::PathBuf;
 use std::sync::OnceLock;

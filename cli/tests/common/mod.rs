@@ -10,7 +10,7 @@ pub fn bench_data() -> Option<PathBuf> {
     let dir = std::env::var_os("ADFA_BENCH_DATA")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai")
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/benchmarks/movingai")
         });
     if dir.is_dir() {
         return Some(dir);
@@ -43,7 +43,7 @@ pub fn files_with_suffix(dir: &std::path::Path, suffix: &str) -> Vec<PathBuf> {
 pub fn ros_maps() -> Option<PathBuf> {
     let dir = std::env::var_os("ADFA_ROS_MAPS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/maps/ros"));
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/maps/ros"));
     if dir.is_dir() {
         return Some(dir);
     }

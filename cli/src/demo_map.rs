@@ -55,7 +55,7 @@ fn clear(grid: &mut GridMap, x0: u32, y0: u32, x1: u32, y1: u32) {
 /// The demo map.
 ///
 /// ```
-/// let g = adfa::demo_map::grid();
+/// let g = adfa_cli::demo_map::grid();
 /// assert_eq!((g.width(), g.height()), (320, 200));
 /// ```
 pub fn grid() -> GridMap {

@@ -3,7 +3,7 @@
 
 mod common;
 
-use adfa::scenarios::{Algo, Runner, load, run_file};
+use adfa_cli::scenarios::{Algo, Runner, load, run_file};
 
 /// Queries sampled per v1 file (spread evenly over the file, so every bucket is covered).
 const SAMPLE_PER_FILE: u64 = 60;

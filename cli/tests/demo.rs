@@ -1,7 +1,7 @@
 //! `adfa demo`'s library entry: it writes well-formed SVGs and an index.html that shows them,
 //! and its text tables print the numbers of its JSON report.
 
-use adfa::demo::{self, DemoConfig};
+use adfa_cli::demo::{self, DemoConfig};
 use std::path::PathBuf;
 
 fn temp_dir(tag: &str) -> PathBuf {

@@ -23,7 +23,7 @@
 //! (`min cost / length` over the edges), or zero when positions are missing.
 //!
 //! ```
-//! use adfa::graph_file::{GraphQuery, JsonGraph};
+//! use adfa_cli::graph_file::{GraphQuery, JsonGraph};
 //! let g = JsonGraph::from_json_str(r#"{
 //!     "nodes": [{"id": 10, "x": 0, "y": 0}, {"id": 20, "x": 3, "y": 4}, {"id": 30, "x": 6, "y": 0}],
 //!     "edges": [{"from": 10, "to": 20}, {"from": 20, "to": 30}, {"from": 10, "to": 30, "cost": 11.0}]
@@ -408,7 +408,7 @@ impl JsonGraph {
     /// (plus 16 per node of engine state when searched) and 16 per edge direction.
     ///
     /// ```
-    /// use adfa::graph_file::{GraphFileError, JsonGraph};
+    /// use adfa_cli::graph_file::{GraphFileError, JsonGraph};
     /// use adfa::grid::Limits;
     /// let text = r#"{"nodes": [{"id": 0}, {"id": 1}], "edges": [{"from": 0, "to": 1, "cost": 1}]}"#;
     /// assert!(JsonGraph::from_json_str_with(text, &Limits::new(12)).is_ok()); // 3 items × 4

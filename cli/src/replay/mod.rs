@@ -28,7 +28,7 @@
 //! (`ratios_over_missions`); `missions` and `finished` count all of them.
 //!
 //! ```
-//! use adfa::replay::{self, AlgoName, Query, ReplayConfig};
+//! use adfa_cli::replay::{self, AlgoName, Query, ReplayConfig};
 //! use adfa::grid::GridMap;
 //! let mut map = GridMap::new(48, 32).unwrap();
 //! for y in 4..28 { map.set_free(24, y, false).unwrap(); }

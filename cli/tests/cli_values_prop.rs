@@ -2,23 +2,23 @@
 //! `cargo test` covers on every machine what the `cli_values`, `scen_map` and `report_json`
 //! fuzz targets (fuzz/) cover where `cargo fuzz` is installed:
 //!
-//! - the value parsers of `adfa::cli` (durations, ε and ε schedules, coordinates,
+//! - the value parsers of `adfa_cli::cli` (durations, ε and ε schedules, coordinates,
 //!   connectivity, positive and level numbers) and the footprint parser never panic, accept
 //!   only values in their documented range, and read back their canonical form;
-//! - the scen loader's map lookup ([`adfa::scenarios::resolve_map`]) never panics on any map
+//! - the scen loader's map lookup ([`adfa_cli::scenarios::resolve_map`]) never panics on any map
 //!   column and only ever returns an existing file;
 //! - the JSON reports (`plan`, `scen`, `replay`) serialise any `f64`, NaN and ±∞ included,
 //!   without panicking, to valid JSON in which every number is finite: a finite value is
 //!   written as itself, a non-finite one as `null` (the README's rule).
 
-use adfa::cli::args::{MAX_EPS, parse_duration, parse_eps, parse_schedule, parse_xy};
-use adfa::cli::{
+use adfa::footprint::Footprint;
+use adfa_cli::cli::args::{MAX_EPS, parse_duration, parse_eps, parse_schedule, parse_xy};
+use adfa_cli::cli::{
     ImprovementReport, MAX_LEVEL, PlanReport, parse_connectivity, parse_non_negative,
     parse_positive,
 };
-use adfa::footprint::Footprint;
-use adfa::replay::{AlgoTotals, ReplayReport};
-use adfa::scenarios::{FileReport, Mismatch, ScenReport, resolve_map};
+use adfa_cli::replay::{AlgoTotals, ReplayReport};
+use adfa_cli::scenarios::{FileReport, Mismatch, ScenReport, resolve_map};
 use proptest::prelude::*;
 use std::time::Duration;
 

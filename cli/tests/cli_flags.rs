@@ -237,7 +237,7 @@ fn case_names_are_unique() {
 /// The unknown-algorithm message is built from [`AlgoName::ALL`], so it cannot fall behind.
 #[test]
 fn unknown_replay_algorithm_lists_every_accepted_name() {
-    use adfa::replay::AlgoName;
+    use adfa_cli::replay::AlgoName;
     let msg = AlgoName::parse_list("astar,foo").unwrap_err().to_string();
     for a in AlgoName::ALL {
         assert!(msg.contains(a.as_str()), "{msg} lacks {a}");

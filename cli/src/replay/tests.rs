@@ -439,7 +439,10 @@ fn read_scen_minimal(text: &str) -> Vec<(u32, Query)> {
 
 fn bench_dir() -> std::path::PathBuf {
     std::env::var_os("ADFA_BENCH_DATA").map_or_else(
-        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai"),
+        || {
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../shared/benchmarks/movingai")
+        },
         Into::into,
     )
 }

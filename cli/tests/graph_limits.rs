@@ -2,8 +2,8 @@
 //! overflow, coordinates so large that straight-line distances would (findings of the CLI
 //! bad-input sweep; see `tests/cli_bad_input.rs`).
 
-use adfa::graph_file::{GraphFileError, GraphQuery, JsonGraph, MAX_MAGNITUDE};
 use adfa::grid::Limits;
+use adfa_cli::graph_file::{GraphFileError, GraphQuery, JsonGraph, MAX_MAGNITUDE};
 
 fn graph(nodes: &[(u64, f64, f64)], edges: &[(u64, u64, f64)]) -> String {
     let n: Vec<String> = nodes

@@ -1,5 +1,0 @@
-//! The `adfa` command-line tool: see `adfa --help`.
-
-fn main() {
-    std::process::exit(adfa::cli::main_with_args(std::env::args_os()));
-}
