@@ -176,7 +176,7 @@ impl Footprint {
 
     /// The body's corners (cells, cell centres at integers) with the reference point at
     /// `(x, y)` and heading `theta` (radians from +x towards +y), counter-clockwise. Add ½ to
-    /// both coordinates to draw on an [`SvgMap`](adfa_grid_maps::SvgMap).
+    /// both coordinates to draw on an `adfa_grid_maps::SvgMap` (feature `svg`).
     pub fn corners(&self, x: f64, y: f64, theta: f64) -> [(f64, f64); 4] {
         let (hl, hw) = self.half_extents_cells();
         let (ox, oy) = self.offset_cells();
@@ -191,8 +191,8 @@ impl Footprint {
     }
 
     /// The body's outline at `(x, y, θ)` in the coordinates of
-    /// [`SvgMap`](adfa_grid_maps::SvgMap) (cell `(x, y)` spans `[x, x+1] × [y, y+1]`), ready for
-    /// [`SvgMap::polygon`](adfa_grid_maps::SvgMap::polygon).
+    /// `adfa_grid_maps::SvgMap` (feature `svg`) (cell `(x, y)` spans `[x, x+1] × [y, y+1]`), ready for
+    /// `SvgMap::polygon`.
     pub fn outline(&self, x: f64, y: f64, theta: f64) -> Vec<(f64, f64)> {
         self.corners(x, y, theta)
             .iter()

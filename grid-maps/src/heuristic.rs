@@ -1,7 +1,9 @@
-//! Grid heuristics: Manhattan, octile and Euclidean distance to a goal cell.
+//! Grid heuristics: Manhattan, octile and Euclidean distance to a goal cell, and the
+//! factories ([`OctileTo`], [`GridDistanceTo`]) that build them toward any target for the
+//! replanners, through any stack of cost layers.
 
-use crate::{Cell, GridMap, GridSpace, MoveCosts};
-use adfa_search_core::{Cost, Heuristic};
+use crate::{Cell, Connectivity, GridMap, GridSpace, MoveCosts};
+use adfa_search_core::{Cost, Heuristic, HeuristicFactory, Layered, SearchSpace};
 
 /// Column/row differences between a cell and the goal, computed on padded ids.
 ///
@@ -128,6 +130,118 @@ impl<C: Cost> Heuristic<Cell, C> for Euclidean<C> {
             Some(c) if c.to_f64() <= d => c,
             _ => C::from_f64(d - 1.0).unwrap_or_else(C::zero),
         }
+    }
+}
+
+/// A space that is a [`GridSpace`] underneath, possibly decorated by cost layers
+/// ([`Layered`], stacked any number of times): where grid heuristics read the map and the
+/// move costs. Layer entry costs are non-negative, so a heuristic admissible on the grid stays
+/// admissible (and consistent) under every layer.
+pub trait OnGrid<C> {
+    /// The grid space underneath.
+    fn grid_space(&self) -> &GridSpace<'_, C>;
+}
+
+impl<C> OnGrid<C> for GridSpace<'_, C> {
+    #[inline]
+    fn grid_space(&self) -> &GridSpace<'_, C> {
+        self
+    }
+}
+
+impl<C, S: OnGrid<C>, L> OnGrid<C> for Layered<S, L> {
+    #[inline]
+    fn grid_space(&self) -> &GridSpace<'_, C> {
+        self.inner.grid_space()
+    }
+}
+
+/// Builds the [`Octile`] heuristic toward any target, on a [`GridSpace`] or on any stack of
+/// layers over one: the heuristic factory of the replanners on grids.
+///
+/// ```
+/// use adfa_grid_maps::{GridMap, GridSpace, ObstacleLevel, OctileTo};
+/// use adfa_search_core::{Layered, Replanner, Splicing};
+/// let grid = GridMap::new(20, 10).unwrap();
+/// let level = ObstacleLevel::<f64>::unit(&grid, 0.0).unwrap();
+/// let space = Layered::new(GridSpace::eight(&grid), &level);
+/// let mut dfa = Splicing::da(OctileTo); // DFA*: DA* over the obstacle level
+/// let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(18, 8).unwrap());
+/// assert!(dfa.plan(&space, s, g).unwrap().cost.is_some());
+/// ```
+#[derive(Copy, Clone, Debug, Default)]
+pub struct OctileTo;
+
+impl<C: Cost, S> HeuristicFactory<S> for OctileTo
+where
+    S: SearchSpace<Node = Cell, Cost = C> + OnGrid<C>,
+{
+    type Heuristic<'s>
+        = Octile<C>
+    where
+        S: 's;
+    #[inline]
+    fn toward(&self, space: &S, target: Cell) -> Octile<C> {
+        Octile::new(space.grid_space(), target)
+    }
+}
+
+/// The tightest admissible grid distance for the space's connectivity: [`Octile`] on
+/// 8-connected grids, [`Manhattan`] on 4-connected ones.
+#[derive(Copy, Clone, Debug)]
+pub enum GridDistance<C> {
+    /// Octile distance (8-connected).
+    Octile(Octile<C>),
+    /// Manhattan distance (4-connected).
+    Manhattan(Manhattan<C>),
+}
+
+impl<C: Cost> GridDistance<C> {
+    /// The distance to `goal` matching `space`'s connectivity.
+    pub fn new(space: &GridSpace<'_, C>, goal: Cell) -> Self {
+        match space.connectivity() {
+            Connectivity::Eight => GridDistance::Octile(Octile::new(space, goal)),
+            Connectivity::Four => GridDistance::Manhattan(Manhattan::new(space, goal)),
+        }
+    }
+}
+
+impl<C: Cost> Heuristic<Cell, C> for GridDistance<C> {
+    #[inline(always)]
+    fn estimate(&self, node: Cell) -> C {
+        match self {
+            GridDistance::Octile(h) => h.estimate(node),
+            GridDistance::Manhattan(h) => h.estimate(node),
+        }
+    }
+}
+
+/// Builds [`GridDistance`] (octile or Manhattan, by the space's connectivity) toward any
+/// target, on a [`GridSpace`] or any stack of layers over one.
+///
+/// ```
+/// use adfa_grid_maps::{GridDistanceTo, GridMap, GridSpace};
+/// use adfa_search_core::{DStarLite, Replanner};
+/// let grid = GridMap::new(20, 10).unwrap();
+/// let space = GridSpace::four(&grid);
+/// let mut dstar = DStarLite::new(GridDistanceTo);
+/// let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(18, 8).unwrap());
+/// assert_eq!(dstar.plan(&space, s, g).unwrap().cost, Some(24.0));
+/// ```
+#[derive(Copy, Clone, Debug, Default)]
+pub struct GridDistanceTo;
+
+impl<C: Cost, S> HeuristicFactory<S> for GridDistanceTo
+where
+    S: SearchSpace<Node = Cell, Cost = C> + OnGrid<C>,
+{
+    type Heuristic<'s>
+        = GridDistance<C>
+    where
+        S: 's;
+    #[inline]
+    fn toward(&self, space: &S, target: Cell) -> GridDistance<C> {
+        GridDistance::new(space.grid_space(), target)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Occupancy grids for adfa: 4/8-connected search spaces, grid heuristics, cost layers
-//! (distance transform, dilation, the paper's obstacle level, inflation), change sets, SVG
-//! rendering, the Moving AI benchmark formats and ROS map_server maps (feature `ros`, on by
-//! default).
+//! (distance transform, dilation, the paper's obstacle level, inflation), change sets, the
+//! Moving AI benchmark formats, ROS map_server maps (feature `ros`, on by default) and SVG
+//! rendering (feature `svg`, off by default).
 #![deny(missing_docs)]
 
 pub mod changes;
@@ -13,6 +13,7 @@ pub mod layers;
 pub mod limits;
 pub mod movingai;
 pub mod quote;
+#[cfg(feature = "svg")]
 pub mod render;
 #[cfg(feature = "ros")]
 pub mod ros;
@@ -21,7 +22,7 @@ pub mod space;
 pub use changes::{CellChange, ChangeSet};
 pub use error::GridError;
 pub use grid::{Cell, GridMap};
-pub use heuristic::{Euclidean, Manhattan, Octile};
+pub use heuristic::{Euclidean, GridDistance, GridDistanceTo, Manhattan, Octile, OctileTo, OnGrid};
 pub use layers::{
     Boundary, CellLayer, CellRect, Dilation, DistanceField, Inflation, InflationParams, LayerError,
     LayerUpdate, LevelKind, LevelParams, ObstacleLevel, RingDecay, min_clearance,
@@ -31,5 +32,6 @@ pub use movingai::{
     DynamicCommand, DynamicScenario, ParseError, ParseErrorKind, Patch, PatchSet, ScenKind,
     ScenQuery, Scenario,
 };
+#[cfg(feature = "svg")]
 pub use render::SvgMap;
 pub use space::{Connectivity, CornerPolicy, GridSpace, MoveCosts};

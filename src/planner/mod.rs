@@ -1,0 +1,526 @@
+//! [`GridPlanner`]: one robot planner on an occupancy grid that owns the map-change glue.
+//!
+//! Built from a grid, a resolution, a body and a cost layer, with one [`Algorithm`] from the
+//! registry, it plans, takes map changes, and replans from the robot's cell:
+//!
+//! ```
+//! use adfa::grid::{ChangeSet, GridMap};
+//! use adfa::planner::{Algorithm, GridPlanner, PlannerOptions};
+//! let mut grid = GridMap::new(60, 40).unwrap();
+//! for y in 5..35 { grid.set_free(30, y, false).unwrap(); } // a wall, gaps top and bottom
+//! let mut planner = GridPlanner::new(grid, Algorithm::Dfa, PlannerOptions::default()).unwrap();
+//! planner.plan((5, 20), (55, 20)).unwrap();
+//! let robot = planner.path_xy()[10]; // the robot walks 10 cells
+//! let mut blob = ChangeSet::default();
+//! blob.block(robot.0 + 3, robot.1); // an obstacle appears ahead
+//! planner.apply(&blob).unwrap();
+//! let out = planner.update(robot).unwrap(); // DFA* splices from a relay point
+//! assert_eq!(planner.path_xy().first(), Some(&robot));
+//! assert_eq!(planner.path_xy().last(), Some(&(55, 20)));
+//! assert!(out.cost.is_some());
+//! ```
+//!
+//! It is a thin composition of the library's strategies: the space is
+//! `Layered<GridSpace, LayerCosts>` (the grid dilated by the body's inscribed radius, under
+//! the chosen layer for the "F" algorithms), the replanner one of `FromScratch`, `Splicing`,
+//! `DStarLite` and `AdStar` with the [`GridDistanceTo`] heuristic. For research variants,
+//! compose those directly (see the crate's README).
+
+mod algorithm;
+mod frame;
+mod layer;
+
+pub use algorithm::{Algorithm, UnknownAlgorithm};
+pub use frame::MapFrame;
+pub use layer::{LayerChoice, LayerCosts};
+
+use adfa_footprint::Footprint;
+use adfa_grid_maps::{
+    Cell, ChangeSet, Connectivity, GridDistanceTo, GridError, GridMap, GridSpace, LayerError,
+    MoveCosts,
+};
+use adfa_search_core::replan::RelayRule;
+use adfa_search_core::{
+    AdStar, AnytimeConfig, AraStar, BestFirst, Budget, DStarLite, EpsList, FromScratch, Layered,
+    ReplanError, ReplanOutcome, Replanner, SearchError, SpliceTarget, Splicing, ZeroHeuristic,
+    path_cost,
+};
+use layer::Layer;
+use std::time::Duration;
+
+/// The space every [`GridPlanner`] algorithm searches: the grid (dilated by the body's
+/// inscribed radius when it has one) under the planner's layer costs.
+pub type PlannerSpace<'a> = Layered<GridSpace<'a, f64>, LayerCosts<'a>>;
+
+/// A replanner the planner can hold: any [`Replanner`] over [`PlannerSpace`].
+type BoxedReplanner = Box<dyn for<'a> Replanner<PlannerSpace<'a>> + Send>;
+
+/// The robot's body as the grid planner sees it.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub enum Body {
+    /// A point: only the map's own obstacle cells are blocked.
+    #[default]
+    Point,
+    /// A disc of this radius in metres: cells whose centre is closer to an obstacle are
+    /// blocked (the map is dilated by `radius / resolution` cells).
+    Disc(f64),
+    /// A rectangular footprint: the map is dilated by its inscribed radius (the paper's FA*
+    /// model, exact for a body that may turn in place where it fits).
+    Footprint(Footprint),
+}
+
+/// Everything a [`GridPlanner`] can be told besides the grid and the algorithm. Start from
+/// [`PlannerOptions::default`] and set what you need.
+#[derive(Clone, Debug)]
+pub struct PlannerOptions {
+    /// 8-connected (default: costs 1 and √2 per cell, no corner cutting) or 4-connected.
+    pub connectivity: Connectivity,
+    /// Where cells are in metres (default: 1 m cells, origin at the lower-left corner).
+    pub frame: MapFrame,
+    /// The robot's body (default: a point).
+    pub body: Body,
+    /// The cost layer of the "F" algorithms (default: the paper's obstacle level in unit
+    /// costs).
+    pub layer: LayerChoice,
+    /// Relay rule of the splicing algorithms (default: the paper's minimum f).
+    pub relay: RelayRule,
+    /// Where spliced searches end (default: the goal, as in the paper).
+    pub splice: SpliceTarget,
+    /// Heuristic weight of `wastar` (default 2.5).
+    pub weight: f64,
+    /// The ε schedule of the anytime algorithms (default: the paper's 2.5 down to 1).
+    pub schedule: EpsList,
+    /// Time limit of each `plan`/`update` call (`None`: none). Anytime algorithms always
+    /// return a first solution and improve it until the limit; the others keep the longest
+    /// still-valid part of their path when it runs out.
+    pub time_limit: Option<Duration>,
+}
+
+impl Default for PlannerOptions {
+    fn default() -> Self {
+        PlannerOptions {
+            connectivity: Connectivity::Eight,
+            frame: MapFrame::default(),
+            body: Body::Point,
+            layer: LayerChoice::default(),
+            relay: RelayRule::MinF,
+            splice: SpliceTarget::Goal,
+            weight: 2.5,
+            schedule: EpsList::paper(),
+            time_limit: None,
+        }
+    }
+}
+
+/// What can go wrong building or running a [`GridPlanner`].
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+pub enum PlannerError {
+    /// A parameter out of range (NaN, negative, zero resolution, ...).
+    #[error("invalid {name}: {reason}")]
+    InvalidParameter {
+        /// The parameter.
+        name: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// The cost layer could not be built or updated.
+    #[error(transparent)]
+    Layer(#[from] LayerError),
+    /// A change or a cell outside the grid.
+    #[error(transparent)]
+    Grid(#[from] GridError),
+    /// A start, goal or robot cell outside the map or where the body does not fit.
+    #[error("{what} ({x}, {y}) {why}")]
+    InvalidCell {
+        /// `start`, `goal` or `robot`.
+        what: &'static str,
+        /// Column.
+        x: u32,
+        /// Row.
+        y: u32,
+        /// Why.
+        why: &'static str,
+    },
+    /// `update` before `plan`.
+    #[error("update called before plan: there is no goal yet")]
+    NotPlanned,
+    /// The replanner failed.
+    #[error(transparent)]
+    Replan(#[from] ReplanError),
+}
+
+/// A robot planner on an occupancy grid: the map, its dilation by the body, the cost layer
+/// and one replanner, kept in step through [`GridPlanner::apply`] and
+/// [`GridPlanner::update`]. See the [module docs](self) for an example.
+pub struct GridPlanner {
+    algorithm: Algorithm,
+    connectivity: Connectivity,
+    frame: MapFrame,
+    radius: f64,
+    /// The map as sensed.
+    grid: GridMap,
+    /// The map dilated by the body radius (when the body has one).
+    dilated: Option<GridMap>,
+    layer: Layer,
+    replanner: BoxedReplanner,
+    /// Cells changed since the last `plan`/`update`, for the replanner.
+    pending: Vec<Cell>,
+    goal: Option<Cell>,
+}
+
+impl core::fmt::Debug for GridPlanner {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("GridPlanner")
+            .field("algorithm", &self.algorithm)
+            .field("size", &(self.grid.width(), self.grid.height()))
+            .field("radius_cells", &self.radius)
+            .field("path_nodes", &self.path().len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl GridPlanner {
+    /// A planner on `grid` running `algorithm`.
+    ///
+    /// # Errors
+    /// [`PlannerError::InvalidParameter`] for a non-positive or non-finite resolution, a
+    /// negative or NaN body radius or weight below 1; [`PlannerError::Layer`] for layer
+    /// parameters the layer rejects.
+    pub fn new(
+        grid: GridMap,
+        algorithm: Algorithm,
+        options: PlannerOptions,
+    ) -> Result<GridPlanner, PlannerError> {
+        options.frame.check()?;
+        let radius = body_radius_cells(&options.body, options.frame.resolution)?;
+        if !(options.weight >= 1.0 && options.weight.is_finite()) {
+            return Err(PlannerError::InvalidParameter {
+                name: "weight",
+                reason: format!("{} (must be a finite number >= 1)", options.weight),
+            });
+        }
+        let layer = Layer::build(&grid, options.layer, radius, algorithm.uses_layer())?;
+        let dilated = layer.dilates().then(|| dilated_map(&grid, &layer));
+        let replanner = build_replanner(algorithm, &options)?;
+        Ok(GridPlanner {
+            algorithm,
+            connectivity: options.connectivity,
+            frame: options.frame,
+            radius,
+            grid,
+            dilated,
+            layer,
+            replanner,
+            pending: Vec::new(),
+            goal: None,
+        })
+    }
+
+    /// The algorithm.
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    /// The map as sensed (with every applied change).
+    pub fn grid(&self) -> &GridMap {
+        &self.grid
+    }
+
+    /// The map the body moves on: the sensed map dilated by the body's inscribed radius
+    /// (the sensed map itself for a point robot).
+    pub fn body_map(&self) -> &GridMap {
+        self.dilated.as_ref().unwrap_or(&self.grid)
+    }
+
+    /// The body's inscribed radius in cells (0 for a point).
+    pub fn radius_cells(&self) -> f64 {
+        self.radius
+    }
+
+    /// The frame that turns cells into metres.
+    pub fn frame(&self) -> &MapFrame {
+        &self.frame
+    }
+
+    /// The space the replanner searches, as it is now (for checks and fresh searches).
+    pub fn space(&self) -> PlannerSpace<'_> {
+        let layer = self.algorithm.uses_layer().then_some(&self.layer);
+        Layered::new(
+            GridSpace::new(self.body_map(), self.connectivity, MoveCosts::unit()),
+            LayerCosts::new(layer),
+        )
+    }
+
+    /// Plans from `start` to `goal` (columns, rows), replacing any earlier plan.
+    ///
+    /// # Errors
+    /// [`PlannerError::InvalidCell`] when either is outside the map or where the body does
+    /// not fit; [`PlannerError::Replan`] when the search fails.
+    pub fn plan(
+        &mut self,
+        start: (u32, u32),
+        goal: (u32, u32),
+    ) -> Result<ReplanOutcome<Cell, f64>, PlannerError> {
+        let s = self.body_cell("start", start)?;
+        let g = self.body_cell("goal", goal)?;
+        self.pending.clear();
+        self.goal = Some(g);
+        let space = Self::space_of(
+            &self.grid,
+            &self.dilated,
+            &self.layer,
+            self.algorithm,
+            self.connectivity,
+        );
+        Ok(self.replanner.plan(&space, s, g)?)
+    }
+
+    /// Applies `changes` to the map (cells becoming blocked or free) and brings the
+    /// dilation and the layer up to date locally. Returns the number of cells whose state
+    /// actually changed. The replanner sees them at the next [`GridPlanner::update`].
+    ///
+    /// # Errors
+    /// [`PlannerError::Grid`] when a change lies outside the map (nothing is applied then).
+    pub fn apply(&mut self, changes: &ChangeSet) -> Result<usize, PlannerError> {
+        let applied = changes.apply(&mut self.grid)?;
+        if applied.is_empty() {
+            return Ok(0);
+        }
+        let update = self.layer.update(&self.grid, &applied)?;
+        let first_new = self.pending.len();
+        for c in &applied {
+            if let Some(cell) = self.grid.cell(i64::from(c.x), i64::from(c.y)) {
+                self.pending.push(cell);
+            }
+        }
+        let uses_layer = self.algorithm.uses_layer();
+        if let Some(d) = &mut self.dilated {
+            // The body map follows the layer: a cell is free for the body when the map cell
+            // is free and the layer lets the body enter it.
+            let touched: Vec<Cell> = self.pending[first_new..]
+                .iter()
+                .chain(&update.changed)
+                .copied()
+                .collect();
+            for c in touched {
+                let free = self.grid.is_free(c) && self.layer.entry(c).is_some();
+                if d.is_free(c) != free {
+                    d.set(c, free);
+                    if !uses_layer {
+                        self.pending.push(c);
+                    }
+                }
+            }
+        }
+        if uses_layer {
+            self.pending.extend_from_slice(&update.changed);
+        }
+        Ok(applied.len())
+    }
+
+    /// Replans for a robot standing at `robot` (columns, rows), handing the replanner the
+    /// cells changed since the last call.
+    ///
+    /// # Errors
+    /// [`PlannerError::NotPlanned`] before [`GridPlanner::plan`];
+    /// [`PlannerError::InvalidCell`] for a robot outside the map; [`PlannerError::Replan`]
+    /// when the replanner fails.
+    pub fn update(&mut self, robot: (u32, u32)) -> Result<ReplanOutcome<Cell, f64>, PlannerError> {
+        let cell = self.map_cell("robot", robot)?;
+        self.update_at(cell)
+    }
+
+    /// As [`GridPlanner::update`], with the robot's cell (e.g. a node of
+    /// [`GridPlanner::path`]).
+    ///
+    /// # Errors
+    /// As [`GridPlanner::update`].
+    pub fn update_at(&mut self, robot: Cell) -> Result<ReplanOutcome<Cell, f64>, PlannerError> {
+        if self.goal.is_none() {
+            return Err(PlannerError::NotPlanned);
+        }
+        if !self.grid.contains(robot) {
+            return Err(PlannerError::InvalidCell {
+                what: "robot",
+                x: 0,
+                y: 0,
+                why: "is not a cell of this map",
+            });
+        }
+        self.pending.sort_unstable_by_key(|c| c.index());
+        self.pending.dedup();
+        let space = Self::space_of(
+            &self.grid,
+            &self.dilated,
+            &self.layer,
+            self.algorithm,
+            self.connectivity,
+        );
+        let out = self.replanner.update(&space, robot, &self.pending);
+        self.pending.clear();
+        Ok(out?)
+    }
+
+    /// The current path, robot (or start) first, as cells; empty when there is none.
+    pub fn path(&self) -> &[Cell] {
+        Replanner::<PlannerSpace<'_>>::path(&*self.replanner)
+    }
+
+    /// The current path as (column, row) pairs.
+    pub fn path_xy(&self) -> Vec<(u32, u32)> {
+        self.path().iter().map(|&c| self.grid.xy(c)).collect()
+    }
+
+    /// The current path in metres: the centres of its cells in the planner's
+    /// [`MapFrame`].
+    pub fn path_m(&self) -> Vec<(f64, f64)> {
+        self.path()
+            .iter()
+            .map(|&c| {
+                let (x, y) = self.grid.xy(c);
+                self.frame.cell_centre(x, y, self.grid.height())
+            })
+            .collect()
+    }
+
+    /// The current path's cost on the current space (`None`: no path, or one the last
+    /// changes broke and no update has repaired yet).
+    pub fn path_cost(&self) -> Option<f64> {
+        let p = self.path();
+        if p.is_empty() {
+            return None;
+        }
+        path_cost(&self.space(), p)
+    }
+
+    /// The current path's length in metres.
+    pub fn path_length_m(&self) -> f64 {
+        self.grid.path_length(self.path()) * self.frame.resolution
+    }
+
+    /// The goal of the current plan.
+    pub fn goal(&self) -> Option<Cell> {
+        self.goal
+    }
+
+    fn space_of<'a>(
+        grid: &'a GridMap,
+        dilated: &'a Option<GridMap>,
+        layer: &'a Layer,
+        algorithm: Algorithm,
+        connectivity: Connectivity,
+    ) -> PlannerSpace<'a> {
+        let map = dilated.as_ref().unwrap_or(grid);
+        Layered::new(
+            GridSpace::new(map, connectivity, MoveCosts::unit()),
+            LayerCosts::new(algorithm.uses_layer().then_some(layer)),
+        )
+    }
+
+    fn map_cell(&self, what: &'static str, (x, y): (u32, u32)) -> Result<Cell, PlannerError> {
+        self.grid
+            .cell(i64::from(x), i64::from(y))
+            .ok_or(PlannerError::InvalidCell {
+                what,
+                x,
+                y,
+                why: "is outside the map",
+            })
+    }
+
+    fn body_cell(&self, what: &'static str, xy: (u32, u32)) -> Result<Cell, PlannerError> {
+        let cell = self.map_cell(what, xy)?;
+        let bad = |why| PlannerError::InvalidCell {
+            what,
+            x: xy.0,
+            y: xy.1,
+            why,
+        };
+        if !self.grid.is_free(cell) {
+            return Err(bad("is an obstacle"));
+        }
+        if !self.body_map().is_free(cell) || self.layer.entry(cell).is_none() {
+            return Err(bad(
+                "is too close to an obstacle for the body (within its inscribed radius)",
+            ));
+        }
+        Ok(cell)
+    }
+}
+
+/// The map with every cell the layer blocks (obstacles and their dilation) blocked.
+fn dilated_map(grid: &GridMap, layer: &Layer) -> GridMap {
+    let mut d = grid.clone();
+    for c in grid.cells() {
+        if grid.is_free(c) && layer.entry(c).is_none() {
+            d.set(c, false);
+        }
+    }
+    d
+}
+
+fn body_radius_cells(body: &Body, resolution: f64) -> Result<f64, PlannerError> {
+    let r = match body {
+        Body::Point => 0.0,
+        Body::Disc(m) => *m / resolution,
+        Body::Footprint(f) => f.inscribed_radius() / resolution,
+    };
+    if r.is_finite() && r >= 0.0 {
+        Ok(r)
+    } else {
+        Err(PlannerError::InvalidParameter {
+            name: "body",
+            reason: format!("radius {r} cells (must be finite and >= 0)"),
+        })
+    }
+}
+
+/// The registry's algorithm as a replanner over [`PlannerSpace`].
+fn build_replanner(
+    algorithm: Algorithm,
+    o: &PlannerOptions,
+) -> Result<BoxedReplanner, PlannerError> {
+    let budget = match o.time_limit {
+        Some(l) => Budget::unlimited().with_time_limit(l),
+        None => Budget::unlimited(),
+    };
+    let h = GridDistanceTo;
+    let ara =
+        || AraStar::new(AnytimeConfig::new(o.schedule.clone()).with_at_least_one_solution(true));
+    let splicing = |search| {
+        Splicing::new(search, o.relay, h)
+            .with_target(o.splice)
+            .with_budget(budget.clone())
+    };
+    let adstar = || -> Result<BoxedReplanner, SearchError> {
+        Ok(Box::new(
+            AdStar::new(h)
+                .with_schedule(&o.schedule)?
+                .with_budget(budget.clone()),
+        ))
+    };
+    Ok(match algorithm {
+        Algorithm::Astar | Algorithm::Fa => {
+            Box::new(FromScratch::astar(h).with_budget(budget.clone()))
+        }
+        Algorithm::Dijkstra => Box::new(
+            FromScratch::astar(|_: &PlannerSpace<'_>, _: Cell| ZeroHeuristic)
+                .with_budget(budget.clone()),
+        ),
+        Algorithm::Wastar => {
+            Box::new(FromScratch::new(BestFirst::weighted(o.weight), h).with_budget(budget.clone()))
+        }
+        Algorithm::Da | Algorithm::Dfa => Box::new(splicing(BestFirst::astar())),
+        Algorithm::Ara => Box::new(FromScratch::new(ara(), h).with_budget(budget.clone())),
+        Algorithm::Adfa => Box::new(
+            Splicing::new(ara(), o.relay, h)
+                .with_target(o.splice)
+                .with_budget(budget.clone()),
+        ),
+        Algorithm::DstarLite => Box::new(DStarLite::new(h).with_budget(budget.clone())),
+        Algorithm::Adstar | Algorithm::AdstarFa => adstar().map_err(ReplanError::from)?,
+    })
+}
+
+#[cfg(test)]
+mod tests;
