@@ -1,16 +1,12 @@
-//! ADFA*: splicing (DA*) ∘ anytime ARA* ∘ the FA* obstacle level. Each update gets a time
-//! slice; ε falls 2.5 → 1.5 → 1 and the best path within the slice is kept.
+//! ADFA*: anytime ARA* under the paper's splicing, over the FA* obstacle level. First one
+//! anytime plan with every improvement and its proven bound (the composition underneath),
+//! then ADFA* as a robot planner with a 20 ms slice per update, and AD* beside it.
 //!
 //! Run: `cargo run --example adfa_star`
 
-use adfa::core::replan::RelayRule;
-use adfa::core::{
-    AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, Replanner, Splicing, Target,
-    path_cost,
-};
-use adfa::grid::{
-    Cell, CellLayer, ChangeSet, GridMap, GridSpace, LevelParams, ObstacleLevel, Octile,
-};
+use adfa::core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, Target};
+use adfa::grid::{ChangeSet, GridMap, GridSpace, LevelParams, ObstacleLevel, Octile};
+use adfa::planner::{Algorithm, GridPlanner, PlannerOptions};
 use std::time::Duration;
 
 fn main() {
@@ -20,26 +16,19 @@ fn main() {
             grid.set_free(x + (y % 3), y + (x / 12) % 8, false).unwrap();
         }
     }
-    let mut level = ObstacleLevel::<f64>::new(&grid, LevelParams::unit(0.0)).unwrap();
     let (start, goal) = (
         grid.free_cell(2, 45).unwrap(),
         grid.free_cell(77, 2).unwrap(),
     );
 
     // One anytime plan, reporting every improvement with its proven bound.
+    let level = ObstacleLevel::<f64>::new(&grid, LevelParams::unit(0.0)).unwrap();
     let space = Layered::new(GridSpace::eight(&grid), &level);
     let schedule: EpsList = "2.5,1.5,1".parse().unwrap();
-    let mut ara = AraStar::new(AnytimeConfig::new(schedule.clone()));
+    let mut ara = AraStar::new(AnytimeConfig::new(schedule));
     let h = Octile::new(&space.inner, goal);
-    let result = ara
-        .run(
-            &space,
-            start,
-            &Target(goal),
-            &h,
-            &Budget::unlimited().with_time_limit(Duration::from_secs(5)),
-        )
-        .unwrap();
+    let budget = Budget::unlimited().with_time_limit(Duration::from_secs(5));
+    let result = ara.run(&space, start, &Target(goal), &h, &budget).unwrap();
     for imp in &result.improvements {
         println!(
             "eps {:.1}: cost {:.2}, bound {:.3}, {} expansions",
@@ -53,37 +42,30 @@ fn main() {
             .all(|w| w[1].cost <= w[0].cost)
     );
 
-    // ADFA*: the splicing replanner with ARA* inside (always a first solution), 20 ms per
-    // update: the relative limit is resolved when each plan/update call starts.
-    let config = AnytimeConfig::new(schedule).with_at_least_one_solution(true);
-    let heuristic =
-        |s: &Layered<GridSpace<'_, f64>, &ObstacleLevel<f64>>, t: Cell| Octile::new(&s.inner, t);
-    let mut adfa = Splicing::new(AraStar::new(config), RelayRule::MinF, heuristic)
-        .with_budget(Budget::unlimited().with_time_limit(Duration::from_millis(20)));
-    adfa.plan(&space, start, goal).unwrap();
-
-    // An obstacle appears ahead of the robot; the layer updates locally; ADFA* splices.
-    let robot = adfa.path()[8];
-    let (bx, by) = grid.xy(adfa.path()[14]);
-    let mut blob = ChangeSet::default();
-    blob.block(bx, by);
-    blob.block(bx + 1, by);
-    blob.block(bx, by + 1);
-    let applied = blob.apply(&mut grid).unwrap();
-    let mut changed = level.update(&grid, &applied).unwrap().changed;
-    changed.extend(
-        applied
-            .iter()
-            .map(|c| grid.cell(i64::from(c.x), i64::from(c.y)).unwrap()),
-    );
-    let space = Layered::new(GridSpace::eight(&grid), &level);
-    let o = adfa.update(&space, robot, &changed).unwrap();
-    let cost = path_cost(&space, adfa.path()).expect("valid on the new map");
-    println!(
-        "ADFA* update: {:?}, cost {:.2}, {} expansions",
-        o.action, cost, o.stats.expanded
-    );
-    assert_eq!(adfa.path().last(), Some(&goal));
+    // ADFA* and AD* as robot planners, 20 ms per plan/update call (resolved when each call
+    // starts). An obstacle appears ahead of the robot; both replan.
+    for algorithm in [Algorithm::Adfa, Algorithm::AdstarFa] {
+        let options = PlannerOptions {
+            time_limit: Some(Duration::from_millis(20)),
+            ..PlannerOptions::default()
+        };
+        let mut planner = GridPlanner::new(grid.clone(), algorithm, options).unwrap();
+        planner.plan((2, 45), (77, 2)).unwrap();
+        let robot = planner.path_xy()[8];
+        let (bx, by) = planner.path_xy()[14];
+        let mut blob = ChangeSet::default();
+        blob.block(bx, by);
+        blob.block(bx + 1, by);
+        blob.block(bx, by + 1);
+        planner.apply(&blob).unwrap();
+        let o = planner.update(robot).unwrap();
+        let cost = planner.path_cost().expect("valid on the new map");
+        println!(
+            "{algorithm} update: {:?}, cost {cost:.2}, proven bound {}, {} expansions",
+            o.action, o.bound, o.stats.expanded
+        );
+        assert_eq!(planner.path_xy().last(), Some(&(77, 2)));
+    }
 }
 
 #[test]

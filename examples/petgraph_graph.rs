@@ -7,7 +7,9 @@
 //!
 //! Run: `cargo run --example petgraph_graph`
 
-use adfa::core::{Engine, PetgraphSpace, SearchParams, Target, ZeroHeuristic};
+use adfa::core::{
+    DStarLite, Engine, EuclideanBy, PetgraphSpace, Replanner, SearchParams, Target, ZeroHeuristic,
+};
 use petgraph::graph::{NodeIndex, UnGraph};
 use petgraph::stable_graph::StableUnGraph;
 
@@ -71,6 +73,11 @@ fn main() {
         theirs.0
     );
     assert!((p.cost - theirs.0).abs() < 1e-9);
+
+    // The replanners take a heuristic factory: straight-line from the node positions, one line.
+    let mut dstar = DStarLite::new(EuclideanBy::new(|n: NodeIndex| g[n].1));
+    let planned = dstar.plan(&space, start, goal).expect("valid costs");
+    assert!((planned.cost.unwrap() - p.cost).abs() < 1e-9);
 
     // 2. Cheapest trip: 1 km costs 0.2, plus tolls (the heuristic scales along: 0.2 per km).
     let money = PetgraphSpace::map_weights(&g, |r: &Road| 0.2 * r.km + r.toll);

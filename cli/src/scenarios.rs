@@ -13,6 +13,7 @@
 //! order, so every report is identical to a sequential run's except the timing fields
 //! (`search_seconds`).
 
+use adfa::planner::Algorithm;
 use adfa_grid_maps::movingai::{
     DynamicCommand, ScenKind, ScenQuery, detect_scen_kind, parse_dynamic_scen_with, parse_scen,
     read_map_with, read_patches_with,
@@ -26,16 +27,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// The search algorithm used to answer scenario queries.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Algo {
-    /// A* with the octile (8-connected) or Manhattan (4-connected) heuristic.
-    Astar,
-    /// Dijkstra's algorithm (A* with a zero heuristic).
-    Dijkstra,
-    /// Weighted A*: f = g + ε·h, cost ≤ ε·optimal.
-    Wastar,
-}
+/// The algorithms that answer scenario queries (one-shot searches, as the benchmark's
+/// stored optima are for): `astar` (octile heuristic), `dijkstra` and `wastar`.
+pub const SCEN_ALGOS: [Algorithm; 3] = [Algorithm::Astar, Algorithm::Dijkstra, Algorithm::Wastar];
 
 /// A scenario that cannot be run: one line naming the file (and line) and the problem.
 #[derive(Debug, thiserror::Error)]
@@ -504,15 +498,29 @@ pub fn load_in(
 
 /// Runs the searches of scenario files, keeping one engine for all queries.
 pub struct Runner {
-    algo: Algo,
+    algo: Algorithm,
     eps: f64,
     engine: Engine<Cell, f64>,
     path: Vec<Cell>,
 }
 
 impl Runner {
-    /// A runner for `algo` (with weight `eps` for weighted A*).
-    pub fn new(algo: Algo, eps: f64) -> Self {
+    /// A runner for `algo`, one of [`SCEN_ALGOS`] (with weight `eps` for weighted A*).
+    ///
+    /// # Errors
+    /// [`ScenarioError`] for an algorithm that is not a one-shot search.
+    pub fn new(algo: Algorithm, eps: f64) -> Result<Self, ScenarioError> {
+        if !SCEN_ALGOS.contains(&algo) {
+            return Err(ScenarioError::new(format!(
+                "{algo} does not answer scenario queries (choose from {})",
+                SCEN_ALGOS.map(Algorithm::as_str).join(", ")
+            )));
+        }
+        Ok(Runner::checked(algo, eps))
+    }
+
+    /// A runner for an algorithm already checked against [`SCEN_ALGOS`].
+    fn checked(algo: Algorithm, eps: f64) -> Self {
         Runner {
             algo,
             eps,
@@ -536,7 +544,7 @@ impl Runner {
         let space = GridSpace::eight(grid);
         let target = Target(goal);
         let o = match self.algo {
-            Algo::Dijkstra => self
+            Algorithm::Dijkstra => self
                 .engine
                 .search_into(
                     &space,
@@ -548,8 +556,8 @@ impl Runner {
                     &mut (),
                 )
                 .map_err(|e| ScenarioError::new(e.to_string()))?,
-            Algo::Astar | Algo::Wastar => {
-                let w = if self.algo == Algo::Wastar {
+            _ => {
+                let w = if self.algo == Algorithm::Wastar {
                     self.eps
                 } else {
                     1.0
@@ -722,7 +730,7 @@ fn run_dynamic_queries(
 /// rayon pool with one runner per worker thread.
 enum Exec<'a> {
     Sequential(&'a mut Runner, &'a mut dyn FnMut()),
-    Parallel(Algo, f64, &'a (dyn Fn() + Sync)),
+    Parallel(Algorithm, f64, &'a (dyn Fn() + Sync)),
 }
 
 thread_local! {
@@ -731,10 +739,10 @@ thread_local! {
 }
 
 /// Runs `f` with this thread's runner, set to `algo` and `eps`.
-fn with_worker<R>(algo: Algo, eps: f64, f: impl FnOnce(&mut Runner) -> R) -> R {
+fn with_worker<R>(algo: Algorithm, eps: f64, f: impl FnOnce(&mut Runner) -> R) -> R {
     WORKER.with(|w| {
         let mut w = w.borrow_mut();
-        let runner = w.get_or_insert_with(|| Runner::new(algo, eps));
+        let runner = w.get_or_insert_with(|| Runner::checked(algo, eps));
         runner.algo = algo;
         runner.eps = eps;
         f(runner)
@@ -882,8 +890,8 @@ fn run_file_with(
 /// Options of [`run_files`].
 #[derive(Copy, Clone, Debug)]
 pub struct RunOptions {
-    /// The search algorithm.
-    pub algo: Algo,
+    /// The search algorithm, one of [`SCEN_ALGOS`].
+    pub algo: Algorithm,
     /// Weight ε of weighted A*.
     pub eps: f64,
     /// Run every `every`-th query of each file (≥ 1).
@@ -998,6 +1006,8 @@ pub fn run_files(
     opts: &RunOptions,
     progress: &(dyn Fn() + Sync),
 ) -> Result<(Vec<FileReport>, Option<ScenarioError>), ScenarioError> {
+    // Refuse an algorithm that is not a one-shot search before any work.
+    Runner::new(opts.algo, opts.eps)?;
     if opts.jobs > MAX_JOBS {
         return Err(ScenarioError::new(format!(
             "--jobs must be at most {MAX_JOBS}, got {}",

@@ -77,7 +77,7 @@ const INERT: &[Case] = &[
     case!("scen: v2 cost model other than octile", "1 manhattan", "scen", "@dyn_manhattan.scen"),
     case!("scen: v2 cost weight other than 1", "2 octile", "scen", "@dyn_weight2.scen"),
     // --- replay
-    case!("replay: unknown algorithm lists all", "astar, da, dfa, dstar-lite, ara, adfa", "replay", "@room.scen", "--algo", "foo"),
+    case!("replay: unknown algorithm lists all", "astar, dijkstra, wastar, fa, da, dfa, ara, adfa, dstar-lite, adstar, adstar-fa", "replay", "@room.scen", "--algo", "foo"),
     case!("replay: --tables not among --algo", "--tables", "replay", "@room.scen", "--algo", "astar,da", "--tables", "dfa"),
     case!("replay: --tables unknown algorithm", "--tables", "replay", "@room.scen", "--algo", "astar,da", "--tables", "nope"),
     case!("replay: --tables with --json", "--tables", "replay", "@room.scen", "--algo", "astar,da", "--tables", "da", "--json"),
@@ -234,13 +234,16 @@ fn case_names_are_unique() {
     let _ = ROOM;
 }
 
-/// The unknown-algorithm message is built from [`AlgoName::ALL`], so it cannot fall behind.
+/// The unknown-algorithm message is built from the registry ([`Algorithm::ALL`]), so it
+/// cannot fall behind.
 #[test]
 fn unknown_replay_algorithm_lists_every_accepted_name() {
-    use adfa_cli::replay::AlgoName;
-    let msg = AlgoName::parse_list("astar,foo").unwrap_err().to_string();
-    for a in AlgoName::ALL {
+    use adfa::planner::Algorithm;
+    let msg = adfa_cli::replay::parse_algos("astar,foo")
+        .unwrap_err()
+        .to_string();
+    for a in Algorithm::ALL {
         assert!(msg.contains(a.as_str()), "{msg} lacks {a}");
-        assert!(a.as_str().parse::<AlgoName>().is_ok());
+        assert!(a.as_str().parse::<Algorithm>().is_ok());
     }
 }

@@ -3,7 +3,8 @@
 
 mod common;
 
-use adfa_cli::scenarios::{Algo, Runner, load, run_file};
+use adfa::planner::Algorithm;
+use adfa_cli::scenarios::{Runner, load, run_file};
 
 /// Queries sampled per v1 file (spread evenly over the file, so every bucket is covered).
 const SAMPLE_PER_FILE: u64 = 60;
@@ -20,7 +21,7 @@ fn every_scen_file_sample_matches_stored_optima() {
         "expected the benchmark's scen files in {}",
         dir.display()
     );
-    let mut runner = Runner::new(Algo::Astar, 1.0);
+    let mut runner = Runner::new(Algorithm::Astar, 1.0).unwrap();
     let (mut checked, mut total_queries) = (0, 0);
     for f in &files {
         let loaded = load(f, None).unwrap_or_else(|e| panic!("{e}"));
@@ -56,7 +57,7 @@ fn rmtst01_unreachable_pairs_are_reported_as_no_path() {
     };
     let f = dir.join("rmtst01.map.scen");
     let loaded = load(&f, None).unwrap();
-    let mut runner = Runner::new(Algo::Astar, 1.0);
+    let mut runner = Runner::new(Algorithm::Astar, 1.0).unwrap();
     let r = run_file(&f, loaded, 1, &mut runner, &mut || {}).unwrap();
     assert_eq!(r.mismatches, 0);
     assert_eq!(r.no_path, 2, "the file has two unreachable pairs");
@@ -70,7 +71,7 @@ fn whole_dynamic_file_matches_stored_optima() {
     let f = dir.join("dynamic/dao_arena2.scen");
     let loaded = load(&f, None).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(loaded.query_count(), 2000);
-    let mut runner = Runner::new(Algo::Astar, 1.0);
+    let mut runner = Runner::new(Algorithm::Astar, 1.0).unwrap();
     let r = run_file(&f, loaded, 1, &mut runner, &mut || {}).unwrap();
     assert_eq!(r.checked, 2000);
     assert_eq!(r.mismatches, 0, "{:?}", r.mismatch_examples);
@@ -84,7 +85,7 @@ fn weighted_astar_is_caught_by_the_checker() {
     };
     let f = dir.join("maze512-4-0.map.scen");
     let loaded = load(&f, None).unwrap();
-    let mut runner = Runner::new(Algo::Wastar, 3.0);
+    let mut runner = Runner::new(Algorithm::Wastar, 3.0).unwrap();
     let r = run_file(&f, loaded, 500, &mut runner, &mut || {}).unwrap();
     assert!(
         r.mismatches > 0,

@@ -2,7 +2,8 @@
 //! version-2 scenario, a NUL byte, then its `.patch` file.
 #![no_main]
 
-use adfa_cli::scenarios::{Algo, Runner, ScenarioFile, run_file};
+use adfa::planner::Algorithm;
+use adfa_cli::scenarios::{Runner, ScenarioFile, run_file};
 use adfa_grid_maps::Limits;
 use adfa_grid_maps::movingai::{parse_dynamic_scen_with, parse_patches_with};
 use libfuzzer_sys::fuzz_target;
@@ -31,6 +32,6 @@ fuzz_target!(|data: &[u8]| {
     let _ = patches.check_scenario(&scen);
     scen.commands.truncate(256);
     let file = ScenarioFile::Dynamic { scen, patches };
-    let mut runner = Runner::new(Algo::Astar, 1.0);
+    let mut runner = Runner::new(Algorithm::Astar, 1.0).unwrap();
     let _ = run_file(Path::new("fuzz.scen"), file, 1, &mut runner, &mut || {});
 });

@@ -2,7 +2,8 @@
 //! byte, then a `.scen` whose queries all use that map (as `adfa scen --map` does).
 #![no_main]
 
-use adfa_cli::scenarios::{Algo, Runner, ScenarioFile, run_file};
+use adfa::planner::Algorithm;
+use adfa_cli::scenarios::{Runner, ScenarioFile, run_file};
 use adfa_grid_maps::Limits;
 use adfa_grid_maps::movingai::{detect_scen_kind, parse_map_with, parse_scen, printed_tolerance};
 use libfuzzer_sys::fuzz_target;
@@ -48,6 +49,6 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let file = ScenarioFile::v1_on(scen.queries.into_iter().take(64).collect(), grid);
-    let mut runner = Runner::new(Algo::Astar, 1.0);
+    let mut runner = Runner::new(Algorithm::Astar, 1.0).unwrap();
     let _ = run_file(Path::new("fuzz.scen"), file, 1, &mut runner, &mut || {});
 });

@@ -45,6 +45,7 @@ pub mod layered;
 pub mod observer;
 pub mod outcome;
 pub mod paths;
+pub mod positions;
 pub mod prefetch;
 pub mod replan;
 pub mod search;
@@ -69,6 +70,7 @@ pub use layered::{Layered, NodeCost};
 pub use observer::{ExpansionTrace, Observer};
 pub use outcome::{Path, SearchOutcome, SearchResult, SearchStats, SearchStatus};
 pub use paths::{costs_agree, path_cost};
+pub use positions::{EuclideanBy, EuclideanFrom};
 pub use prefetch::prefetch;
 pub use replan::{
     AdStar, DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome,

@@ -118,6 +118,12 @@ impl Algorithm {
         )
     }
 
+    /// Whether it is one of the paper's splicing replanners (DA*, DFA*, ADFA*): the ones the
+    /// relay rule and the splice target apply to.
+    pub fn is_splicing(self) -> bool {
+        matches!(self, Algorithm::Da | Algorithm::Dfa | Algorithm::Adfa)
+    }
+
     /// Whether it is anytime: ε falls along the schedule under the time limit, and each path
     /// carries a proven bound.
     pub fn is_anytime(self) -> bool {

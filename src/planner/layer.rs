@@ -66,16 +66,6 @@ impl Layer {
         })
     }
 
-    /// Whether the body radius blocks cells beyond the map's own obstacles.
-    pub(crate) fn dilates(&self) -> bool {
-        match self {
-            Layer::Nothing => false,
-            Layer::Dilation(d) => d.radius() > 0.0,
-            Layer::Level(l) => l.params().radius > 0.0,
-            Layer::Inflation(i) => i.params().inscribed > 0.0,
-        }
-    }
-
     /// Brings the layer up to date after `changes` were applied to `grid`.
     pub(crate) fn update(
         &mut self,
@@ -102,15 +92,16 @@ impl Layer {
     }
 }
 
-/// The layer as the searched space sees it: its entry costs, or (for the algorithms that do
-/// not search over a layer) only the map, dilated by the body radius.
+/// The planner's layer as the searched space sees it: cells within the body's inscribed
+/// radius of an obstacle cannot be entered, and (for the "F" algorithms) the others cost
+/// the layer's level to enter.
 #[derive(Copy, Clone, Debug)]
 pub struct LayerCosts<'a> {
-    layer: Option<&'a Layer>,
+    layer: &'a Layer,
 }
 
 impl<'a> LayerCosts<'a> {
-    pub(crate) fn new(layer: Option<&'a Layer>) -> Self {
+    pub(crate) fn new(layer: &'a Layer) -> Self {
         LayerCosts { layer }
     }
 }
@@ -118,9 +109,6 @@ impl<'a> LayerCosts<'a> {
 impl NodeCost<Cell, f64> for LayerCosts<'_> {
     #[inline(always)]
     fn entry_cost(&self, node: Cell) -> Option<f64> {
-        match self.layer {
-            None => Some(0.0),
-            Some(l) => l.entry(node),
-        }
+        self.layer.entry(node)
     }
 }

@@ -21,10 +21,16 @@
 //! ```
 //!
 //! It is a thin composition of the library's strategies: the space is
-//! `Layered<GridSpace, LayerCosts>` (the grid dilated by the body's inscribed radius, under
-//! the chosen layer for the "F" algorithms), the replanner one of `FromScratch`, `Splicing`,
-//! `DStarLite` and `AdStar` with the [`GridDistanceTo`] heuristic. For research variants,
-//! compose those directly (see the crate's README).
+//! `Layered<GridSpace, LayerCosts>` (the grid under a layer that blocks the cells within the
+//! body's inscribed radius of an obstacle and, for the "F" algorithms, adds the chosen
+//! layer's costs), the replanner one of `FromScratch`, `Splicing`, `DStarLite` and `AdStar`
+//! with the [`GridDistanceTo`] heuristic. For research variants, compose those directly (see
+//! the crate's README).
+//!
+//! Diagonal moves never cut the corners of the map's obstacle cells; the dilation blocks
+//! entering cells, as the paper's FA* does. A robot standing inside the dilation (an
+//! obstacle appeared next to it) still plans and moves out; the goal must be a cell the body
+//! can enter.
 
 mod algorithm;
 mod frame;
@@ -48,8 +54,8 @@ use adfa_search_core::{
 use layer::Layer;
 use std::time::Duration;
 
-/// The space every [`GridPlanner`] algorithm searches: the grid (dilated by the body's
-/// inscribed radius when it has one) under the planner's layer costs.
+/// The space every [`GridPlanner`] algorithm searches: the grid under the planner's layer
+/// (the dilation by the body's inscribed radius, and the "F" algorithms' costs).
 pub type PlannerSpace<'a> = Layered<GridSpace<'a, f64>, LayerCosts<'a>>;
 
 /// A replanner the planner can hold: any [`Replanner`] over [`PlannerSpace`].
@@ -149,6 +155,12 @@ pub enum PlannerError {
     Replan(#[from] ReplanError),
 }
 
+impl From<SearchError> for PlannerError {
+    fn from(e: SearchError) -> Self {
+        PlannerError::Replan(ReplanError::Search(e))
+    }
+}
+
 /// A robot planner on an occupancy grid: the map, its dilation by the body, the cost layer
 /// and one replanner, kept in step through [`GridPlanner::apply`] and
 /// [`GridPlanner::update`]. See the [module docs](self) for an example.
@@ -159,8 +171,8 @@ pub struct GridPlanner {
     radius: f64,
     /// The map as sensed.
     grid: GridMap,
-    /// The map dilated by the body radius (when the body has one).
-    dilated: Option<GridMap>,
+    /// The layer: the dilation by the body radius, with the cost layer's costs for the "F"
+    /// algorithms.
     layer: Layer,
     replanner: BoxedReplanner,
     /// Cells changed since the last `plan`/`update`, for the replanner.
@@ -200,7 +212,6 @@ impl GridPlanner {
             });
         }
         let layer = Layer::build(&grid, options.layer, radius, algorithm.uses_layer())?;
-        let dilated = layer.dilates().then(|| dilated_map(&grid, &layer));
         let replanner = build_replanner(algorithm, &options)?;
         Ok(GridPlanner {
             algorithm,
@@ -208,7 +219,6 @@ impl GridPlanner {
             frame: options.frame,
             radius,
             grid,
-            dilated,
             layer,
             replanner,
             pending: Vec::new(),
@@ -226,10 +236,10 @@ impl GridPlanner {
         &self.grid
     }
 
-    /// The map the body moves on: the sensed map dilated by the body's inscribed radius
-    /// (the sensed map itself for a point robot).
-    pub fn body_map(&self) -> &GridMap {
-        self.dilated.as_ref().unwrap_or(&self.grid)
+    /// Whether the body may enter `cell`: a free map cell beyond the body's inscribed radius
+    /// from every obstacle.
+    pub fn is_free_for_body(&self, cell: Cell) -> bool {
+        self.grid.contains(cell) && self.grid.is_free(cell) && self.layer.entry(cell).is_some()
     }
 
     /// The body's inscribed radius in cells (0 for a point).
@@ -244,11 +254,7 @@ impl GridPlanner {
 
     /// The space the replanner searches, as it is now (for checks and fresh searches).
     pub fn space(&self) -> PlannerSpace<'_> {
-        let layer = self.algorithm.uses_layer().then_some(&self.layer);
-        Layered::new(
-            GridSpace::new(self.body_map(), self.connectivity, MoveCosts::unit()),
-            LayerCosts::new(layer),
-        )
+        Self::space_of(&self.grid, &self.layer, self.connectivity)
     }
 
     /// Plans from `start` to `goal` (columns, rows), replacing any earlier plan.
@@ -265,13 +271,7 @@ impl GridPlanner {
         let g = self.body_cell("goal", goal)?;
         self.pending.clear();
         self.goal = Some(g);
-        let space = Self::space_of(
-            &self.grid,
-            &self.dilated,
-            &self.layer,
-            self.algorithm,
-            self.connectivity,
-        );
+        let space = Self::space_of(&self.grid, &self.layer, self.connectivity);
         Ok(self.replanner.plan(&space, s, g)?)
     }
 
@@ -287,34 +287,12 @@ impl GridPlanner {
             return Ok(0);
         }
         let update = self.layer.update(&self.grid, &applied)?;
-        let first_new = self.pending.len();
         for c in &applied {
             if let Some(cell) = self.grid.cell(i64::from(c.x), i64::from(c.y)) {
                 self.pending.push(cell);
             }
         }
-        let uses_layer = self.algorithm.uses_layer();
-        if let Some(d) = &mut self.dilated {
-            // The body map follows the layer: a cell is free for the body when the map cell
-            // is free and the layer lets the body enter it.
-            let touched: Vec<Cell> = self.pending[first_new..]
-                .iter()
-                .chain(&update.changed)
-                .copied()
-                .collect();
-            for c in touched {
-                let free = self.grid.is_free(c) && self.layer.entry(c).is_some();
-                if d.is_free(c) != free {
-                    d.set(c, free);
-                    if !uses_layer {
-                        self.pending.push(c);
-                    }
-                }
-            }
-        }
-        if uses_layer {
-            self.pending.extend_from_slice(&update.changed);
-        }
+        self.pending.extend_from_slice(&update.changed);
         Ok(applied.len())
     }
 
@@ -349,13 +327,7 @@ impl GridPlanner {
         }
         self.pending.sort_unstable_by_key(|c| c.index());
         self.pending.dedup();
-        let space = Self::space_of(
-            &self.grid,
-            &self.dilated,
-            &self.layer,
-            self.algorithm,
-            self.connectivity,
-        );
+        let space = Self::space_of(&self.grid, &self.layer, self.connectivity);
         let out = self.replanner.update(&space, robot, &self.pending);
         self.pending.clear();
         Ok(out?)
@@ -405,15 +377,12 @@ impl GridPlanner {
 
     fn space_of<'a>(
         grid: &'a GridMap,
-        dilated: &'a Option<GridMap>,
         layer: &'a Layer,
-        algorithm: Algorithm,
         connectivity: Connectivity,
     ) -> PlannerSpace<'a> {
-        let map = dilated.as_ref().unwrap_or(grid);
         Layered::new(
-            GridSpace::new(map, connectivity, MoveCosts::unit()),
-            LayerCosts::new(algorithm.uses_layer().then_some(layer)),
+            GridSpace::new(grid, connectivity, MoveCosts::unit()),
+            LayerCosts::new(layer),
         )
     }
 
@@ -439,24 +408,15 @@ impl GridPlanner {
         if !self.grid.is_free(cell) {
             return Err(bad("is an obstacle"));
         }
-        if !self.body_map().is_free(cell) || self.layer.entry(cell).is_none() {
+        // The robot may stand inside the dilation (it is where it is, and may step out); the
+        // goal must be a cell the body can enter.
+        if what == "goal" && self.layer.entry(cell).is_none() {
             return Err(bad(
                 "is too close to an obstacle for the body (within its inscribed radius)",
             ));
         }
         Ok(cell)
     }
-}
-
-/// The map with every cell the layer blocks (obstacles and their dilation) blocked.
-fn dilated_map(grid: &GridMap, layer: &Layer) -> GridMap {
-    let mut d = grid.clone();
-    for c in grid.cells() {
-        if grid.is_free(c) && layer.entry(c).is_none() {
-            d.set(c, false);
-        }
-    }
-    d
 }
 
 fn body_radius_cells(body: &Body, resolution: f64) -> Result<f64, PlannerError> {

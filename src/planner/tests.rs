@@ -19,21 +19,12 @@ fn oracle(
     let g = grid;
     if algorithm.uses_layer() {
         let level = ObstacleLevel::<f64>::new(g, LevelParams::unit(radius)).unwrap();
-        let body = if radius > 0.0 {
-            level.dilated_map(g)
-        } else {
-            g.clone()
-        };
-        let space = Layered::new(GridSpace::eight(&body), &level);
+        let space = Layered::new(GridSpace::eight(g), &level);
         let opt = dijkstra(&space, from, goal).unwrap().path.map(|p| p.cost);
         (opt, path_cost(&space, path))
     } else {
-        let body = if radius > 0.0 {
-            Dilation::new(g, radius).unwrap().dilated_map(g)
-        } else {
-            g.clone()
-        };
-        let space = GridSpace::eight(&body);
+        let dilation = Dilation::new(g, radius).unwrap();
+        let space = Layered::new(GridSpace::eight(g), &dilation);
         let opt = dijkstra(&space, from, goal).unwrap().path.map(|p| p.cost);
         (opt, path_cost(&space, path))
     }
@@ -148,12 +139,9 @@ fn mission(algorithm: Algorithm, radius_m: f64, seed: u64, events: &[(u32, u32, 
                 changes.free(x, y)
             }
         }
-        p.apply(&changes).unwrap();
         // The robot may now stand inside the dilation of a new obstacle: the replanners
-        // still start from it (it is the robot's real position).
-        if !p.body_map().is_free(robot) {
-            break;
-        }
+        // still start from it (it is the robot's real position) and step out.
+        p.apply(&changes).unwrap();
         let out = p.update_at(robot).unwrap();
         check(&p, robot, out.cost, out.bound);
     }

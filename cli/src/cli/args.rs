@@ -1,7 +1,28 @@
 //! Parsers for argument values shared by the commands.
 
 use super::CliError;
+use adfa::planner::Algorithm;
 use adfa_grid_maps::{Cell, GridMap};
+
+/// Parses an algorithm of the registry that `command` runs (`allowed`); any other registry
+/// name is refused with what to use instead.
+pub fn parse_algo_among(
+    s: &str,
+    allowed: &[Algorithm],
+    command: &str,
+    instead: &str,
+) -> Result<Algorithm, String> {
+    let a: Algorithm = s.trim().parse().map_err(|e| format!("{e}"))?;
+    if allowed.contains(&a) {
+        Ok(a)
+    } else {
+        let names: Vec<&str> = allowed.iter().map(|a| a.as_str()).collect();
+        Err(format!(
+            "{a} does not run in `adfa {command}` (choose from {}){instead}",
+            names.join(", ")
+        ))
+    }
+}
 
 /// Parses `X,Y` into two non-negative integers.
 pub fn parse_xy(s: &str) -> Result<(i64, i64), String> {

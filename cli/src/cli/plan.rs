@@ -6,6 +6,7 @@ use super::map::{UnknownArg, WorldPoint, parse_world};
 use super::output::outln;
 use super::{CliError, CliResult};
 use crate::graph_file;
+use adfa::planner::Algorithm;
 use adfa_footprint::{
     CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, OnCell,
     PoseChecker,
@@ -24,20 +25,25 @@ use serde::Serialize;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// The search algorithm of `adfa plan`.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Algo {
-    /// A* (octile heuristic on 8-connected grids, Manhattan on 4-connected ones).
-    Astar,
-    /// Dijkstra's algorithm.
-    Dijkstra,
-    /// Weighted A*: f = g + ε·h, cost ≤ ε·optimal.
-    Wastar,
-    /// ARA*: anytime, ε falling along --eps-schedule, reusing work between steps.
-    Ara,
-    /// ADFA* for one plan: ARA* over the FA* obstacle level (with --footprint, its layer;
-    /// without, the paper's F0/F1 around a point robot).
-    Adfa,
+/// The registry's algorithms `adfa plan` runs: one search each (the replanners'
+/// differences show only when the map changes: `adfa replay`).
+pub const PLAN_ALGOS: [Algorithm; 6] = [
+    Algorithm::Astar,
+    Algorithm::Dijkstra,
+    Algorithm::Wastar,
+    Algorithm::Fa,
+    Algorithm::Ara,
+    Algorithm::Adfa,
+];
+
+/// Parses `--algo`: one of [`PLAN_ALGOS`].
+fn parse_plan_algo(s: &str) -> Result<Algorithm, String> {
+    super::args::parse_algo_among(
+        s,
+        &PLAN_ALGOS,
+        "plan",
+        ": the replanners differ from these only when the map changes; run them with `adfa replay --algo`",
+    )
 }
 
 /// The cost layer of a footprint plan.
@@ -96,8 +102,8 @@ pub struct PlanArgs {
     #[arg(long, allow_hyphen_values = true, default_value_t = 8, value_parser = parse_connectivity)]
     connectivity: u8,
     /// Search algorithm.
-    #[arg(long, value_enum, default_value_t = Algo::Astar)]
-    algo: Algo,
+    #[arg(long, default_value = "astar", value_parser = parse_plan_algo)]
+    algo: Algorithm,
     /// Heuristic weight ε for `wastar` (≥ 1).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
@@ -150,8 +156,8 @@ impl PlanArgs {
     /// line naming the flag and saying what would make it meaningful.
     pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
         use super::inert;
-        let anytime = matches!(self.algo, Algo::Ara | Algo::Adfa);
-        if given.has("eps") && self.algo != Algo::Wastar {
+        let anytime = self.algo.is_anytime();
+        if given.has("eps") && self.algo != Algorithm::Wastar {
             return Err(inert(
                 "--eps",
                 if anytime {
@@ -205,10 +211,16 @@ impl PlanArgs {
                     "it applies to plans on a map (--map), not to --graph",
                 ));
             }
-            if self.algo == Algo::Adfa {
-                return Err(CliError::new(
-                    "--algo adfa needs a map (ADFA* is ARA* over the FA* obstacle level of a grid); on a --graph it would be plain ARA*: use --algo ara",
-                ));
+            if self.algo.uses_layer() {
+                return Err(CliError::new(format!(
+                    "--algo {} needs a map (it searches over the FA* obstacle level of a grid); on a --graph use --algo {}",
+                    self.algo,
+                    if self.algo.is_anytime() {
+                        "ara"
+                    } else {
+                        "astar"
+                    }
+                )));
             }
             return Ok(());
         }
@@ -237,10 +249,10 @@ impl PlanArgs {
                     ));
                 }
             }
-            if let Some(flag) = level_given.filter(|_| self.algo != Algo::Adfa) {
+            if let Some(flag) = level_given.filter(|_| !self.algo.uses_layer()) {
                 return Err(inert(
                     flag,
-                    "a point robot has no cost layer but with --algo adfa (the paper's F0/F1 rings); or plan a body with --footprint",
+                    "a point robot has no cost layer but with --algo fa or adfa (the paper's F0/F1 rings); or plan a body with --footprint",
                 ));
             }
             return Ok(());
@@ -388,7 +400,7 @@ struct Planned<N> {
 
 /// What `search` runs.
 struct Method<'a> {
-    algo: Algo,
+    algo: Algorithm,
     eps: f64,
     schedule: &'a adfa_search_core::EpsList,
     /// Relative: resolved when the search starts, so setup is not charged to it.
@@ -421,7 +433,7 @@ where
     let mut improvements = None;
     let setup_seconds = m.started.elapsed().as_secs_f64();
     let outcome = match m.algo {
-        Algo::Dijkstra => engine.search_into(
+        Algorithm::Dijkstra => engine.search_into(
             space,
             start,
             goal,
@@ -430,8 +442,12 @@ where
             &mut path,
             &mut (),
         )?,
-        Algo::Astar | Algo::Wastar => {
-            let w = if m.algo == Algo::Wastar { m.eps } else { 1.0 };
+        _ if !m.algo.is_anytime() => {
+            let w = if m.algo == Algorithm::Wastar {
+                m.eps
+            } else {
+                1.0
+            };
             engine.search_into(
                 space,
                 start,
@@ -442,7 +458,7 @@ where
                 &mut (),
             )?
         }
-        Algo::Ara | Algo::Adfa => {
+        _ => {
             let cfg =
                 AnytimeConfig::new(m.schedule.clone()).with_at_least_one_solution(m.at_least_one);
             let mut ara = AraStar::new(cfg);
@@ -476,7 +492,7 @@ where
     })
 }
 
-fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
+fn base_report<N>(p: &Planned<N>, algo: Algorithm) -> PlanReport {
     let found = p.outcome.status.is_found();
     PlanReport {
         found,
@@ -491,7 +507,7 @@ fn base_report<N>(p: &Planned<N>, algo: Algo) -> PlanReport {
         seconds: p.outcome.stats.elapsed.as_secs_f64(),
         setup_seconds: p.setup_seconds,
         bound: found.then_some(p.outcome.bound),
-        algo: format!("{algo:?}").to_lowercase(),
+        algo: algo.as_str().to_string(),
         improvements: p.improvements.clone(),
         status: match p.outcome.status {
             SearchStatus::Found => "found",
@@ -652,8 +668,8 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             Connectivity::Eight
         };
         let space = GridSpace::new(&grid, conn, MoveCosts::unit());
-        let p = if args.algo == Algo::Adfa {
-            // ADFA* around a point robot: the paper's F0/F1 rings without dilation.
+        let p = if args.algo.uses_layer() {
+            // FA*/ADFA* around a point robot: the paper's F0/F1 rings without dilation.
             let level = ObstacleLevel::new(
                 &grid,
                 LevelParams {
@@ -903,10 +919,8 @@ fn write_svg(
     goal: (i64, i64),
 ) -> Result<(), CliError> {
     let Some(file) = &args.svg else { return Ok(()) };
-    let mut svg = SvgMap::new(grid).title(format!(
-        "adfa plan ({})",
-        format!("{:?}", args.algo).to_lowercase()
-    ));
+    let mut svg =
+        SvgMap::new(grid).title(format!("adfa plan ({})", args.algo.as_str().to_string()));
     if let Some(r) = robot {
         svg = svg.cells(
             super::map::unknown_cells(r),

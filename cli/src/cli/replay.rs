@@ -4,7 +4,7 @@
 use super::args::{parse_duration, parse_schedule};
 use super::output::outln;
 use super::{CliError, CliResult};
-use crate::replay::{self, AlgoName, Query, ReplayConfig};
+use crate::replay::{self, Algorithm, Query, ReplayConfig};
 use crate::scenarios::{LoadOptions, MapCache, ScenarioFile, load_in};
 use adfa_grid_maps::{Connectivity, LevelParams, Limits, quote};
 use adfa_search_core::SpliceTarget;
@@ -58,7 +58,9 @@ pub struct ReplayArgs {
     /// Seed of the obstacle events (same seed, same run).
     #[arg(long, allow_hyphen_values = true, default_value_t = 1)]
     seed: u64,
-    /// Comma-separated algorithms: astar, da, dfa, dstar-lite, ara, adfa.
+    /// Comma-separated algorithms of the registry: astar, dijkstra, wastar, fa, da, dfa, ara,
+    /// adfa, dstar-lite, adstar, adstar-fa (on the lattice: astar, da, dfa, dstar-lite, ara,
+    /// adfa).
     #[arg(long, default_value = "astar,da,dfa,dstar-lite")]
     algo: String,
     /// New obstacle blobs per tick.
@@ -122,38 +124,38 @@ impl ReplayArgs {
     pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
         use super::inert;
         let algos =
-            AlgoName::parse_list(&self.algo).map_err(|e| CliError::new(format!("--algo: {e}")))?;
-        let any = |names: &[AlgoName]| names.iter().any(|a| algos.contains(a));
-        let anytime = any(&[AlgoName::Ara, AlgoName::Adfa]);
+            replay::parse_algos(&self.algo).map_err(|e| CliError::new(format!("--algo: {e}")))?;
+        let any = |what: fn(Algorithm) -> bool| algos.iter().any(|&a| what(a));
+        let anytime = any(Algorithm::is_anytime);
         let checks: [(&str, &str, bool, &str); 9] = [
             (
                 "time_limit",
                 "--time-limit",
                 anytime,
-                "it limits the searches of ara and adfa only: add one of them to --algo",
+                "it limits the anytime algorithms only (ara, adfa, adstar, adstar-fa): add one of them to --algo",
             ),
             (
                 "eps_schedule",
                 "--eps-schedule",
                 anytime,
-                "it is the schedule of ara and adfa only: add one of them to --algo",
+                "it is the schedule of the anytime algorithms only (ara, adfa, adstar, adstar-fa): add one of them to --algo",
             ),
             (
                 "radius",
                 "--radius",
-                any(&[AlgoName::Dfa, AlgoName::Adfa]),
-                "it dilates the obstacle level of dfa and adfa only: add one of them to --algo",
+                any(Algorithm::uses_layer),
+                "it dilates the obstacle level of the layer algorithms only (fa, dfa, adfa, adstar-fa): add one of them to --algo",
             ),
             (
                 "relay",
                 "--relay",
-                any(&[AlgoName::Da, AlgoName::Dfa, AlgoName::Adfa]),
+                any(Algorithm::is_splicing),
                 "it applies to the splicing replanners da, dfa and adfa: add one of them to --algo",
             ),
             (
                 "splice",
                 "--splice",
-                any(&[AlgoName::Da, AlgoName::Dfa, AlgoName::Adfa]),
+                any(Algorithm::is_splicing),
                 "it applies to the splicing replanners da, dfa and adfa: add one of them to --algo",
             ),
             (
@@ -204,7 +206,7 @@ impl ReplayArgs {
                     "the tables are printed with the text output, not with --json",
                 ));
             }
-            let name: AlgoName = other
+            let name: Algorithm = other
                 .parse()
                 .map_err(|e| CliError::new(format!("--tables: {e}")))?;
             if !algos.contains(&name) {
@@ -279,7 +281,7 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
             goal: q.goal,
         })
         .collect();
-    let algos = AlgoName::parse_list(&args.algo).map_err(|e| CliError::new(e.to_string()))?;
+    let algos = replay::parse_algos(&args.algo).map_err(|e| CliError::new(e.to_string()))?;
     let config = ReplayConfig {
         queries: None,
         step: args.step,

@@ -3,11 +3,11 @@
 use super::args::parse_eps;
 use super::output::outln;
 use super::{CliError, CliResult};
-use crate::scenarios::Algo;
 use crate::scenarios::{
-    FileReport, LoadOptions, MAX_JOBS, MapCache, RunOptions, ScenReport, load_in, run_files,
-    worker_plan,
+    FileReport, LoadOptions, MAX_JOBS, MapCache, RunOptions, SCEN_ALGOS, ScenReport, load_in,
+    run_files, worker_plan,
 };
+use adfa::planner::Algorithm;
 use adfa_grid_maps::Limits;
 use clap::Args;
 use std::io::IsTerminal;
@@ -27,8 +27,8 @@ pub struct ScenArgs {
     #[arg(long)]
     map_dir: Option<PathBuf>,
     /// Search algorithm (`wastar` will report mismatches: it is not optimal).
-    #[arg(long, value_enum, default_value_t = Algo::Astar)]
-    algo: Algo,
+    #[arg(long, default_value = "astar", value_parser = parse_scen_algo)]
+    algo: Algorithm,
     /// Heuristic weight ε for `wastar`.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_eps, default_value = "2.0")]
     eps: f64,
@@ -48,11 +48,21 @@ impl ScenArgs {
     /// Refuses flags that would do nothing, before any file is read (`--map` with a
     /// version-2 file is refused by the loader, which knows the file's kind).
     pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
-        if given.has("eps") && self.algo != Algo::Wastar {
+        if given.has("eps") && self.algo != Algorithm::Wastar {
             return Err(super::inert("--eps", "it is the weight of --algo wastar"));
         }
         Ok(())
     }
+}
+
+/// Parses `--algo`: one of [`SCEN_ALGOS`].
+fn parse_scen_algo(s: &str) -> Result<Algorithm, String> {
+    super::args::parse_algo_among(
+        s,
+        &SCEN_ALGOS,
+        "scen",
+        ": scenario queries are one-shot searches checked against stored optima",
+    )
 }
 
 /// Parses a worker count: 1 to [`MAX_JOBS`].
@@ -109,7 +119,7 @@ pub fn run(args: ScenArgs, limits: &Limits) -> CliResult {
         run_files(&loaded, &opts, &|| progress.inc(1)).map_err(|e| CliError::new(e.0))?;
     drop(loaded);
     let mut report = ScenReport {
-        algo: format!("{:?}", args.algo).to_lowercase(),
+        algo: args.algo.as_str().to_string(),
         ..ScenReport::default()
     };
     for r in reports {

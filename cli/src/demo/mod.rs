@@ -14,7 +14,7 @@ mod statics;
 mod walk;
 
 use crate::demo_map;
-use crate::replay::{self, AlgoName, Query, ReplayConfig, ReplayError};
+use crate::replay::{self, DEFAULT_ALGOS, Query, ReplayConfig, ReplayError};
 use adfa_grid_maps::{GridError, GridMap};
 use adfa_search_core::{SearchError, SpliceTarget};
 use serde::Serialize;
@@ -250,7 +250,7 @@ fn run_dynamic(
     let cfg = ReplayConfig {
         seed: config.seed,
         step: config.step,
-        algos: AlgoName::ALL.to_vec(),
+        algos: DEFAULT_ALGOS.to_vec(),
         splice: SpliceTarget::Rejoin,
         time_limit: Some(config.time_limit),
         ..ReplayConfig::default()

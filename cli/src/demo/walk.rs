@@ -1,24 +1,17 @@
 //! The drawn walk: a robot follows a splicing replanner (DA* on the map dilated by the body's
-//! inscribed radius, splicing back onto the old path) while blobs appear on its path ahead;
-//! every replan and relay point is recorded for the trajectory and splice pictures.
+//! inscribed radius, splicing back onto the old path, as a
+//! [`GridPlanner`](adfa::planner::GridPlanner)) while blobs appear on its path ahead; every
+//! replan and relay point is recorded for the trajectory and splice pictures.
 
 use super::statics::{FaSetup, endpoints, length_m, save};
 use super::{DemoConfig, DemoError};
-use crate::replay::OctileTo;
 use crate::replay::rng::SplitMix64;
+use adfa::planner::{Algorithm, Body, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_grid_maps::render::Marker;
-use adfa_grid_maps::{Cell, GridMap, GridSpace, SvgMap};
-use adfa_search_core::replan::MinF;
-use adfa_search_core::{BestFirst, ReplanAction, Replanner, SpliceTarget, Splicing};
+use adfa_grid_maps::{Cell, ChangeSet, GridMap, SvgMap};
+use adfa_search_core::{ReplanAction, SpliceTarget};
 use serde::Serialize;
 use std::path::Path;
-
-/// DA* over the plain grid.
-type Da = Splicing<Cell, f64, BestFirst<Cell, f64>, MinF, OctileTo>;
-
-fn path_of(da: &Da) -> &[Cell] {
-    <Da as Replanner<GridSpace<'_, f64>>>::path(da)
-}
 
 /// Radius in cells of an appearing obstacle (on the real map).
 const BLOB_RADIUS: i64 = 2;
@@ -99,9 +92,23 @@ fn disc(grid: &GridMap, c: (u32, u32), r: i64, out: &mut Vec<Cell>) {
     }
 }
 
-/// Where the robot is on the replanner's path (its start after an update).
-fn robot_index(da: &Da, robot: Cell) -> usize {
-    path_of(da).iter().position(|&c| c == robot).unwrap_or(0)
+/// Where the robot is on the planner's path (its start after an update).
+fn robot_index(da: &GridPlanner, robot: Cell) -> usize {
+    da.path().iter().position(|&c| c == robot).unwrap_or(0)
+}
+
+/// The blob's cells as blocked (`block`) or freed.
+fn blob_changes(grid: &GridMap, cells: &[Cell], block: bool) -> ChangeSet {
+    let mut set = ChangeSet::default();
+    for &c in cells {
+        let (x, y) = grid.xy(c);
+        if block {
+            set.block(x, y);
+        } else {
+            set.free(x, y);
+        }
+    }
+    set
 }
 
 fn action_name(a: ReplanAction) -> &'static str {
@@ -115,13 +122,16 @@ fn action_name(a: ReplanAction) -> &'static str {
 }
 
 pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk, DemoError> {
-    let mut raw = grid.clone();
-    let mut dil = fa.dilated.clone();
-    let err = |e: adfa_search_core::ReplanError| DemoError::Setup(e.to_string());
-    let mut da: Da = Splicing::da(OctileTo).with_target(SpliceTarget::Rejoin);
-    let first = da
-        .plan(&GridSpace::eight(&dil), fa.start, fa.goal)
-        .map_err(err)?;
+    let err = |e: adfa::PlannerError| DemoError::Setup(e.to_string());
+    let options = PlannerOptions {
+        frame: MapFrame::with_resolution(fa.resolution),
+        body: Body::Footprint(fa.footprint.clone()),
+        layer: LayerChoice::None,
+        splice: SpliceTarget::Rejoin,
+        ..PlannerOptions::default()
+    };
+    let mut da = GridPlanner::new(grid.clone(), Algorithm::Da, options).map_err(err)?;
+    let first = da.plan(grid.xy(fa.start), grid.xy(fa.goal)).map_err(err)?;
     if first.cost.is_none() {
         return Err(DemoError::Setup("no path on the demo map".into()));
     }
@@ -149,7 +159,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             break;
         }
         report.ticks = tick + 1;
-        let path = path_of(&da);
+        let path = da.path();
         if path.len() <= pos + 1 {
             break;
         }
@@ -178,31 +188,15 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
         if near(grid.xy(robot)) || near((gx, gy)) {
             continue;
         }
-        let (mut on_raw, mut changed) = (Vec::new(), Vec::new());
-        disc(&raw, (cx, cy), BLOB_RADIUS, &mut on_raw);
-        let dr = BLOB_RADIUS + fa.inscribed.ceil() as i64;
-        disc(&dil, (cx, cy), dr, &mut changed);
-        for &c in &on_raw {
-            raw.set(c, false);
-        }
-        for &c in &changed {
-            dil.set(c, false);
-        }
+        let mut on_raw = Vec::new();
+        disc(da.grid(), (cx, cy), BLOB_RADIUS, &mut on_raw);
         let before: Vec<(u32, u32)> = rest.iter().map(|&c| grid.xy(c)).collect();
-        let mut out = da
-            .update(&GridSpace::eight(&dil), robot, &changed)
-            .map_err(err)?;
+        da.apply(&blob_changes(grid, &on_raw, true)).map_err(err)?;
+        let mut out = da.update_at(robot).map_err(err)?;
         if out.cost.is_none() {
             // The blob would cut the goal off: take it back (the paper keeps it reachable).
-            for &c in &on_raw {
-                raw.set(c, true);
-            }
-            for &c in &changed {
-                dil.set(c, true);
-            }
-            out = da
-                .update(&GridSpace::eight(&dil), robot, &changed)
-                .map_err(err)?;
+            da.apply(&blob_changes(grid, &on_raw, false)).map_err(err)?;
+            out = da.update_at(robot).map_err(err)?;
             report.expansions += out.stats.expanded;
             pos = robot_index(&da, robot);
             continue;
@@ -221,7 +215,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             if out.relay != Some(robot) {
                 splice = Some(SpliceShot {
                     before,
-                    after: path_of(&da).iter().map(|&c| grid.xy(c)).collect(),
+                    after: da.path_xy(),
                     relay: r,
                     robot: grid.xy(robot),
                     blob: on_raw.iter().map(|&c| grid.xy(c)).collect(),
@@ -235,7 +229,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             relay,
             expansions: out.stats.expanded,
         });
-        if path_of(&da).is_empty() {
+        if da.path().is_empty() {
             break;
         }
     }

@@ -9,20 +9,19 @@
 //! [`CollisionChecker`] (not the cached stencils the lattice searches with), and its cost is
 //! compared with a fresh lattice A*.
 
-use super::layer::{CostLayer, LayerRef, NoLayer};
 use super::report::{AlgoTotals, QueryRow, ReplayReport};
 use super::rng::SplitMix64;
 use super::world::{BlobParams, World};
-use super::{AlgoName, FaLayer, Query, ReplayConfig, ReplayError};
+use super::{Algorithm, DEFAULT_ALGOS, Query, ReplayConfig, ReplayError};
 use adfa_footprint::{
     CollisionChecker, EuclideanTo, Footprint, LatticeChanges, LatticeCosts, LatticePose,
     LatticeSpace, OnCell, PoseChecker, heading_angle,
 };
-use adfa_grid_maps::{Cell, CellChange, GridMap};
+use adfa_grid_maps::{Cell, CellChange, CellLayer, GridMap, ObstacleLevel};
 use adfa_search_core::{
-    AnytimeConfig, AraStar, BestFirst, DStarLite, Engine, FromScratch, Layered, ReplanAction,
-    ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace, SearchStatus,
-    Splicing, Target, TimeLimited, costs_agree, path_cost,
+    AnytimeConfig, AraStar, BestFirst, DStarLite, Engine, FromScratch, Layered, NodeCost,
+    ReplanAction, ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace,
+    SearchStatus, Splicing, Target, TimeLimited, costs_agree, path_cost,
 };
 use std::time::Instant;
 
@@ -30,8 +29,10 @@ use std::time::Instant;
 const TURN: f64 = 0.25;
 
 /// The world on the lattice: the cell world, plus the collision caches kept in step.
-struct LatWorld<L> {
-    w: World<L>,
+struct LatWorld {
+    w: World,
+    /// The paper's obstacle level for DFA*/ADFA* (`None` for the other algorithms).
+    level: Option<ObstacleLevel<f64>>,
     checker: PoseChecker,
     geo: CollisionChecker,
     free: Vec<bool>,
@@ -39,14 +40,19 @@ struct LatWorld<L> {
     scratch: Vec<CellChange>,
 }
 
-impl<L: CostLayer> LatWorld<L> {
-    fn new(map: &GridMap, layer: L, fp: &Footprint) -> Result<Self, ReplayError> {
+impl LatWorld {
+    fn new(
+        map: &GridMap,
+        level: Option<ObstacleLevel<f64>>,
+        fp: &Footprint,
+    ) -> Result<Self, ReplayError> {
         let bad = |e: adfa_footprint::FootprintError| ReplayError::InvalidParameter {
             name: "footprint",
             reason: e.to_string(),
         };
         Ok(LatWorld {
-            w: World::new(map, layer),
+            w: World::new(map),
+            level,
             checker: PoseChecker::new(map, fp).map_err(bad)?,
             geo: CollisionChecker::new(map, fp).map_err(bad)?,
             free: map.raw().to_vec(),
@@ -55,8 +61,8 @@ impl<L: CostLayer> LatWorld<L> {
         })
     }
 
-    /// Brings the caches up to date after the world changed `cells` (flipped cells and
-    /// layer-cost changes) and records the affected poses.
+    /// Brings the caches and the level up to date after the world flipped `cells`, and
+    /// records the affected poses (of the flipped cells and of the cells whose level changed).
     fn sync(&mut self, cells: &[Cell]) {
         self.scratch.clear();
         for &c in cells {
@@ -73,6 +79,12 @@ impl<L: CostLayer> LatWorld<L> {
             .apply(&self.w.grid, &mut self.checker, &self.scratch);
         self.geo.update(&self.scratch);
         self.changes.add_cells(cells);
+        if let Some(level) = &mut self.level {
+            // Same grid: the update cannot fail (a size mismatch is the only error).
+            if let Ok(update) = level.update(&self.w.grid, &self.scratch) {
+                self.changes.add_cells(&update.changed);
+            }
+        }
     }
 
     fn lattice(&self) -> LatticeSpace<'_, f64> {
@@ -82,27 +94,39 @@ impl<L: CostLayer> LatWorld<L> {
     }
 }
 
-type Level<'a, L> = Layered<LatticeSpace<'a, f64>, OnCell<LayerRef<'a, L>>>;
+type Level<'a> = Layered<LatticeSpace<'a, f64>, OnCell<LevelOrNone<'a>>>;
+
+/// The world's obstacle level as lattice entry costs (DFA*/ADFA*'s worlds have one; a world
+/// without adds nothing).
+#[derive(Copy, Clone, Debug)]
+struct LevelOrNone<'a>(Option<&'a ObstacleLevel<f64>>);
+
+impl NodeCost<Cell, f64> for LevelOrNone<'_> {
+    #[inline]
+    fn entry_cost(&self, cell: Cell) -> Option<f64> {
+        self.0.map_or(Some(0.0), |l| l.entry_cost(cell))
+    }
+}
 
 /// A replanner on the lattice world, with or without the world's cost layer.
-trait LatAgent<L> {
+trait LatAgent {
     fn plan(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         s: LatticePose,
         g: LatticePose,
     ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError>;
     fn update(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         r: LatticePose,
         changed: &[LatticePose],
     ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError>;
     fn path(&self) -> &[LatticePose];
-    fn path_cost(&self, w: &LatWorld<L>) -> Option<f64>;
+    fn path_cost(&self, w: &LatWorld) -> Option<f64>;
     fn fresh(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         from: LatticePose,
         goal: LatticePose,
     ) -> Result<(Option<f64>, u64), SearchError>;
@@ -124,10 +148,10 @@ fn plain<R>(r: R) -> Plain<R> {
     }
 }
 
-impl<L: CostLayer, R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent<L> for Plain<R> {
+impl<R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent for Plain<R> {
     fn plan(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         s: LatticePose,
         g: LatticePose,
     ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
@@ -135,7 +159,7 @@ impl<L: CostLayer, R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent<L> for 
     }
     fn update(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         r: LatticePose,
         changed: &[LatticePose],
     ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
@@ -144,12 +168,12 @@ impl<L: CostLayer, R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent<L> for 
     fn path(&self) -> &[LatticePose] {
         self.r.path()
     }
-    fn path_cost(&self, w: &LatWorld<L>) -> Option<f64> {
+    fn path_cost(&self, w: &LatWorld) -> Option<f64> {
         path_cost(&w.lattice(), self.r.path())
     }
     fn fresh(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         from: LatticePose,
         goal: LatticePose,
     ) -> Result<(Option<f64>, u64), SearchError> {
@@ -158,18 +182,17 @@ impl<L: CostLayer, R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent<L> for 
     }
 }
 
-fn with_level<L: CostLayer>(w: &LatWorld<L>) -> Level<'_, L> {
-    Layered::new(w.lattice(), OnCell(LayerRef(&w.w.layer)))
+fn with_level(w: &LatWorld) -> Level<'_> {
+    Layered::new(w.lattice(), OnCell(LevelOrNone(w.level.as_ref())))
 }
 
-impl<L, R> LatAgent<L> for WithLevel<R>
+impl<R> LatAgent for WithLevel<R>
 where
-    L: CostLayer + 'static,
-    R: for<'a> Replanner<Level<'a, L>>,
+    R: for<'a> Replanner<Level<'a>>,
 {
     fn plan(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         s: LatticePose,
         g: LatticePose,
     ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
@@ -177,7 +200,7 @@ where
     }
     fn update(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         r: LatticePose,
         changed: &[LatticePose],
     ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
@@ -186,12 +209,12 @@ where
     fn path(&self) -> &[LatticePose] {
         self.0.r.path()
     }
-    fn path_cost(&self, w: &LatWorld<L>) -> Option<f64> {
+    fn path_cost(&self, w: &LatWorld) -> Option<f64> {
         path_cost(&with_level(w), self.0.r.path())
     }
     fn fresh(
         &mut self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         from: LatticePose,
         goal: LatticePose,
     ) -> Result<(Option<f64>, u64), SearchError> {
@@ -375,15 +398,24 @@ pub fn run_lattice(
     fp: &Footprint,
 ) -> Result<LatticeReplay, ReplayError> {
     config.validate()?;
-    FaLayer::check(map, config.level).map_err(|reason| ReplayError::InvalidParameter {
+    ObstacleLevel::<f64>::new(map, config.level).map_err(|e| ReplayError::InvalidParameter {
         name: "level",
-        reason,
+        reason: e.to_string(),
     })?;
+    if let Some(&other) = config.algos.iter().find(|a| !DEFAULT_ALGOS.contains(a)) {
+        return Err(ReplayError::InvalidParameter {
+            name: "algo",
+            reason: format!(
+                "{other} does not run on the lattice yet (choose from {})",
+                DEFAULT_ALGOS.map(Algorithm::as_str).join(", ")
+            ),
+        });
+    }
     if queries.is_empty() {
         return Err(ReplayError::NoQueries);
     }
     let n = config.queries.unwrap_or(queries.len()).min(queries.len());
-    let base = LatWorld::new(map, NoLayer, fp)?;
+    let base = LatWorld::new(map, None, fp)?;
     let mut picked = Vec::new();
     let mut skipped = Vec::new();
     for (index, q) in queries[..n].iter().enumerate() {
@@ -401,10 +433,7 @@ pub fn run_lattice(
         let poses = there.zip(back);
         let reachable = poses.is_some_and(|(sp, gp)| {
             let mut a = plain(FromScratch::astar(EuclideanTo));
-            matches!(
-                LatAgent::<NoLayer>::fresh(&mut a, &base, sp, gp),
-                Ok((Some(_), _))
-            )
+            matches!(LatAgent::fresh(&mut a, &base, sp, gp), Ok((Some(_), _)))
         });
         match poses {
             Some(p) if reachable && p.0.cell != p.1.cell => picked.push((index, p)),
@@ -441,35 +470,44 @@ pub fn run_lattice(
                 config,
             };
             let mut t = AlgoTotals::default();
-            let plain_world = || LatWorld::new(map, NoLayer, fp);
-            let level_world = || LatWorld::new(map, FaLayer::new(map, config.level), fp);
+            let plain_world = || LatWorld::new(map, None, fp);
+            let level_world = || {
+                // Checked above: the parameters build a level.
+                let level = ObstacleLevel::new(map, config.level).ok();
+                LatWorld::new(map, level, fp)
+            };
             let row = match algo {
-                AlgoName::Astar => run.simulate(
+                Algorithm::Astar => run.simulate(
                     plain_world()?,
                     &mut plain(FromScratch::astar(EuclideanTo)),
                     &mut t,
                 ),
-                AlgoName::Da => run.simulate(plain_world()?, &mut plain(splicing()), &mut t),
-                AlgoName::DstarLite => run.simulate(
+                Algorithm::Da => run.simulate(plain_world()?, &mut plain(splicing()), &mut t),
+                Algorithm::DstarLite => run.simulate(
                     plain_world()?,
                     &mut plain(DStarLite::new(EuclideanTo)),
                     &mut t,
                 ),
-                AlgoName::Ara => run.simulate(
+                Algorithm::Ara => run.simulate(
                     plain_world()?,
                     &mut plain(FromScratch::new(ara(), EuclideanTo)),
                     &mut t,
                 ),
-                AlgoName::Dfa => {
+                Algorithm::Dfa => {
                     run.simulate(level_world()?, &mut WithLevel(plain(splicing())), &mut t)
                 }
-                AlgoName::Adfa => run.simulate(
+                Algorithm::Adfa => run.simulate(
                     level_world()?,
                     &mut WithLevel(plain(
                         Splicing::new(ara(), config.relay, EuclideanTo).with_target(config.splice),
                     )),
                     &mut t,
                 ),
+                // Refused above.
+                other => Err(ReplayError::InvalidParameter {
+                    name: "algo",
+                    reason: format!("{other} does not run on the lattice yet"),
+                }),
             }?;
             parts.push((algo, qi, t, row));
         }
@@ -508,7 +546,7 @@ struct LatRun<'c> {
     qi: usize,
     start: LatticePose,
     goal: LatticePose,
-    algo: AlgoName,
+    algo: Algorithm,
     config: &'c ReplayConfig,
 }
 
@@ -524,9 +562,9 @@ fn walked_length(grid: &GridMap, poses: &[LatticePose]) -> f64 {
 }
 
 impl LatRun<'_> {
-    fn path_ok<L, A: LatAgent<L>>(
+    fn path_ok<A: LatAgent>(
         &self,
-        w: &LatWorld<L>,
+        w: &LatWorld,
         agent: &A,
         out: &ReplanOutcome<LatticePose, f64>,
         robot: LatticePose,
@@ -544,15 +582,15 @@ impl LatRun<'_> {
             && body_free(&w.geo, &w.w.grid, p)
     }
 
-    fn simulate<L: CostLayer, A: LatAgent<L>>(
+    fn simulate<A: LatAgent>(
         &self,
-        mut world: LatWorld<L>,
+        mut world: LatWorld,
         agent: &mut A,
         t: &mut AlgoTotals,
     ) -> Result<QueryRow, ReplayError> {
-        let err = |e| ReplayError::Replan {
+        let err = |e: ReplanError| ReplayError::Replan {
             algo: self.algo,
-            source: e,
+            source: e.into(),
         };
         let serr = |e: SearchError| err(e.into());
         let cfg = self.config;
@@ -725,7 +763,7 @@ mod tests {
         let r = run_lattice(&grid, &queries, &config, &fp).unwrap();
         assert!(r.skipped.is_empty(), "skipped {:?}", r.skipped);
         let rep = r.report;
-        for a in AlgoName::ALL {
+        for a in DEFAULT_ALGOS {
             let name = a.as_str();
             assert_eq!(rep.invalid_paths[name], 0, "{name}");
             assert_eq!(rep.missions[name], 2, "{name}");

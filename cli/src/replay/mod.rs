@@ -28,13 +28,13 @@
 //! (`ratios_over_missions`); `missions` and `finished` count all of them.
 //!
 //! ```
-//! use adfa_cli::replay::{self, AlgoName, Query, ReplayConfig};
+//! use adfa_cli::replay::{self, Algorithm, Query, ReplayConfig};
 //! use adfa::grid::GridMap;
 //! let mut map = GridMap::new(48, 32).unwrap();
 //! for y in 4..28 { map.set_free(24, y, false).unwrap(); }
 //! let queries = [Query { start: (2, 16), goal: (45, 16) }];
 //! let config = ReplayConfig {
-//!     algos: AlgoName::parse_list("astar,da,dstar-lite").unwrap(),
+//!     algos: Algorithm::parse_list("astar,da,dstar-lite").unwrap(),
 //!     ..ReplayConfig::default()
 //! };
 //! let report = replay::run(&map, &queries, &config).unwrap();
@@ -45,108 +45,45 @@
 //! println!("{report}");
 //! ```
 
-mod agent;
-mod fa_layer;
 mod lattice;
-pub mod layer;
 mod report;
 pub mod rng;
 mod sim;
 mod world;
 
-pub use agent::OctileTo;
-pub use fa_layer::FaLayer;
+pub use adfa::planner::Algorithm;
 pub use lattice::{LatticeReplay, run_lattice};
-pub use layer::{CostLayer, LayerRef};
 pub use report::{AlgoTotals, QueryRow, ReplayReport};
 
+use adfa::planner::PlannerError;
 use adfa_grid_maps::{Connectivity, GridMap};
 use adfa_search_core::replan::RelayRule;
 use adfa_search_core::{ReplanError, SearchError, SpliceTarget};
-use core::fmt;
-use core::str::FromStr;
 use thiserror::Error;
 
-/// The algorithms `adfa replay` can run side by side.
-#[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, PartialOrd, Ord)]
-pub enum AlgoName {
-    /// A* from scratch on every update (the reference).
-    Astar,
-    /// DA*: splicing over A* on the grid.
-    Da,
-    /// DFA*: splicing over A* on the grid plus the cost layer.
-    Dfa,
-    /// D* Lite.
-    DstarLite,
-    /// ARA* from scratch on every update, under the time limit (the anytime baseline).
-    Ara,
-    /// ADFA*: splicing over ARA* on the grid plus the cost layer, under the time limit.
-    Adfa,
-}
+/// The algorithms `adfa replay` runs when none are named: A* (the reference), the paper's
+/// DA*, DFA* and ADFA*, and the baselines D* Lite and ARA*. Any name of the
+/// [`Algorithm`] registry is accepted.
+pub const DEFAULT_ALGOS: [Algorithm; 6] = [
+    Algorithm::Astar,
+    Algorithm::Da,
+    Algorithm::Dfa,
+    Algorithm::DstarLite,
+    Algorithm::Ara,
+    Algorithm::Adfa,
+];
 
-impl AlgoName {
-    /// Every algorithm, in the order of the table.
-    pub const ALL: [AlgoName; 6] = [
-        AlgoName::Astar,
-        AlgoName::Da,
-        AlgoName::Dfa,
-        AlgoName::DstarLite,
-        AlgoName::Ara,
-        AlgoName::Adfa,
-    ];
-
-    /// The name on the command line and in the JSON maps.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            AlgoName::Astar => "astar",
-            AlgoName::Da => "da",
-            AlgoName::Dfa => "dfa",
-            AlgoName::DstarLite => "dstar-lite",
-            AlgoName::Ara => "ara",
-            AlgoName::Adfa => "adfa",
-        }
+/// Parses a comma-separated list of registry names (`"astar,da"`), dropping repeats.
+///
+/// # Errors
+/// [`ReplayError::UnknownAlgorithm`] for a name not in the registry,
+/// [`ReplayError::NoAlgorithms`] for an empty list.
+pub fn parse_algos(list: &str) -> Result<Vec<Algorithm>, ReplayError> {
+    let out = Algorithm::parse_list(list).map_err(|e| ReplayError::UnknownAlgorithm(e.name))?;
+    if out.is_empty() {
+        return Err(ReplayError::NoAlgorithms);
     }
-
-    /// Every accepted name, comma-separated, in the order of [`AlgoName::ALL`]
-    /// (`"astar, da, dfa, dstar-lite, ara, adfa"`).
-    pub fn names() -> String {
-        AlgoName::ALL.map(AlgoName::as_str).join(", ")
-    }
-
-    /// Parses a comma-separated list (`"astar,da"`), dropping repeats.
-    ///
-    /// # Errors
-    /// [`ReplayError::UnknownAlgorithm`] for a name not in [`AlgoName::ALL`],
-    /// [`ReplayError::NoAlgorithms`] for an empty list.
-    pub fn parse_list(list: &str) -> Result<Vec<AlgoName>, ReplayError> {
-        let mut out = Vec::new();
-        for part in list.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-            let a: AlgoName = part.parse()?;
-            if !out.contains(&a) {
-                out.push(a);
-            }
-        }
-        if out.is_empty() {
-            return Err(ReplayError::NoAlgorithms);
-        }
-        Ok(out)
-    }
-}
-
-impl fmt::Display for AlgoName {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for AlgoName {
-    type Err = ReplayError;
-    fn from_str(s: &str) -> Result<Self, ReplayError> {
-        AlgoName::ALL
-            .into_iter()
-            .find(|a| a.as_str() == s)
-            .ok_or_else(|| ReplayError::UnknownAlgorithm(s.to_string()))
-    }
+    Ok(out)
 }
 
 /// Parses a splice target for the command line: `goal` (the paper), `rejoin` or
@@ -212,7 +149,7 @@ pub struct ReplayConfig {
     /// Seed of the event generator.
     pub seed: u64,
     /// Algorithms, side by side.
-    pub algos: Vec<AlgoName>,
+    pub algos: Vec<Algorithm>,
     /// Blobs appearing per tick.
     pub blobs_per_tick: u32,
     /// Largest blob radius in cells (discs of radius 1..=r, rectangles of half-sides 0..=r).
@@ -260,7 +197,7 @@ impl Default for ReplayConfig {
             step: 2,
             sensor: 12,
             seed: 1,
-            algos: AlgoName::ALL.to_vec(),
+            algos: DEFAULT_ALGOS.to_vec(),
             blobs_per_tick: 1,
             blob_radius: 2,
             vanish: 0.2,
@@ -339,10 +276,10 @@ impl ReplayConfig {
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ReplayError {
     /// No algorithm was asked for.
-    #[error("no algorithm given (choose from astar, da, dfa, dstar-lite)")]
+    #[error("no algorithm given (choose from {names})", names = Algorithm::names())]
     NoAlgorithms,
     /// An algorithm name that does not exist.
-    #[error("unknown algorithm `{0}` (choose from {names})", names = AlgoName::names())]
+    #[error("unknown algorithm `{0}` (choose from {names})", names = Algorithm::names())]
     UnknownAlgorithm(String),
     /// A parameter out of range.
     #[error("invalid {name}: {reason}")]
@@ -367,14 +304,14 @@ pub enum ReplayError {
     #[error("{algo} failed: {source}")]
     Replan {
         /// The algorithm.
-        algo: AlgoName,
+        algo: Algorithm,
         /// The failure.
-        source: ReplanError,
+        source: PlannerError,
     },
 }
 
 impl ReplayError {
-    fn replan(algo: AlgoName, source: impl Into<ReplanError>) -> Self {
+    fn replan(algo: Algorithm, source: impl Into<PlannerError>) -> Self {
         ReplayError::Replan {
             algo,
             source: source.into(),
@@ -382,14 +319,15 @@ impl ReplayError {
     }
 }
 
-impl From<(AlgoName, SearchError)> for ReplayError {
-    fn from((algo, e): (AlgoName, SearchError)) -> Self {
-        ReplayError::replan(algo, e)
+impl From<(Algorithm, SearchError)> for ReplayError {
+    fn from((algo, e): (Algorithm, SearchError)) -> Self {
+        ReplayError::replan(algo, ReplanError::from(e))
     }
 }
 
-/// Replays `queries` on `map` with every algorithm of `config`, DFA* and ADFA* using the
-/// paper's obstacle level ([`FaLayer`] with [`ReplayConfig::level`]).
+/// Replays `queries` on `map` with every algorithm of `config`, each robot a
+/// [`GridPlanner`](adfa::planner::GridPlanner) (DFA*, ADFA* and the other "F" algorithms
+/// over the paper's obstacle level with [`ReplayConfig::level`]).
 ///
 /// # Errors
 /// [`ReplayError`] for bad parameters or queries; [`ReplayError::Replan`] if a replanner
@@ -399,28 +337,6 @@ pub fn run(
     queries: &[Query],
     config: &ReplayConfig,
 ) -> Result<ReplayReport, ReplayError> {
-    FaLayer::check(map, config.level).map_err(|reason| ReplayError::InvalidParameter {
-        name: "level",
-        reason,
-    })?;
-    run_with_layer(map, queries, config, |g| FaLayer::new(g, config.level))
-}
-
-/// As [`run`], with DFA*'s cost layer built by `make_layer` (called once per query on the
-/// base map; the replay keeps it up to date through [`CostLayer::refresh`]).
-///
-/// # Errors
-/// As [`run`].
-pub fn run_with_layer<L, M>(
-    map: &GridMap,
-    queries: &[Query],
-    config: &ReplayConfig,
-    make_layer: M,
-) -> Result<ReplayReport, ReplayError>
-where
-    L: CostLayer + 'static,
-    M: Fn(&GridMap) -> L + Sync,
-{
     config.validate()?;
     if queries.is_empty() {
         return Err(ReplayError::NoQueries);
@@ -440,16 +356,15 @@ where
     // Every (algorithm, query) pair is an independent simulation: run them on `jobs` worker
     // threads, then merge in the fixed (algorithm, query) order, so the report does not
     // depend on the number of threads (timings aside).
-    let tasks: Vec<(AlgoName, usize)> = config
+    let tasks: Vec<(Algorithm, usize)> = config
         .algos
         .iter()
         .flat_map(|&a| (0..cells.len()).map(move |q| (a, q)))
         .collect();
-    let run_one = |&(algo, qi): &(AlgoName, usize)| {
+    let run_one = |&(algo, qi): &(Algorithm, usize)| {
         let (start, goal) = cells[qi];
         let mut t = AlgoTotals::default();
-        sim::replay_query(map, qi, start, goal, algo, config, &make_layer, &mut t)
-            .map(|row| (t, row))
+        sim::replay_query(map, qi, start, goal, algo, config, &mut t).map(|row| (t, row))
     };
     let results: Vec<Result<(AlgoTotals, QueryRow), ReplayError>> = if config.jobs <= 1 {
         tasks.iter().map(run_one).collect()

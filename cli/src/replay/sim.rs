@@ -1,46 +1,67 @@
-//! The tick loop of one query replayed by one algorithm.
+//! The tick loop of one query replayed by one algorithm: the robot is a
+//! [`GridPlanner`](adfa::planner::GridPlanner), which owns the map, its layer and the
+//! replanner; the world draws the blobs and hands the planner the same changes.
 
-use super::agent::{Agent, OctileTo, OnGrid, OnLayer};
-use super::layer::{CostLayer, NoLayer};
 use super::report::{AlgoTotals, QueryRow};
 use super::rng::SplitMix64;
 use super::world::{BlobParams, World};
-use super::{AlgoName, ReplayConfig, ReplayError};
-use adfa_grid_maps::{Cell, GridMap};
+use super::{ReplayConfig, ReplayError};
+use adfa::planner::{Algorithm, Body, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
+use adfa_grid_maps::{Cell, GridDistance, GridMap, OnGrid};
 use adfa_search_core::{
-    AnytimeConfig, AraStar, BestFirst, DStarLite, FromScratch, ReplanAction, ReplanOutcome,
-    SearchStatus, Splicing, TimeLimited, costs_agree,
+    Engine, ReplanAction, ReplanOutcome, SearchError, SearchParams, SearchStatus, Target,
+    costs_agree,
 };
 use std::time::Instant;
 
+/// The planner options of `algo` in a replay with `config`: the paper's obstacle level
+/// (dilated by its radius) for the "F" algorithms only, the others on the map as drawn; the
+/// time limit on the anytime ones only (A* and the other exact replanners are the
+/// references and run to completion).
+pub(crate) fn planner_options(config: &ReplayConfig, algo: Algorithm) -> PlannerOptions {
+    let radius = if algo.uses_layer() {
+        config.level.radius
+    } else {
+        0.0
+    };
+    PlannerOptions {
+        connectivity: config.connectivity,
+        frame: MapFrame::default(),
+        body: if radius > 0.0 {
+            Body::Disc(radius)
+        } else {
+            Body::Point
+        },
+        layer: LayerChoice::Level(config.level),
+        relay: config.relay,
+        splice: config.splice,
+        schedule: config.schedule.clone(),
+        time_limit: if algo.is_anytime() {
+            config.time_limit
+        } else {
+            None
+        },
+        ..PlannerOptions::default()
+    }
+}
+
 /// Replays query `qi` with `algo`, adding to `totals`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn replay_query<L, M>(
+pub(crate) fn replay_query(
     map: &GridMap,
     qi: usize,
     start: Cell,
     goal: Cell,
-    algo: AlgoName,
+    algo: Algorithm,
     config: &ReplayConfig,
-    make_layer: &M,
     totals: &mut AlgoTotals,
-) -> Result<QueryRow, ReplayError>
-where
-    L: CostLayer + 'static,
-    M: Fn(&GridMap) -> L,
-{
-    let conn = config.connectivity;
-    let splicing =
-        || Splicing::new(BestFirst::astar(), config.relay, OctileTo).with_target(config.splice);
-    let plain = || World::new(map, NoLayer);
-    // ARA* under the per-search time limit, always producing a first solution.
-    let limit = config
-        .time_limit
-        .unwrap_or(std::time::Duration::from_secs(86_400));
-    let ara = || {
-        let cfg = AnytimeConfig::new(config.schedule.clone()).with_at_least_one_solution(true);
-        TimeLimited::new(AraStar::new(cfg), limit)
-    };
+) -> Result<QueryRow, ReplayError> {
+    let planner =
+        GridPlanner::new(map.clone(), algo, planner_options(config, algo)).map_err(|e| {
+            ReplayError::InvalidParameter {
+                name: "level",
+                reason: e.to_string(),
+            }
+        })?;
     let run = Run {
         qi,
         start,
@@ -48,95 +69,65 @@ where
         algo,
         config,
     };
-    match algo {
-        AlgoName::Astar => run.simulate(
-            plain(),
-            &mut OnGrid::new(FromScratch::astar(OctileTo), conn),
-            totals,
-        ),
-        AlgoName::Da => run.simulate(plain(), &mut OnGrid::new(splicing(), conn), totals),
-        AlgoName::DstarLite => run.simulate(
-            plain(),
-            &mut OnGrid::new(DStarLite::new(OctileTo), conn),
-            totals,
-        ),
-        AlgoName::Dfa => run.simulate(
-            World::new(map, make_layer(map)),
-            &mut OnLayer {
-                inner: OnGrid::new(splicing(), conn),
-            },
-            totals,
-        ),
-        AlgoName::Ara => run.simulate(
-            plain(),
-            &mut OnGrid::new(FromScratch::new(ara(), OctileTo), conn),
-            totals,
-        ),
-        AlgoName::Adfa => run.simulate(
-            World::new(map, make_layer(map)),
-            &mut OnLayer {
-                inner: OnGrid::new(
-                    Splicing::new(ara(), config.relay, OctileTo).with_target(config.splice),
-                    conn,
-                ),
-            },
-            totals,
-        ),
-    }
+    run.simulate(World::new(map), planner, totals)
 }
 
 struct Run<'c> {
     qi: usize,
     start: Cell,
     goal: Cell,
-    algo: AlgoName,
+    algo: Algorithm,
     config: &'c ReplayConfig,
 }
 
-/// Length of a walk in cells: 1 per straight move, √2 per diagonal.
-fn walked_length(grid: &GridMap, cells: &[Cell]) -> f64 {
-    cells
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (grid.xy(w[0]), grid.xy(w[1]));
-            if a.0 != b.0 && a.1 != b.1 {
-                core::f64::consts::SQRT_2
-            } else {
-                1.0
-            }
-        })
-        .sum()
+/// A fresh A* from `from` to `goal` on the planner's current space: optimal cost and
+/// expansions.
+fn fresh(
+    planner: &GridPlanner,
+    engine: &mut Engine<Cell, f64>,
+    scratch: &mut Vec<Cell>,
+    from: Cell,
+    goal: Cell,
+) -> Result<(Option<f64>, u64), SearchError> {
+    let space = planner.space();
+    let h = GridDistance::new(space.grid_space(), goal);
+    let o = engine.search_into(
+        &space,
+        from,
+        &Target(goal),
+        &h,
+        &SearchParams::astar(),
+        scratch,
+        &mut (),
+    )?;
+    Ok((
+        o.status.is_found().then_some(o.cost).flatten(),
+        o.stats.expanded,
+    ))
 }
 
 impl Run<'_> {
-    /// Whether the agent's reported outcome is a valid path from `robot` to the goal on the
-    /// current world.
-    fn path_ok<L, A: Agent<L>>(
-        &self,
-        w: &World<L>,
-        agent: &A,
-        out: &ReplanOutcome<Cell, f64>,
-        robot: Cell,
-    ) -> bool {
+    /// Whether the planner's reported outcome is a valid path from `robot` to the goal on
+    /// the current map.
+    fn path_ok(&self, p: &GridPlanner, out: &ReplanOutcome<Cell, f64>, robot: Cell) -> bool {
         let Some(cost) = out.cost else {
-            return agent.path().is_empty();
+            return p.path().is_empty();
         };
-        let p = agent.path();
+        let path = p.path();
         out.status == SearchStatus::Found
-            && p.first() == Some(&robot)
-            && p.last() == Some(&self.goal)
-            && agent
-                .path_cost(w)
-                .is_some_and(|c| costs_agree(c, cost, 1e-9))
+            && path.first() == Some(&robot)
+            && path.last() == Some(&self.goal)
+            && p.path_cost().is_some_and(|c| costs_agree(c, cost, 1e-9))
     }
 
-    fn simulate<L: CostLayer, A: Agent<L>>(
+    fn simulate(
         &self,
-        mut world: World<L>,
-        agent: &mut A,
+        mut world: World,
+        mut agent: GridPlanner,
         t: &mut AlgoTotals,
     ) -> Result<QueryRow, ReplayError> {
         let err = |e| ReplayError::replan(self.algo, e);
+        let (mut engine, mut scratch) = (Engine::new(), Vec::new());
         let cfg = self.config;
         let params = BlobParams {
             per_tick: cfg.blobs_per_tick,
@@ -144,14 +135,13 @@ impl Run<'_> {
             sensor: cfg.sensor,
             vanish: cfg.vanish,
         };
-        let first = agent.plan(&world, self.start, self.goal).map_err(err)?;
-        let (opt0, fresh0) = agent
-            .fresh(&world, self.start, self.goal)
+        let first = agent
+            .plan(world.grid.xy(self.start), world.grid.xy(self.goal))
+            .map_err(err)?;
+        let (opt0, fresh0) = fresh(&agent, &mut engine, &mut scratch, self.start, self.goal)
             .map_err(|e| err(e.into()))?;
         t.plan_expansions += first.stats.expanded;
-        if !self.path_ok(&world, agent, &first, self.start)
-            || first.cost.is_some() != opt0.is_some()
-        {
+        if !self.path_ok(&agent, &first, self.start) || first.cost.is_some() != opt0.is_some() {
             t.invalid_paths += 1;
         }
         let max_ticks = cfg.max_ticks.unwrap_or_else(|| {
@@ -183,7 +173,7 @@ impl Run<'_> {
             let path = agent.path();
             if path.len() > 1 {
                 let k = (cfg.step as usize).min(path.len() - 1);
-                row.travelled += walked_length(&world.grid, &path[..=k]);
+                row.travelled += world.grid.path_length(&path[..=k]);
                 robot = path[k];
             }
             if robot == self.goal {
@@ -195,11 +185,11 @@ impl Run<'_> {
                 Some(r) => agent.path()[r..].to_vec(),
                 None => Vec::new(),
             };
-            let mut changed = world.tick(&mut rng, tick, robot, self.goal, &remaining, &params);
+            let changed = world.tick(&mut rng, tick, robot, self.goal, &remaining, &params);
+            agent.apply(&world.changes_of(&changed)).map_err(err)?;
             // The optimum at the new state (for the check below, and to keep the goal
             // reachable: blobs that would cut it off are taken back).
-            let (mut opt, mut fresh) = agent
-                .fresh(&world, robot, self.goal)
+            let (mut opt, mut fresh_x) = fresh(&agent, &mut engine, &mut scratch, robot, self.goal)
                 .map_err(|e| err(e.into()))?;
             // Progress bound: the optimum from the robot may not exceed the initial optimum
             // less `progress` per tick, or the tick's new blobs are taken back. Blobs
@@ -214,15 +204,14 @@ impl Run<'_> {
                 (Some(_), None) => false,
             };
             if over_bound && cfg.keep_goal_reachable {
-                changed.extend(world.undo_appeared(tick));
-                changed = world.dedup(changed);
-                (opt, fresh) = agent
-                    .fresh(&world, robot, self.goal)
+                let back = world.undo_appeared(tick);
+                agent.apply(&world.changes_of(&back)).map_err(err)?;
+                (opt, fresh_x) = fresh(&agent, &mut engine, &mut scratch, robot, self.goal)
                     .map_err(|e| err(e.into()))?;
             }
             // Replan, timed.
             let t0 = Instant::now();
-            let out = agent.update(&world, robot, &changed).map_err(err)?;
+            let out = agent.update_at(robot).map_err(err)?;
             t.seconds += t0.elapsed().as_secs_f64();
             t.replans += 1;
             t.expansions += out.stats.expanded;
@@ -241,9 +230,9 @@ impl Run<'_> {
                 ReplanAction::Repaired => t.repaired += 1,
             }
             // Check it.
-            t.fresh_expansions += fresh;
-            row.fresh_expansions += fresh;
-            let mut valid = self.path_ok(&world, agent, &out, robot);
+            t.fresh_expansions += fresh_x;
+            row.fresh_expansions += fresh_x;
+            let mut valid = self.path_ok(&agent, &out, robot);
             match (out.solution(), opt) {
                 (Some(c), Some(o)) => {
                     let r = if costs_agree(c, o, 1e-9) {

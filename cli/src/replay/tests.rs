@@ -53,7 +53,7 @@ fn random_case(
 
 fn all_algos() -> ReplayConfig {
     ReplayConfig {
-        algos: AlgoName::ALL.to_vec(),
+        algos: DEFAULT_ALGOS.to_vec(),
         seed: 42,
         ..ReplayConfig::default()
     }
@@ -177,7 +177,7 @@ fn ticks_draw_the_same_numbers_whatever_the_path() {
     let short: Vec<Cell> = free.iter().copied().take(3).collect();
     let mut next = Vec::new();
     for remaining in [&long[..], &short[..], &[][..]] {
-        let mut world = World::new(&map, NoLayerForTests);
+        let mut world = World::new(&map);
         let mut rng = SplitMix64::for_tick(5, 1, 0);
         world.tick(&mut rng, 0, robot, goal, remaining, &params);
         let mut rng2 = SplitMix64::for_tick(5, 1, 1);
@@ -185,17 +185,6 @@ fn ticks_draw_the_same_numbers_whatever_the_path() {
         next.push((rng.next_u64(), rng2.next_u64()));
     }
     assert!(next.windows(2).all(|w| w[0] == w[1]), "{next:?}");
-}
-
-/// A do-nothing layer for world tests.
-struct NoLayerForTests;
-
-impl CostLayer for NoLayerForTests {
-    fn rebuild(&mut self, _grid: &GridMap) {}
-    fn refresh(&mut self, _grid: &GridMap, _changed: &[Cell], _out: &mut Vec<Cell>) {}
-    fn entry_cost(&self, _cell: Cell) -> Option<f64> {
-        Some(0.0)
-    }
 }
 
 #[test]
@@ -235,7 +224,7 @@ fn json_has_exactly_the_documented_keys() {
     }
     let text = report.to_string();
     assert!(
-        text.lines().count() == 2 + AlgoName::ALL.len()
+        text.lines().count() == 2 + DEFAULT_ALGOS.len()
             && text.contains("dstar-lite")
             && text.contains("missions every algorithm finished"),
         "{text}"
@@ -321,17 +310,14 @@ fn bad_input_is_a_typed_error() {
         ReplayError::InvalidQuery { .. }
     ));
     assert_eq!(
-        AlgoName::parse_list("da, astar,da").unwrap(),
-        vec![AlgoName::Da, AlgoName::Astar]
+        parse_algos("da, astar,da").unwrap(),
+        vec![Algorithm::Da, Algorithm::Astar]
     );
     assert!(matches!(
-        AlgoName::parse_list("astar,dstar"),
+        parse_algos("astar,dstar"),
         Err(ReplayError::UnknownAlgorithm(s)) if s == "dstar"
     ));
-    assert_eq!(AlgoName::parse_list(" , "), Err(ReplayError::NoAlgorithms));
-    for a in AlgoName::ALL {
-        assert_eq!(a.as_str().parse::<AlgoName>(), Ok(a));
-    }
+    assert_eq!(parse_algos(" , "), Err(ReplayError::NoAlgorithms));
     assert_eq!(parse_splice("rejoin"), Ok(SpliceTarget::Rejoin));
     assert_eq!(parse_splice("goal"), Ok(SpliceTarget::Goal));
     assert_eq!(
@@ -356,7 +342,7 @@ fn bad_input_is_a_typed_error() {
 #[test]
 fn blobs_spare_the_robot_the_goal_and_the_base_obstacles() {
     let (map, _) = random_case(5, 30, 30, 0.2, 0, 0.0);
-    let mut world = World::new(&map, FaLayer::paper_point(&map));
+    let mut world = World::new(&map);
     let free: Vec<Cell> = map.cells().filter(|&c| map.is_free(c)).collect();
     let robot = free[0];
     let goal = free[free.len() - 1];
@@ -382,11 +368,6 @@ fn blobs_spare_the_robot_the_goal_and_the_base_obstacles() {
                 assert!(changed.contains(&c), "unreported change");
             }
             any_blocked |= map.is_free(c) && !world.grid.is_free(c);
-        }
-        // The incrementally refreshed layer equals one rebuilt from scratch.
-        let fresh = FaLayer::paper_point(&world.grid);
-        for c in map.cells() {
-            assert_eq!(world.layer.entry_cost(c), fresh.entry_cost(c));
         }
     }
     assert!(any_blocked);

@@ -1,6 +1,5 @@
-//! The replay world: the map, the obstacle blobs that come and go, and the cost layer.
+//! The replay world: the map and the obstacle blobs that come and go.
 
-use super::layer::CostLayer;
 use super::rng::SplitMix64;
 use adfa_grid_maps::{Cell, ChangeSet, GridMap};
 
@@ -21,9 +20,8 @@ pub(crate) struct BlobParams {
 }
 
 /// The map as the robot meets it: the base map plus the blobs alive now.
-pub(crate) struct World<L> {
+pub(crate) struct World {
     pub grid: GridMap,
-    pub layer: L,
     base: GridMap,
     /// Number of live blobs covering each cell (padded index).
     cover: Vec<u16>,
@@ -32,11 +30,10 @@ pub(crate) struct World<L> {
     stamp: u32,
 }
 
-impl<L: CostLayer> World<L> {
-    pub fn new(map: &GridMap, layer: L) -> Self {
+impl World {
+    pub fn new(map: &GridMap) -> Self {
         World {
             grid: map.clone(),
-            layer,
             base: map.clone(),
             cover: vec![0; map.padded_len()],
             blobs: Vec::new(),
@@ -47,7 +44,7 @@ impl<L: CostLayer> World<L> {
 
     /// One tick of map changes: some older blobs vanish, new ones appear within `sensor`
     /// nodes ahead on `remaining` (the robot's path from its cell) or next to it. Never blocks
-    /// `robot` or `goal`. Returns the cells whose passability or layer cost changed.
+    /// `robot` or `goal`. Returns the cells whose passability changed, each once.
     pub fn tick(
         &mut self,
         rng: &mut SplitMix64,
@@ -132,7 +129,7 @@ impl<L: CostLayer> World<L> {
     }
 
     /// Takes back the blobs that appeared on `tick` (they stay in the list, empty, so later
-    /// draws stay in step) and returns the cells whose passability or layer cost changed.
+    /// draws stay in step) and returns the cells whose passability changed.
     pub fn undo_appeared(&mut self, tick: u32) -> Vec<Cell> {
         let mut changes = ChangeSet::default();
         for blob in self.blobs.iter_mut().filter(|b| b.born == tick) {
@@ -148,8 +145,8 @@ impl<L: CostLayer> World<L> {
         self.apply(&changes)
     }
 
-    /// Applies `changes` to the grid, refreshes the layer and returns the cells whose
-    /// passability or layer cost changed, each once.
+    /// Applies `changes` to the grid and returns the cells whose passability changed, each
+    /// once.
     fn apply(&mut self, changes: &ChangeSet) -> Vec<Cell> {
         // Blob cells come from the map, so applying cannot fail.
         let applied = changes.apply(&mut self.grid).unwrap_or_default();
@@ -157,14 +154,22 @@ impl<L: CostLayer> World<L> {
             .iter()
             .filter_map(|c| self.grid.cell(i64::from(c.x), i64::from(c.y)))
             .collect();
-        let mut changed = self.dedup(cells);
-        let mut extra = Vec::new();
-        self.layer.refresh(&self.grid, &changed, &mut extra);
-        if !extra.is_empty() {
-            changed.extend(extra);
-            changed = self.dedup(changed);
+        self.dedup(cells)
+    }
+
+    /// The cells' current states as a change set (to hand the same changes to a planner
+    /// keeping its own copy of the map).
+    pub fn changes_of(&self, cells: &[Cell]) -> ChangeSet {
+        let mut set = ChangeSet::default();
+        for &c in cells {
+            let (x, y) = self.grid.xy(c);
+            if self.grid.is_free(c) {
+                set.free(x, y);
+            } else {
+                set.block(x, y);
+            }
         }
-        changed
+        set
     }
 
     /// Removes repeated cells, keeping the first occurrence.
