@@ -62,7 +62,7 @@ pub type PlannerSpace<'a> = Layered<GridSpace<'a, f64>, LayerCosts<'a>>;
 type BoxedReplanner = Box<dyn for<'a> Replanner<PlannerSpace<'a>> + Send>;
 
 /// The robot's body as the grid planner sees it.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Copy, Clone, Debug, PartialEq, Default)]
 pub enum Body {
     /// A point: only the map's own obstacle cells are blocked.
     #[default]

@@ -919,8 +919,7 @@ fn write_svg(
     goal: (i64, i64),
 ) -> Result<(), CliError> {
     let Some(file) = &args.svg else { return Ok(()) };
-    let mut svg =
-        SvgMap::new(grid).title(format!("adfa plan ({})", args.algo.as_str().to_string()));
+    let mut svg = SvgMap::new(grid).title(format!("adfa plan ({})", args.algo));
     if let Some(r) = robot {
         svg = svg.cells(
             super::map::unknown_cells(r),

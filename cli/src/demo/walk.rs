@@ -125,7 +125,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
     let err = |e: adfa::PlannerError| DemoError::Setup(e.to_string());
     let options = PlannerOptions {
         frame: MapFrame::with_resolution(fa.resolution),
-        body: Body::Footprint(fa.footprint.clone()),
+        body: Body::Footprint(fa.footprint),
         layer: LayerChoice::None,
         splice: SpliceTarget::Rejoin,
         ..PlannerOptions::default()
