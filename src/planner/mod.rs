@@ -96,9 +96,12 @@ pub struct PlannerOptions {
     pub weight: f64,
     /// The ε schedule of the anytime algorithms (default: the paper's 2.5 down to 1).
     pub schedule: EpsList,
-    /// Time limit of each `plan`/`update` call (`None`: none). Anytime algorithms always
-    /// return a first solution and improve it until the limit; the others keep the longest
-    /// still-valid part of their path when it runs out.
+    /// Time limit of each `plan`/`update` call (`None`: none), resolved when the call starts.
+    /// When it runs out, an update keeps the longest still-valid part of the path. ARA* and
+    /// ADFA* always return a first solution and improve it until the limit; every other
+    /// algorithm (AD* included) holds no path after a first `plan` that runs out: give the
+    /// first plan the time it needs. AD* runs one ε iteration per call: calling
+    /// [`GridPlanner::update`] again on a still map lowers ε one step.
     pub time_limit: Option<Duration>,
 }
 
