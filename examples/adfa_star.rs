@@ -5,8 +5,8 @@
 
 use adfa::core::replan::RelayRule;
 use adfa::core::{
-    AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, Replanner, Splicing, Target,
-    path_cost,
+    AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, Replanner, SearchQuery,
+    Splicing, Target, path_cost,
 };
 use adfa::grid::{
     Cell, CellLayer, ChangeSet, GridMap, GridSpace, LevelParams, ObstacleLevel, Octile,
@@ -34,10 +34,8 @@ fn main() {
     let result = ara
         .run(
             &space,
-            start,
-            &Target(goal),
-            &h,
-            &Budget::unlimited().with_time_limit(Duration::from_secs(5)),
+            SearchQuery::new(start, &Target(goal), &h)
+                .within(&Budget::unlimited().with_time_limit(Duration::from_secs(5))),
         )
         .unwrap();
     for imp in &result.improvements {

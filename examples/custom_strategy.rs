@@ -11,8 +11,8 @@
 
 use adfa::core::replan::{Replanner, Splicing, TurningRule};
 use adfa::core::{
-    BestFirst, Budget, DenseSpace, Goal, Heuristic, Layered, NodeCost, PathSearch, SearchError,
-    SearchOutcome, SearchParams, Target, astar, path_cost,
+    BestFirst, DenseSpace, Goal, Heuristic, Layered, NodeCost, PathSearch, SearchError,
+    SearchOutcome, SearchParams, SearchQuery, Target, astar, path_cost,
 };
 use adfa::grid::{Cell, GridMap, GridSpace, Octile};
 use std::collections::VecDeque;
@@ -100,26 +100,20 @@ impl<S: DenseSpace> PathSearch<S> for TwoShot<S::Node, S::Cost> {
     fn search_path<G, H>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
     ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
     where
         G: Goal<S::Node> + ?Sized,
         H: Heuristic<S::Node, S::Cost>,
     {
-        let first = self
-            .fast
-            .search_path(space, start, goal, heuristic, budget, path)?;
-        if budget.interrupted().is_some() || !first.status.is_found() {
+        let first = self.fast.search_path(space, query, path)?;
+        if query.budget.interrupted().is_some() || !first.status.is_found() {
             return Ok(first);
         }
         let mut better = Vec::new();
-        let second = self
-            .exact
-            .search_path(space, start, goal, heuristic, budget, &mut better)?;
+        let second = self.exact.search_path(space, query, &mut better)?;
+
         match (second.status.is_found(), second.cost, first.cost) {
             (true, Some(c2), Some(c1)) if c2 <= c1 => {
                 *path = better;
@@ -159,10 +153,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut path = Vec::new();
     let o = strategy.search_path(
         &layered,
-        start,
-        &Target(goal),
-        &h,
-        &Budget::unlimited(),
+        SearchQuery::new(start, &Target(goal), &h),
         &mut path,
     )?;
     let min_clearance = |p: &[Cell]| p.iter().map(|&c| penalty.clearance(c)).min().unwrap_or(0);

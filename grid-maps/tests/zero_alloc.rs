@@ -1,7 +1,7 @@
 //! A warm engine answers queries without touching the allocator (counting global allocator).
 
 use adfa_grid_maps::{Cell, Connectivity, GridMap, GridSpace, MoveCosts, Octile};
-use adfa_search_core::{Cost, Engine, Heuristic, SearchParams, Target};
+use adfa_search_core::{Cost, Engine, Heuristic, SearchParams, SearchQuery, Target};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell as Counter;
 
@@ -109,7 +109,7 @@ fn slot_is_sixteen_bytes_for_f64() {
 
 #[test]
 fn warm_ara_star_allocates_nothing() {
-    use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, PaperSchedule};
+    use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, PaperSchedule};
     let grid = walled_grid();
     let space = GridSpace::eight(&grid);
     let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(118, 88).unwrap());
@@ -120,10 +120,7 @@ fn warm_ara_star_allocates_nothing() {
         let o = ara
             .search_anytime(
                 &space,
-                s,
-                &Target(g),
-                &h,
-                &Budget::unlimited(),
+                SearchQuery::new(s, &Target(g), &h),
                 &mut path,
                 |_, _| {},
             )

@@ -16,7 +16,7 @@ mod anytime_common;
 use adfa_grid_maps::{Cell, GridSpace, Octile};
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, BestFirst, Budget, EpsList, PathSearch,
-    RestartingWeighted, Target,
+    RestartingWeighted, SearchQuery, Target,
 };
 use anytime_common::{data_dir, load_map, load_scen, longest};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -61,7 +61,11 @@ fn bench(c: &mut Criterion) {
                     let h = Octile::new(&space, g);
                     black_box(
                         astar
-                            .search_path(&space, s, &Target(g), &h, &budget, &mut path)
+                            .search_path(
+                                &space,
+                                SearchQuery::new(s, &Target(g), &h).within(&budget),
+                                &mut path,
+                            )
                             .unwrap(),
                     );
                 }
@@ -77,10 +81,7 @@ fn bench(c: &mut Criterion) {
                         first
                             .search_anytime(
                                 &space,
-                                s,
-                                &Target(g),
-                                &h,
-                                &budget,
+                                SearchQuery::new(s, &Target(g), &h).within(&budget),
                                 &mut path,
                                 |_, _| {},
                             )
@@ -97,10 +98,7 @@ fn bench(c: &mut Criterion) {
                     black_box(
                         ara.search_anytime(
                             &space,
-                            s,
-                            &Target(g),
-                            &h,
-                            &budget,
+                            SearchQuery::new(s, &Target(g), &h).within(&budget),
                             &mut path,
                             |_, _| {},
                         )
@@ -118,10 +116,7 @@ fn bench(c: &mut Criterion) {
                         restart
                             .search_anytime(
                                 &space,
-                                s,
-                                &Target(g),
-                                &h,
-                                &budget,
+                                SearchQuery::new(s, &Target(g), &h).within(&budget),
                                 &mut path,
                                 |_, _| {},
                             )

@@ -48,14 +48,15 @@ pub mod paths;
 pub mod prefetch;
 pub mod replan;
 pub mod search;
+
 pub mod space;
 
 #[cfg(feature = "petgraph")]
 pub use adapters::{EdgeCost, MapWeight, PetgraphSpace, Weight};
 pub use adapters::{FillSpace, FnSpace, astar_fn, dijkstra_fn};
 pub use anytime::{
-    AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch, AraStar, EpsDecrement,
-    EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
+    AnytimeConfig, AnytimeDriver, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch,
+    AraStar, EpsDecrement, EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
 };
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
@@ -74,5 +75,6 @@ pub use replan::{
     AdStar, DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome,
     Replanner, SpliceTarget, Splicing,
 };
-pub use search::{BestFirst, PathSearch, TimeLimited};
+pub use search::{BestFirst, PathSearch, SearchQuery, TimeLimited};
+
 pub use space::{DenseSpace, Predecessors, SearchSpace};

@@ -8,8 +8,70 @@ use crate::{
     SearchParams,
 };
 
-/// A reusable single-query search: from `start` to any node satisfying `goal`, writing the
-/// path into `path`, within `budget`.
+/// No limits, for queries built without a budget.
+static UNLIMITED: Budget = Budget {
+    time_limit: None,
+    deadline_at: None,
+    max_expansions: None,
+    cancel: None,
+};
+
+/// One search query: where it starts, which nodes end it, the heuristic guiding it and the
+/// budget it runs under. Every [`PathSearch`] and [`AnytimeSearch`](crate::AnytimeSearch)
+/// takes one; it only borrows, so it is `Copy` and can be handed to several searches.
+///
+/// ```
+/// use adfa_search_core::{Budget, SearchQuery, Target};
+/// let h = |n: i64| (3 - n) as u32;
+/// let budget = Budget::unlimited().with_max_expansions(100);
+/// let q = SearchQuery::new(0, &Target(3), &h).within(&budget);
+/// assert_eq!((q.start, q.budget.max_expansions), (0, Some(100)));
+/// assert_eq!(SearchQuery::new(0, &Target(3), &h).budget.max_expansions, None);
+/// ```
+#[derive(Debug)]
+pub struct SearchQuery<'q, N, G: ?Sized, H> {
+    /// The start node.
+    pub start: N,
+    /// Which nodes end the search (a [`Target`](crate::Target) or any predicate).
+    pub goal: &'q G,
+    /// The heuristic (admissible for optimal searches).
+    pub heuristic: &'q H,
+    /// When to give up ([`Budget::unlimited`] unless [`SearchQuery::within`] says otherwise).
+    pub budget: &'q Budget,
+}
+
+impl<N: Copy, G: ?Sized, H> Clone for SearchQuery<'_, N, G, H> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<N: Copy, G: ?Sized, H> Copy for SearchQuery<'_, N, G, H> {}
+
+impl<'q, N, G: ?Sized, H> SearchQuery<'q, N, G, H> {
+    /// A query from `start` to `goal` guided by `heuristic`, without limits.
+    pub fn new(start: N, goal: &'q G, heuristic: &'q H) -> Self {
+        SearchQuery {
+            start,
+            goal,
+            heuristic,
+            budget: &UNLIMITED,
+        }
+    }
+
+    /// The same query under `budget`.
+    pub fn within(self, budget: &'q Budget) -> Self {
+        SearchQuery { budget, ..self }
+    }
+
+    /// The same query from another start node.
+    pub fn starting_at(self, start: N) -> Self {
+        SearchQuery { start, ..self }
+    }
+}
+
+/// A reusable single-query search: from `query.start` to any node satisfying `query.goal`,
+/// writing the path into `path`, within `query.budget`.
 pub trait PathSearch<S: DenseSpace> {
     /// Runs one search.
     ///
@@ -18,10 +80,7 @@ pub trait PathSearch<S: DenseSpace> {
     fn search_path<G, H>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
     ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
     where
@@ -32,7 +91,7 @@ pub trait PathSearch<S: DenseSpace> {
 /// A* or weighted A* on a kept [`Engine`], as a [`PathSearch`].
 ///
 /// ```
-/// use adfa_search_core::{BestFirst, Budget, PathSearch, HashIndexed, SearchSpace, Target};
+/// use adfa_search_core::{BestFirst, PathSearch, HashIndexed, SearchQuery, SearchSpace, Target};
 /// struct Line;
 /// impl SearchSpace for Line {
 ///     type Node = i64;
@@ -42,7 +101,8 @@ pub trait PathSearch<S: DenseSpace> {
 /// let space = HashIndexed::new(Line);
 /// let mut search = BestFirst::astar();
 /// let mut path = Vec::new();
-/// let o = search.search_path(&space, 0, &Target(3), &|n: i64| (3 - n) as u32, &Budget::unlimited(), &mut path).unwrap();
+/// let h = |n: i64| (3 - n) as u32;
+/// let o = search.search_path(&space, SearchQuery::new(0, &Target(3), &h), &mut path).unwrap();
 /// assert_eq!((o.cost, path.len()), (Some(3), 4));
 /// ```
 #[derive(Debug)]
@@ -75,10 +135,7 @@ impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
     fn search_path<G, H>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        q: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
     ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
     where
@@ -87,11 +144,11 @@ impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
     {
         let params = SearchParams {
             weight: self.weight,
-            budget: budget.clone(),
+            budget: q.budget.clone(),
             closed: self.closed,
         };
         self.engine
-            .search_into(space, start, goal, heuristic, &params, path, &mut ())
+            .search_into(space, q.start, q.goal, q.heuristic, &params, path, &mut ())
     }
 }
 
@@ -103,7 +160,7 @@ impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
 /// call); this wrapper limits each inner search separately.
 ///
 /// ```
-/// use adfa_search_core::{BestFirst, Budget, HashIndexed, PathSearch, SearchSpace, Target, TimeLimited};
+/// use adfa_search_core::{BestFirst, HashIndexed, PathSearch, SearchQuery, SearchSpace, Target, TimeLimited};
 /// use std::time::Duration;
 /// struct Line;
 /// impl SearchSpace for Line {
@@ -114,7 +171,7 @@ impl<S: DenseSpace> PathSearch<S> for BestFirst<S::Node, S::Cost> {
 /// let mut search = TimeLimited::new(BestFirst::astar(), Duration::from_secs(1));
 /// let mut path = Vec::new();
 /// let space = HashIndexed::new(Line);
-/// let o = search.search_path(&space, 0, &Target(5), &|_: i64| 0u32, &Budget::unlimited(), &mut path).unwrap();
+/// let o = search.search_path(&space, SearchQuery::new(0, &Target(5), &|_: i64| 0u32), &mut path).unwrap();
 /// assert_eq!(o.cost, Some(5));
 /// ```
 #[derive(Debug)]
@@ -136,19 +193,18 @@ impl<S: DenseSpace, P: PathSearch<S>> PathSearch<S> for TimeLimited<P> {
     fn search_path<G, H>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        q: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
     ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
     where
         G: Goal<S::Node> + ?Sized,
         H: Heuristic<S::Node, S::Cost>,
     {
-        let limit = budget.time_limit.map_or(self.limit, |t| t.min(self.limit));
-        let b = budget.clone().with_time_limit(limit);
-        self.inner
-            .search_path(space, start, goal, heuristic, &b, path)
+        let limit = q
+            .budget
+            .time_limit
+            .map_or(self.limit, |t| t.min(self.limit));
+        let b = q.budget.clone().with_time_limit(limit);
+        self.inner.search_path(space, q.within(&b), path)
     }
 }

@@ -7,7 +7,7 @@ use adfa_grid_maps::{Cell, GridMap, GridSpace, Octile};
 use adfa_search_core::{
     AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace,
     EpsDecrement, EpsList, EpsSchedule, HashIndexed, PathSearch, RestartingWeighted, SearchError,
-    SearchSpace, SearchStatus, Target, astar,
+    SearchQuery, SearchSpace, SearchStatus, Target, astar,
 };
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -42,7 +42,12 @@ fn run<D: AnytimeSearch<GridSpace<'static, f64>>>(
     let mut path = Vec::new();
     let h = Octile::new(space, t);
     let o = d
-        .search_anytime(space, s, &Target(t), &h, budget, &mut path, |_, _| {})
+        .search_anytime(
+            space,
+            SearchQuery::new(s, &Target(t), &h).within(budget),
+            &mut path,
+            |_, _| {},
+        )
         .unwrap();
     (o, path)
 }
@@ -139,9 +144,12 @@ fn cancel_from_the_callback_stops_after_the_first_solution() {
     let h = Octile::new(&space, t);
     let mut path = Vec::new();
     let o = ara
-        .search_anytime(&space, s, &Target(t), &h, &budget, &mut path, |_, _| {
-            flag.store(true, std::sync::atomic::Ordering::Relaxed)
-        })
+        .search_anytime(
+            &space,
+            SearchQuery::new(s, &Target(t), &h).within(&budget),
+            &mut path,
+            |_, _| flag.store(true, std::sync::atomic::Ordering::Relaxed),
+        )
         .unwrap();
     assert_eq!(o.status, SearchStatus::Found);
     assert_eq!(o.end, AnytimeEnd::Budget(BudgetLimit::Cancelled));
@@ -235,7 +243,7 @@ fn start_is_goal_and_no_path() {
         let space = GridSpace::eight(&g);
         let h = Octile::new(&space, s);
         let r = ara
-            .run(&space, s, &Target(s), &h, &Budget::unlimited())
+            .run(&space, SearchQuery::new(s, &Target(s), &h))
             .unwrap();
         assert_eq!(r.solution().unwrap().cost, 0.0);
         assert_eq!(r.solution().unwrap().nodes, vec![s]);
@@ -249,10 +257,10 @@ fn start_is_goal_and_no_path() {
     let space = GridSpace::eight(&g);
     let h = Octile::new(&space, t);
     for r in [
-        ara.run(&space, s, &Target(t), &h, &Budget::unlimited())
+        ara.run(&space, SearchQuery::new(s, &Target(t), &h))
             .unwrap(),
         RestartingWeighted::default()
-            .run(&space, s, &Target(t), &h, &Budget::unlimited())
+            .run(&space, SearchQuery::new(s, &Target(t), &h))
             .unwrap(),
     ] {
         assert_eq!(
@@ -299,18 +307,18 @@ fn bad_schedules_and_inputs_are_errors() {
         AnytimeConfig::new(Empty),
     ] {
         let e = AraStar::new(cfg.clone())
-            .run(&space, s, &Target(t), &h, &Budget::unlimited())
+            .run(&space, SearchQuery::new(s, &Target(t), &h))
             .unwrap_err();
         assert!(matches!(e, SearchError::InvalidSchedule(_)), "{e}");
         let e = RestartingWeighted::new(cfg)
-            .run(&space, s, &Target(t), &h, &Budget::unlimited())
+            .run(&space, SearchQuery::new(s, &Target(t), &h))
             .unwrap_err();
         assert!(matches!(e, SearchError::InvalidSchedule(_)), "{e}");
     }
     // A blocked start.
     let blocked = g.cell(20, 5).unwrap();
     assert!(matches!(
-        AraStar::default().run(&space, blocked, &Target(t), &h, &Budget::unlimited()),
+        AraStar::default().run(&space, SearchQuery::new(blocked, &Target(t), &h)),
         Err(SearchError::InvalidStart(_))
     ));
     // Invalid edge costs from a user space: an error, never a panic.
@@ -326,10 +334,7 @@ fn bad_schedules_and_inputs_are_errors() {
     let e = AraStar::default()
         .run(
             &bad,
-            0,
-            &Target(9),
-            &|n: u32| f64::from(9u32.saturating_sub(n)),
-            &Budget::unlimited(),
+            SearchQuery::new(0, &Target(9), &|n: u32| f64::from(9u32.saturating_sub(n))),
         )
         .unwrap_err();
     assert!(matches!(e, SearchError::InvalidEdgeCost { .. }));
@@ -348,7 +353,7 @@ fn schedules_of_every_kind_run() {
     ];
     for cfg in cfgs {
         let r = AraStar::new(cfg)
-            .run(&space, s, &Target(t), &h, &Budget::unlimited())
+            .run(&space, SearchQuery::new(s, &Target(t), &h))
             .unwrap();
         anytime_common::check_improvements(&r.improvements, opt, 1e-9).unwrap();
         assert_eq!(r.end, AnytimeEnd::Finished);
@@ -364,13 +369,13 @@ fn path_search_reports_the_proven_bound() {
     let mut path = Vec::new();
     let mut ara = AraStar::default();
     let o = ara
-        .search_path(&space, s, &Target(t), &h, &Budget::unlimited(), &mut path)
+        .search_path(&space, SearchQuery::new(s, &Target(t), &h), &mut path)
         .unwrap();
     assert_eq!((o.status, o.bound), (SearchStatus::Found, 1.0));
     // With only ε = 2 the bound is what was proven, between 1 and 2.
     let mut ara2 = AraStar::new(AnytimeConfig::new(EpsList::new(vec![2.0]).unwrap()));
     let o2 = ara2
-        .search_path(&space, s, &Target(t), &h, &Budget::unlimited(), &mut path)
+        .search_path(&space, SearchQuery::new(s, &Target(t), &h), &mut path)
         .unwrap();
     assert!(o2.bound >= 1.0 && o2.bound <= 2.0);
     assert!(o2.cost.unwrap() <= o2.bound * o.cost.unwrap() + 1e-9);
@@ -384,10 +389,7 @@ fn path_search_reports_the_proven_bound() {
         let mut path = Vec::new();
         p.search_path(
             space,
-            s,
-            &Target(t),
-            &|_: S::Node| num_zero::<S::Cost>(),
-            &Budget::unlimited(),
+            SearchQuery::new(s, &Target(t), &|_: S::Node| num_zero::<S::Cost>()),
             &mut path,
         )
         .unwrap()

@@ -18,7 +18,7 @@ mod anytime_common;
 use adfa_grid_maps::{Cell, GridSpace, Octile};
 use adfa_search_core::{
     AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, BestFirst, Budget, BudgetLimit,
-    EpsDecrement, EpsList, PathSearch, RestartingWeighted, Target,
+    EpsDecrement, EpsList, PathSearch, RestartingWeighted, SearchQuery, Target,
 };
 use anytime_common::{data_dir, load_map, load_scen, longest};
 use std::time::{Duration, Instant};
@@ -121,14 +121,23 @@ fn figures() {
             for _ in 0..reps.max(1) {
                 let (t, o) = best_of(1, || {
                     astar
-                        .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                        .search_path(
+                            &space,
+                            SearchQuery::new(s, &Target(g), &h).within(&b),
+                            &mut path,
+                        )
                         .unwrap()
                 });
                 ta = ta.min(t.as_secs_f64());
                 oa = Some(o);
                 let (t, o) = best_of(1, || {
-                    ara.search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
-                        .unwrap()
+                    ara.search_anytime(
+                        &space,
+                        SearchQuery::new(s, &Target(g), &h).within(&b),
+                        &mut path,
+                        |_, _| {},
+                    )
+                    .unwrap()
                 });
                 tf = tf.min(t.as_secs_f64());
                 t1 = t1.min(ara.improvements()[0].seconds);
@@ -136,7 +145,12 @@ fn figures() {
                 of = Some(o);
                 let (t, o) = best_of(1, || {
                     restart
-                        .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                        .search_anytime(
+                            &space,
+                            SearchQuery::new(s, &Target(g), &h).within(&b),
+                            &mut path,
+                            |_, _| {},
+                        )
                         .unwrap()
                 });
                 tr = tr.min(t.as_secs_f64());
@@ -215,10 +229,7 @@ fn deadline_lateness() {
             let t = Instant::now();
             ara.search_anytime(
                 &space,
-                s,
-                &Target(g),
-                &h,
-                &Budget::unlimited(),
+                SearchQuery::new(s, &Target(g), &h),
                 &mut path,
                 |_, _| {},
             )
@@ -233,14 +244,16 @@ fn deadline_lateness() {
                     let deadline = Instant::now() + limit;
                     let budget = Budget::unlimited().with_deadline(deadline);
                     let o = if which == 0 {
-                        ara.search_anytime(&space, s, &Target(g), &h, &budget, &mut path, |_, _| {})
+                        ara.search_anytime(
+                            &space,
+                            SearchQuery::new(s, &Target(g), &h).within(&budget),
+                            &mut path,
+                            |_, _| {},
+                        )
                     } else {
                         restart.search_anytime(
                             &space,
-                            s,
-                            &Target(g),
-                            &h,
-                            &budget,
+                            SearchQuery::new(s, &Target(g), &h).within(&budget),
                             &mut path,
                             |_, _| {},
                         )
@@ -315,10 +328,19 @@ fn per_iteration() {
             let b = Budget::unlimited();
             let mut path = Vec::new();
             let oa = astar
-                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .search_path(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                )
                 .unwrap();
             let o = ara
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .search_anytime(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                    |_, _| {},
+                )
                 .unwrap();
             let mut imps: Vec<String> = ara
                 .improvements()
@@ -336,7 +358,12 @@ fn per_iteration() {
                 .collect();
             let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
             let orst = restart
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .search_anytime(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                    |_, _| {},
+                )
                 .unwrap();
             imps.push(format!(
                 "restart: {:?} total exp {} {:.1}ms",
@@ -383,10 +410,19 @@ fn per_iteration_int() {
             let b = Budget::unlimited();
             let mut path = Vec::new();
             let oa = astar
-                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .search_path(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                )
                 .unwrap();
             let o = ara
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .search_anytime(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                    |_, _| {},
+                )
                 .unwrap();
             let imps: Vec<String> = ara
                 .improvements()
@@ -459,10 +495,7 @@ fn reexpansion_census() {
         let o = ara
             .search_observed(
                 &space,
-                s,
-                &Target(g),
-                &h,
-                &Budget::unlimited(),
+                SearchQuery::new(s, &Target(g), &h),
                 &mut Vec::new(),
                 |_, _| {},
                 &mut c,
@@ -503,19 +536,33 @@ fn profile_one() {
     let exp = match which.as_str() {
         "astar" => {
             BestFirst::<Cell, f64>::astar()
-                .search_path(&space, s, &Target(g), &h, &b, &mut path)
+                .search_path(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                )
                 .unwrap()
                 .stats
         }
         "restart" => {
             RestartingWeighted::<Cell, f64>::new(schedule())
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .search_anytime(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                    |_, _| {},
+                )
                 .unwrap()
                 .stats
         }
         _ => {
             AraStar::<Cell, f64>::new(schedule())
-                .search_anytime(&space, s, &Target(g), &h, &b, &mut path, |_, _| {})
+                .search_anytime(
+                    &space,
+                    SearchQuery::new(s, &Target(g), &h).within(&b),
+                    &mut path,
+                    |_, _| {},
+                )
                 .unwrap()
                 .stats
         }

@@ -7,7 +7,8 @@ mod anytime_common;
 
 use adfa_grid_maps::{Cell, GridSpace, Octile};
 use adfa_search_core::{
-    AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, Budget, EpsList, RestartingWeighted, Target,
+    AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, EpsList, RestartingWeighted, SearchQuery,
+    Target,
 };
 use anytime_common::{Query, check_improvements, check_path, data_dir, load_map, load_scen};
 
@@ -42,20 +43,14 @@ fn check_map(name: &str, n: usize, schedules: &[&str]) -> usize {
                 let o = if which == 0 {
                     ara.search_anytime(
                         &space,
-                        s,
-                        &Target(g),
-                        &h,
-                        &Budget::unlimited(),
+                        SearchQuery::new(s, &Target(g), &h),
                         &mut path,
                         |_, _| {},
                     )
                 } else {
                     restart.search_anytime(
                         &space,
-                        s,
-                        &Target(g),
-                        &h,
-                        &Budget::unlimited(),
+                        SearchQuery::new(s, &Target(g), &h),
                         &mut path,
                         |_, _| {},
                     )

@@ -7,7 +7,7 @@ mod anytime_common;
 use adfa_grid_maps::{Cell, Connectivity, GridMap, GridSpace, Manhattan, MoveCosts, Octile};
 use adfa_search_core::{
     AnytimeConfig, AnytimeEnd, AnytimeSearch, AraStar, Budget, Cost, DenseSpace, Engine, EpsList,
-    Heuristic, RestartingWeighted, SearchParams, SearchSpace, Target, ZeroHeuristic,
+    Heuristic, RestartingWeighted, SearchParams, SearchQuery, SearchSpace, Target, ZeroHeuristic,
 };
 use anytime_common::{TOL, check_improvements, check_path, grid_from_mask};
 use proptest::prelude::*;
@@ -39,9 +39,12 @@ where
     let mut path = Vec::new();
     let mut seen = Vec::new();
     let o = driver
-        .search_anytime(space, s, &Target(g), h, budget, &mut path, |imp, p| {
-            seen.push((*imp, p.to_vec()))
-        })
+        .search_anytime(
+            space,
+            SearchQuery::new(s, &Target(g), h).within(budget),
+            &mut path,
+            |imp, p| seen.push((*imp, p.to_vec())),
+        )
         .unwrap();
     let imps = driver.improvements().to_vec();
     prop_assert_eq!(seen.len(), imps.len());
@@ -167,7 +170,7 @@ proptest! {
         check_driver(&mut RestartingWeighted::new(cfg), &space, s, g, &heur, &budget, 1.0)?;
         // The limit holds (expansions are counted over all iterations).
         let mut ara = AraStar::default();
-        let o = ara.search_anytime(&space, s, &Target(g), &heur, &budget, &mut Vec::new(), |_, _| {}).unwrap();
+        let o = ara.search_anytime(&space, SearchQuery::new(s, &Target(g), &heur).within(&budget), &mut Vec::new(), |_, _| {}).unwrap();
         prop_assert!(o.stats.expanded <= limit);
     }
 
@@ -196,8 +199,8 @@ proptest! {
         let mut warm = AraStar::default();
         for &goal in &goals {
             let heur = Octile::new(&space, goal);
-            let a = warm.run(&space, s, &Target(goal), &heur, &Budget::unlimited()).unwrap();
-            let b = AraStar::default().run(&space, s, &Target(goal), &heur, &Budget::unlimited()).unwrap();
+            let a = warm.run(&space, SearchQuery::new(s, &Target(goal), &heur)).unwrap();
+            let b = AraStar::default().run(&space, SearchQuery::new(s, &Target(goal), &heur)).unwrap();
             prop_assert_eq!(&a.path, &b.path);
             prop_assert_eq!(a.stats.expanded, b.stats.expanded);
             prop_assert_eq!(a.improvements.len(), b.improvements.len());
@@ -231,9 +234,7 @@ fn goal_predicate_with_several_goals() {
         .filter_map(|&g| oracle(&space, s, g))
         .fold(f64::INFINITY, f64::min);
     let mut ara = AraStar::default();
-    let r = ara
-        .run(&space, s, &is_goal, &h, &Budget::unlimited())
-        .unwrap();
+    let r = ara.run(&space, SearchQuery::new(s, &is_goal, &h)).unwrap();
     check_improvements(&r.improvements, opt, TOL).unwrap();
     let p = r.solution().unwrap();
     assert!(goals.contains(p.nodes.last().unwrap()));
@@ -279,7 +280,7 @@ fn seeded_sweep_of_tight_bounds() {
         };
         let driver = &mut ara[case % 2];
         let r = driver
-            .run(&space, s, &Target(g), &heur, &Budget::unlimited())
+            .run(&space, SearchQuery::new(s, &Target(g), &heur))
             .unwrap();
         check_improvements(&r.improvements, opt, TOL)
             .unwrap_or_else(|e| panic!("case {case}: {e}"));
@@ -329,7 +330,7 @@ proptest! {
         let heur = Octile::new(&space, g);
         let mut ara = AraStar::new(AnytimeConfig::new(EpsList::new(steps).unwrap()));
         let mut check = ReexpansionCheck { goal: Some(g), ..Default::default() };
-        ara.search_observed(&space, s, &Target(g), &heur, &Budget::unlimited(), &mut Vec::new(), |_, _| {}, &mut check).unwrap();
+        ara.search_observed(&space, SearchQuery::new(s, &Target(g), &heur), &mut Vec::new(), |_, _| {}, &mut check).unwrap();
         prop_assert_eq!(check.violations, 0, "{} of {} re-expansions without improvement", check.violations, check.reexpanded);
     }
 }

@@ -2,9 +2,10 @@
 
 use adfa_search_core::replan::{Replanner, SpliceTarget, Splicing};
 use adfa_search_core::{
-    AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, Engine, EpsList, Heuristic,
+    AnytimeConfig, AnytimeSearch, AraStar, DenseSpace, Engine, EpsList, Heuristic,
     HeuristicFactory, PathSearch, PetgraphSpace, Predecessors, RestartingWeighted, SearchError,
-    SearchParams, SearchSpace, Target, ZeroHeuristic, adapters, costs_agree, path_cost,
+    SearchParams, SearchQuery, SearchSpace, Target, ZeroHeuristic, adapters, costs_agree,
+    path_cost,
 };
 use petgraph::csr::Csr;
 use petgraph::graph::{DiGraph, NodeIndex, UnGraph};
@@ -170,7 +171,7 @@ proptest! {
         let h = |m: NodeIndex| dist(g[m], g[t]);
         let mut search = adfa_search_core::BestFirst::weighted(eps);
         let mut path = Vec::new();
-        let o = search.search_path(&space, s, &Target(t), &h, &Budget::unlimited(), &mut path).unwrap();
+        let o = search.search_path(&space, SearchQuery::new(s, &Target(t), &h), &mut path).unwrap();
         let opt = Engine::new().search(&space, s, &Target(t), &ZeroHeuristic, &SearchParams::astar()).unwrap();
         match (o.cost, opt.solution()) {
             (Some(c), Some(p)) => {
@@ -197,8 +198,8 @@ proptest! {
         let schedule = if fine { "3,2.5,2,1.5,1.25,1.1,1" } else { "2.5,1.5,1" };
         let cfg = AnytimeConfig::new(schedule.parse::<EpsList>().unwrap());
         let runs = [
-            AraStar::new(cfg.clone()).run(&space, s, &Target(t), &h, &Budget::unlimited()).unwrap(),
-            RestartingWeighted::new(cfg).run(&space, s, &Target(t), &h, &Budget::unlimited()).unwrap(),
+            AraStar::new(cfg.clone()).run(&space, SearchQuery::new(s, &Target(t), &h)).unwrap(),
+            RestartingWeighted::new(cfg).run(&space, SearchQuery::new(s, &Target(t), &h)).unwrap(),
         ];
         for r in runs {
             let Some(best) = opt.solution() else {

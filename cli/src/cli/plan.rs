@@ -17,7 +17,8 @@ use adfa_grid_maps::{
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace, Engine, Goal,
-    Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, SearchStatus, Target, ZeroHeuristic,
+    Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, SearchQuery, SearchStatus, Target,
+    ZeroHeuristic,
 };
 use clap::{Args, ValueEnum};
 use serde::Serialize;
@@ -449,10 +450,7 @@ where
             let mut list = Vec::new();
             let o = ara.search_anytime(
                 space,
-                start,
-                goal,
-                heuristic,
-                &m.budget,
+                SearchQuery::new(start, goal, heuristic).within(&m.budget),
                 &mut path,
                 |imp, _| {
                     list.push(ImprovementReport {

@@ -8,8 +8,8 @@ use adfa_grid_maps::{
     Cell, GridMap, GridSpace, LevelParams, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
 };
 use adfa_search_core::{
-    AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, Engine, EpsList, Goal, Heuristic,
-    Layered, SearchOutcome, SearchParams, SearchSpace, Target,
+    AnytimeConfig, AnytimeSearch, AraStar, DenseSpace, Engine, EpsList, Goal, Heuristic, Layered,
+    SearchOutcome, SearchParams, SearchQuery, SearchSpace, Target,
 };
 use serde::Serialize;
 use std::path::Path;
@@ -229,10 +229,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
     let mut steps = Vec::new();
     let o = ara.search_anytime(
         &fa_space,
-        start,
-        &Target(goal),
-        &h,
-        &Budget::unlimited(),
+        SearchQuery::new(start, &Target(goal), &h),
         &mut path,
         |imp, p| {
             steps.push(StepReport {

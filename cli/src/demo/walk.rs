@@ -16,10 +16,6 @@ use std::path::Path;
 /// DA* over the plain grid.
 type Da = Splicing<Cell, f64, BestFirst<Cell, f64>, MinF, OctileTo>;
 
-fn path_of(da: &Da) -> &[Cell] {
-    <Da as Replanner<GridSpace<'_, f64>>>::path(da)
-}
-
 /// Radius in cells of an appearing obstacle (on the real map).
 const BLOB_RADIUS: i64 = 2;
 /// A blob appears every this many ticks.
@@ -101,7 +97,7 @@ fn disc(grid: &GridMap, c: (u32, u32), r: i64, out: &mut Vec<Cell>) {
 
 /// Where the robot is on the replanner's path (its start after an update).
 fn robot_index(da: &Da, robot: Cell) -> usize {
-    path_of(da).iter().position(|&c| c == robot).unwrap_or(0)
+    da.path().iter().position(|&c| c == robot).unwrap_or(0)
 }
 
 fn action_name(a: ReplanAction) -> &'static str {
@@ -149,7 +145,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             break;
         }
         report.ticks = tick + 1;
-        let path = path_of(&da);
+        let path = da.path();
         if path.len() <= pos + 1 {
             break;
         }
@@ -221,7 +217,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             if out.relay != Some(robot) {
                 splice = Some(SpliceShot {
                     before,
-                    after: path_of(&da).iter().map(|&c| grid.xy(c)).collect(),
+                    after: da.path().iter().map(|&c| grid.xy(c)).collect(),
                     relay: r,
                     robot: grid.xy(robot),
                     blob: on_raw.iter().map(|&c| grid.xy(c)).collect(),
@@ -235,7 +231,7 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup, cfg: &DemoConfig) -> Result<Walk
             relay,
             expansions: out.stats.expanded,
         });
-        if path_of(&da).is_empty() {
+        if da.path().is_empty() {
             break;
         }
     }

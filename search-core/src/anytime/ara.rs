@@ -1,14 +1,12 @@
 //! [`AraStar`]: ARA* (Likhachev, Gordon & Thrun 2004) on the reusable engine.
 
+use super::driver::{AnytimeDriver, Repairing};
 use super::schedule::validate_into;
-use super::{
-    AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeSearch, Improvement, lower_bound_ratio,
-    walked_cost,
-};
+use super::{AnytimeEnd, AnytimeOutcome, AnytimeSearch, Improvement, lower_bound_ratio};
 use crate::engine::LoopEnd;
 use crate::{
-    Budget, BudgetLimit, ClosedPolicy, Cost, DenseSpace, Engine, Goal, Heuristic, Observer,
-    PathSearch, SearchError, SearchOutcome, SearchParams, SearchStats, SearchStatus,
+    Budget, BudgetLimit, ClosedPolicy, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError,
+    SearchParams, SearchQuery, SearchStats, SearchStatus, path_cost,
 };
 use std::time::Instant;
 
@@ -42,7 +40,7 @@ use std::time::Instant;
 /// goal's `g` when parents improved after the goal was reached.
 ///
 /// ```
-/// use adfa_search_core::{AnytimeSearch, AraStar, Budget, HashIndexed, SearchSpace, Target};
+/// use adfa_search_core::{AnytimeSearch, AraStar, HashIndexed, SearchQuery, SearchSpace, Target};
 /// /// A 6×6 open 4-connected grid.
 /// struct Open;
 /// impl SearchSpace for Open {
@@ -57,45 +55,12 @@ use std::time::Instant;
 /// }
 /// let h = |(x, y): (i32, i32)| 10 * ((5 - x).abs() + (5 - y).abs()) as u32;
 /// let mut ara = AraStar::default();
-/// let r = ara.run(&HashIndexed::new(Open), (0, 0), &Target((5, 5)), &h, &Budget::unlimited()).unwrap();
+/// let r = ara.run(&HashIndexed::new(Open), SearchQuery::new((0, 0), &Target((5, 5)), &h)).unwrap();
 /// assert_eq!(r.solution().unwrap().cost, 100);
 /// assert_eq!(r.bound, 1.0);
 /// assert!(r.improvements.iter().all(|i| i.bound <= i.eps));
 /// ```
-#[derive(Debug)]
-pub struct AraStar<N, C: Cost> {
-    /// The kept engine (reused across queries).
-    pub engine: Engine<N, C>,
-    /// Schedule and deadline policy.
-    pub config: AnytimeConfig,
-    steps: Vec<f64>,
-    candidate: Vec<N>,
-    improvements: Vec<Improvement<C>>,
-}
-
-impl<N: Copy + core::fmt::Debug, C: Cost> Default for AraStar<N, C> {
-    fn default() -> Self {
-        AraStar::new(AnytimeConfig::default())
-    }
-}
-
-impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
-    /// An ARA* driver with `config`.
-    pub fn new(config: AnytimeConfig) -> Self {
-        AraStar {
-            engine: Engine::new(),
-            config,
-            steps: Vec::new(),
-            candidate: Vec::new(),
-            improvements: Vec::new(),
-        }
-    }
-
-    /// The improvements of the last search, in order.
-    pub fn improvements(&self) -> &[Improvement<C>] {
-        &self.improvements
-    }
-}
+pub type AraStar<N, C> = AnytimeDriver<N, C, Repairing>;
 
 /// Whether the expansion limit is used up.
 fn out_of_expansions(budget: &Budget, stats: &SearchStats) -> bool {
@@ -108,14 +73,10 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
     ///
     /// # Errors
     /// As [`AnytimeSearch::search_anytime`].
-    #[allow(clippy::too_many_arguments)]
     pub fn search_observed<S, G, H, F, O>(
         &mut self,
         space: &S,
-        start: N,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, N, G, H>,
         path: &mut Vec<N>,
         mut on_improvement: F,
         observer: &mut O,
@@ -127,6 +88,12 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
         F: FnMut(&Improvement<C>, &[N]),
         O: Observer<N, C>,
     {
+        let SearchQuery {
+            start,
+            goal,
+            heuristic,
+            budget,
+        } = query;
         let t0 = Instant::now();
         // One deadline for the whole run, shared by every ε iteration.
         let budget = &budget.resolve_at(t0);
@@ -179,7 +146,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
                     goal_slot = Some(slot);
                     done_eps = eps;
                     eng.write_path(space, slot, &mut self.candidate);
-                    let c = walked_cost(space, &self.candidate).unwrap_or(eng.g(slot));
+                    let c = path_cost(space, &self.candidate).unwrap_or(eng.g(slot));
                     let better = incumbent.is_none_or(|b| c < b);
                     if better {
                         core::mem::swap(path, &mut self.candidate);
@@ -263,7 +230,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
             (None, AnytimeEnd::Budget(limit)) => {
                 if let Some((_, slot)) = best {
                     eng.write_path(space, slot, path);
-                    cost = Some(walked_cost(space, path).unwrap_or(eng.g(slot)));
+                    cost = Some(path_cost(space, path).unwrap_or(eng.g(slot)));
                 }
                 SearchStatus::BudgetExhausted(limit)
             }
@@ -290,10 +257,7 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
     fn search_anytime<G, H, F>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
         on_improvement: F,
     ) -> Result<AnytimeOutcome<S::Node, S::Cost>, SearchError>
@@ -302,39 +266,10 @@ impl<S: DenseSpace> AnytimeSearch<S> for AraStar<S::Node, S::Cost> {
         H: Heuristic<S::Node, S::Cost>,
         F: FnMut(&Improvement<S::Cost>, &[S::Node]),
     {
-        self.search_observed(
-            space,
-            start,
-            goal,
-            heuristic,
-            budget,
-            path,
-            on_improvement,
-            &mut (),
-        )
+        self.search_observed(space, query, path, on_improvement, &mut ())
     }
 
     fn improvements(&self) -> &[Improvement<S::Cost>] {
         &self.improvements
-    }
-}
-
-impl<S: DenseSpace> PathSearch<S> for AraStar<S::Node, S::Cost> {
-    /// The whole anytime run under `budget`; the outcome's bound is the proven one.
-    fn search_path<G, H>(
-        &mut self,
-        space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
-        path: &mut Vec<S::Node>,
-    ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
-    where
-        G: Goal<S::Node> + ?Sized,
-        H: Heuristic<S::Node, S::Cost>,
-    {
-        self.search_anytime(space, start, goal, heuristic, budget, path, |_, _| {})
-            .map(Into::into)
     }
 }

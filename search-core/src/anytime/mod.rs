@@ -9,6 +9,8 @@
 //!   budget can be reused for every query.
 //! - [`AraStar`]: ARA*, reusing the previous iteration (inconsistent nodes carried over).
 //! - [`RestartingWeighted`]: weighted A* restarted at each ε, the reference.
+//! - [`AnytimeDriver`]: the state both keep (engine, configuration, run buffers); the two are
+//!   its [`Repairing`] and [`Restarting`] modes.
 //! - [`AnytimeSearch`]: the interface both implement, with a callback per [`Improvement`];
 //!   both also implement [`PathSearch`](crate::PathSearch), so a replanner runs them like A*
 //!   (ADFA* = splicing replanner ∘ [`AraStar`]).
@@ -29,7 +31,7 @@
 //! several times cheaper (the `anytime_measure` tests print the figures).
 //!
 //! ```
-//! use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, HashIndexed, SearchSpace, Target};
+//! use adfa_search_core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, HashIndexed, SearchQuery, SearchSpace, Target};
 //! use std::time::Duration;
 //! struct Line;
 //! impl SearchSpace for Line {
@@ -44,19 +46,23 @@
 //! let mut seen = Vec::new();
 //! let budget = Budget::unlimited().with_time_limit(Duration::from_secs(5));
 //! let o = ara
-//!     .search_anytime(&space, 0, &Target(9), &h, &budget, &mut path, |imp, p| seen.push((imp.cost, p.len())))
+//!     .search_anytime(&space, SearchQuery::new(0, &Target(9), &h).within(&budget), &mut path, |imp, p| {
+//!         seen.push((imp.cost, p.len()))
+//!     })
 //!     .unwrap();
 //! assert_eq!(seen[0], (9, 10));
 //! assert_eq!((o.cost, o.bound), (Some(9), 1.0));
 //!
 //! // A past deadline: no solution, no hang, no panic.
 //! let late = Budget::unlimited().with_time_limit(Duration::ZERO);
-//! let o = ara.search_anytime(&space, 0, &Target(9), &h, &late, &mut path, |_, _| {}).unwrap();
+//! let q = SearchQuery::new(0, &Target(9), &h).within(&late);
+//! let o = ara.search_anytime(&space, q, &mut path, |_, _| {}).unwrap();
 //! assert!(!o.status.is_found());
 //! ```
 
 mod ara;
 mod config;
+mod driver;
 mod report;
 mod restart;
 mod reuse;
@@ -64,11 +70,12 @@ mod schedule;
 
 pub use ara::AraStar;
 pub use config::AnytimeConfig;
+pub use driver::{AnytimeDriver, Repairing, Restarting};
 pub use report::{AnytimeEnd, AnytimeOutcome, AnytimeResult, Improvement};
 pub use restart::RestartingWeighted;
 pub use schedule::{EpsDecrement, EpsList, EpsSchedule, MAX_SCHEDULE_STEPS, PaperSchedule};
 
-use crate::{Budget, Cost, DenseSpace, Goal, Heuristic, Path, SearchError, SearchSpace};
+use crate::{Cost, DenseSpace, Goal, Heuristic, Path, SearchError, SearchQuery};
 
 /// An anytime search: runs a schedule of ε under a budget, reporting every improvement.
 pub trait AnytimeSearch<S: DenseSpace> {
@@ -79,14 +86,10 @@ pub trait AnytimeSearch<S: DenseSpace> {
     /// # Errors
     /// [`SearchError::InvalidSchedule`] for a bad schedule, and the engine's errors (invalid
     /// start, invalid edge cost, index out of bounds, too many nodes).
-    #[allow(clippy::too_many_arguments)]
     fn search_anytime<G, H, F>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
         on_improvement: F,
     ) -> Result<AnytimeOutcome<S::Node, S::Cost>, SearchError>
@@ -105,18 +108,14 @@ pub trait AnytimeSearch<S: DenseSpace> {
     fn run<G, H>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, S::Node, G, H>,
     ) -> Result<AnytimeResult<S::Node, S::Cost>, SearchError>
     where
         G: Goal<S::Node> + ?Sized,
         H: Heuristic<S::Node, S::Cost>,
     {
         let mut nodes = Vec::new();
-        let o =
-            self.search_anytime(space, start, goal, heuristic, budget, &mut nodes, |_, _| {})?;
+        let o = self.search_anytime(space, query, &mut nodes, |_, _| {})?;
         Ok(AnytimeResult {
             status: o.status,
             end: o.end,
@@ -127,15 +126,6 @@ pub trait AnytimeSearch<S: DenseSpace> {
             stats: o.stats,
         })
     }
-}
-
-/// The cost of walking `nodes` edge by edge (`None` if an edge is missing).
-pub(crate) fn walked_cost<S: SearchSpace>(space: &S, nodes: &[S::Node]) -> Option<S::Cost> {
-    let mut total = <S::Cost as num_traits::Zero>::zero();
-    for w in nodes.windows(2) {
-        total = total.add_saturating(space.edge_cost(w[0], w[1])?);
-    }
-    Some(total)
 }
 
 /// `cost / lb`, the bound a lower bound `lb` on the optimal cost proves (1 when nothing is

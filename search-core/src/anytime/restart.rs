@@ -1,10 +1,11 @@
 //! [`RestartingWeighted`]: weighted A* from scratch at every ε (the reference ARA* must beat).
 
+use super::driver::{AnytimeDriver, Restarting};
 use super::schedule::validate_into;
-use super::{AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeSearch, Improvement};
+use super::{AnytimeEnd, AnytimeOutcome, AnytimeSearch, Improvement};
 use crate::{
-    Budget, BudgetLimit, ClosedPolicy, Cost, DenseSpace, Engine, Goal, Heuristic, PathSearch,
-    SearchError, SearchOutcome, SearchParams, SearchStats, SearchStatus,
+    BudgetLimit, ClosedPolicy, DenseSpace, Goal, Heuristic, SearchError, SearchParams, SearchQuery,
+    SearchStats, SearchStatus,
 };
 use std::time::Instant;
 
@@ -14,7 +15,7 @@ use std::time::Instant;
 /// budget, deadline policy and reports as [`AraStar`](crate::AraStar).
 ///
 /// ```
-/// use adfa_search_core::{AnytimeSearch, Budget, HashIndexed, RestartingWeighted, SearchSpace, Target};
+/// use adfa_search_core::{AnytimeSearch, HashIndexed, SearchQuery, RestartingWeighted, SearchSpace, Target};
 /// struct Line;
 /// impl SearchSpace for Line {
 ///     type Node = i64;
@@ -22,53 +23,19 @@ use std::time::Instant;
 ///     fn successors(&self, n: i64, out: &mut Vec<(i64, u32)>) { out.push((n + 1, 1)); }
 /// }
 /// let mut restart = RestartingWeighted::default();
-/// let r = restart.run(&HashIndexed::new(Line), 0, &Target(4), &|n: i64| (4 - n) as u32, &Budget::unlimited()).unwrap();
+/// let h = |n: i64| (4 - n) as u32;
+/// let r = restart.run(&HashIndexed::new(Line), SearchQuery::new(0, &Target(4), &h)).unwrap();
+
 /// assert_eq!((r.solution().unwrap().cost, r.bound), (4, 1.0));
 /// assert_eq!(r.improvements.len(), 3); // one per step: the bound tightens each time
 /// ```
-#[derive(Debug)]
-pub struct RestartingWeighted<N, C: Cost> {
-    /// The kept engine (reused across runs and queries).
-    pub engine: Engine<N, C>,
-    /// Schedule and deadline policy.
-    pub config: AnytimeConfig,
-    steps: Vec<f64>,
-    candidate: Vec<N>,
-    improvements: Vec<Improvement<C>>,
-}
-
-impl<N: Copy + core::fmt::Debug, C: Cost> Default for RestartingWeighted<N, C> {
-    fn default() -> Self {
-        RestartingWeighted::new(AnytimeConfig::default())
-    }
-}
-
-impl<N: Copy + core::fmt::Debug, C: Cost> RestartingWeighted<N, C> {
-    /// A restarting driver with `config`.
-    pub fn new(config: AnytimeConfig) -> Self {
-        RestartingWeighted {
-            engine: Engine::new(),
-            config,
-            steps: Vec::new(),
-            candidate: Vec::new(),
-            improvements: Vec::new(),
-        }
-    }
-
-    /// The improvements of the last search, in order.
-    pub fn improvements(&self) -> &[Improvement<C>] {
-        &self.improvements
-    }
-}
+pub type RestartingWeighted<N, C> = AnytimeDriver<N, C, Restarting>;
 
 impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {
     fn search_anytime<G, H, F>(
         &mut self,
         space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
+        query: SearchQuery<'_, S::Node, G, H>,
         path: &mut Vec<S::Node>,
         mut on_improvement: F,
     ) -> Result<AnytimeOutcome<S::Node, S::Cost>, SearchError>
@@ -79,7 +46,7 @@ impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {
     {
         let t0 = Instant::now();
         // One deadline for the whole run, shared by every ε step.
-        let budget = &budget.resolve_at(t0);
+        let budget = &query.budget.resolve_at(t0);
         path.clear();
         self.improvements.clear();
         validate_into(&*self.config.schedule, &mut self.steps)?;
@@ -112,9 +79,9 @@ impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {
                 .map(|m| m.saturating_sub(stats.expanded));
             let o = self.engine.search_into(
                 space,
-                start,
-                goal,
-                heuristic,
+                query.start,
+                query.goal,
+                query.heuristic,
                 &params,
                 &mut self.candidate,
                 &mut (),
@@ -188,25 +155,5 @@ impl<S: DenseSpace> AnytimeSearch<S> for RestartingWeighted<S::Node, S::Cost> {
 
     fn improvements(&self) -> &[Improvement<S::Cost>] {
         &self.improvements
-    }
-}
-
-impl<S: DenseSpace> PathSearch<S> for RestartingWeighted<S::Node, S::Cost> {
-    /// The whole restarting run under `budget`.
-    fn search_path<G, H>(
-        &mut self,
-        space: &S,
-        start: S::Node,
-        goal: &G,
-        heuristic: &H,
-        budget: &Budget,
-        path: &mut Vec<S::Node>,
-    ) -> Result<SearchOutcome<S::Node, S::Cost>, SearchError>
-    where
-        G: Goal<S::Node> + ?Sized,
-        H: Heuristic<S::Node, S::Cost>,
-    {
-        self.search_anytime(space, start, goal, heuristic, budget, path, |_, _| {})
-            .map(Into::into)
     }
 }

@@ -104,7 +104,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
 
 #[cfg(test)]
 mod tests {
-    use crate::{AnytimeSearch, AraStar, Budget, DenseSpace, SearchSpace, Target};
+    use crate::{AnytimeSearch, AraStar, DenseSpace, SearchQuery, SearchSpace, Target};
 
     /// A 16×16 8-connected grid with a wall, costs 10/14 (no corner rule needed here).
     struct Grid;
@@ -151,7 +151,7 @@ mod tests {
         };
         let mut fresh = AraStar::default();
         let want = fresh
-            .run(&Grid, (0, 0), &Target(goal), &h, &Budget::unlimited())
+            .run(&Grid, SearchQuery::new((0, 0), &Target(goal), &h))
             .unwrap();
         assert!(
             want.improvements.len() >= 2,
@@ -161,13 +161,13 @@ mod tests {
             // Every begin_query / begin_iteration adds 2: land the wrap on every step.
             // (Stamps only grow: jump forward from a used engine, never back.)
             let mut warm = AraStar::default();
-            warm.run(&Grid, (3, 5), &Target(goal), &h, &Budget::unlimited())
+            warm.run(&Grid, SearchQuery::new((3, 5), &Target(goal), &h))
                 .unwrap();
             warm.engine.current = u32::MAX - offset;
             warm.engine.query_base = warm.engine.current;
             for _ in 0..3 {
                 let got = warm
-                    .run(&Grid, (0, 0), &Target(goal), &h, &Budget::unlimited())
+                    .run(&Grid, SearchQuery::new((0, 0), &Target(goal), &h))
                     .unwrap();
                 assert_eq!(got.path, want.path, "offset {offset}");
                 assert_eq!(got.stats.expanded, want.stats.expanded, "offset {offset}");

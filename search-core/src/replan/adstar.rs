@@ -2,7 +2,10 @@
 
 use super::keyed_heap::KeyedHeap;
 use super::marks::Marks;
-use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
+use super::{
+    HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner, check_plan, check_robot,
+};
+
 use crate::anytime::MAX_SCHEDULE_STEPS;
 use crate::{
     Budget, BudgetLimit, Cost, DenseSpace, EpsList, EpsSchedule, Heuristic, Predecessors,
@@ -718,13 +721,8 @@ where
         if bound > u32::MAX as usize - 1 {
             return Err(SearchError::TooManyNodes(bound).into());
         }
+        check_plan(space, start, goal)?;
         let gi = space.index(goal);
-        if gi >= bound {
-            return Err(ReplanError::InvalidGoal(format!("{goal:?}")));
-        }
-        if space.index(start) >= bound || !space.is_valid_node(start) {
-            return Err(ReplanError::InvalidRobot(format!("{start:?}")));
-        }
         let inf = S::Cost::max_value();
         self.bound = bound;
         self.g.clear();
@@ -774,9 +772,7 @@ where
                 now: space.node_bound(),
             });
         }
-        if space.index(robot) >= self.bound || !space.is_valid_node(robot) {
-            return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
-        }
+        check_robot(space, robot)?;
         // Check every changed node before touching any state.
         for &v in changed {
             let vi = space.index(v);
@@ -838,6 +834,18 @@ where
     }
 
     fn goal(&self) -> Option<S::Node> {
+        self.goal
+    }
+}
+
+impl<N: Copy, C: Cost, F> AdStar<N, C, F> {
+    /// The current path (as [`Replanner::path`], without naming the space type).
+    pub fn path(&self) -> &[N] {
+        &self.path
+    }
+
+    /// The goal of the current plan (as [`Replanner::goal`], without naming the space type).
+    pub fn goal(&self) -> Option<N> {
         self.goal
     }
 }

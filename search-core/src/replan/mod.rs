@@ -101,8 +101,41 @@ pub use relay::{
 pub use scratch::FromScratch;
 pub use splice::{SpliceTarget, Splicing, SuffixShortcut};
 
-use crate::{Heuristic, SearchError, SearchSpace, SearchStats, SearchStatus};
+use crate::{DenseSpace, Heuristic, SearchError, SearchSpace, SearchStats, SearchStatus};
 use thiserror::Error;
+
+/// Checks the arguments of [`Replanner::plan`]: the goal inside the space, the start a valid
+/// node.
+pub(crate) fn check_plan<S: DenseSpace>(
+    space: &S,
+    start: S::Node,
+    goal: S::Node,
+) -> Result<(), ReplanError> {
+    if space.index(goal) >= space.node_bound() {
+        return Err(ReplanError::InvalidGoal(format!("{goal:?}")));
+    }
+    check_robot(space, start)
+}
+
+/// Checks the robot's node: inside the space and valid.
+pub(crate) fn check_robot<S: DenseSpace>(space: &S, robot: S::Node) -> Result<(), ReplanError> {
+    if space.index(robot) >= space.node_bound() || !space.is_valid_node(robot) {
+        return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
+    }
+    Ok(())
+}
+
+/// Checks the arguments of [`Replanner::update`] (planned, the robot valid) and returns the
+/// goal.
+pub(crate) fn check_update<S: DenseSpace>(
+    goal: Option<S::Node>,
+    space: &S,
+    robot: S::Node,
+) -> Result<S::Node, ReplanError> {
+    let goal = goal.ok_or(ReplanError::NotPlanned)?;
+    check_robot(space, robot)?;
+    Ok(goal)
+}
 
 /// Builds the heuristic toward a node: the goal for forward searches, the robot's cell for
 /// D* Lite's backward search (which therefore needs a symmetric estimate, as every grid

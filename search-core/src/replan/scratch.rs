@@ -1,8 +1,11 @@
 //! [`FromScratch`]: a fresh search from the robot on every update, the honest reference.
 
-use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
+use super::{
+    HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner, check_plan, check_update,
+};
 use crate::{
-    BestFirst, Budget, Cost, DenseSpace, PathSearch, SearchSpace, SearchStatus, Target, path_cost,
+    BestFirst, Budget, Cost, DenseSpace, PathSearch, SearchQuery, SearchSpace, SearchStatus,
+    Target, path_cost,
 };
 
 /// Replans from scratch: every [`update`](Replanner::update) runs the inner search from the
@@ -51,6 +54,18 @@ impl<N, P, F> FromScratch<N, P, F> {
         self.budget = budget;
         self
     }
+
+    /// The current path (as [`Replanner::path`], without naming the space type).
+    pub fn path(&self) -> &[N] {
+        &self.path
+    }
+}
+
+impl<N: Copy, P, F> FromScratch<N, P, F> {
+    /// The goal of the current plan (as [`Replanner::goal`], without naming the space type).
+    pub fn goal(&self) -> Option<N> {
+        self.goal
+    }
 }
 
 impl<N: Copy + Eq + core::hash::Hash + core::fmt::Debug, P, F> FromScratch<N, P, F> {
@@ -91,9 +106,10 @@ impl<N: Copy + Eq + core::hash::Hash + core::fmt::Debug, P, F> FromScratch<N, P,
         }
         let h = self.heuristics.toward(space, goal);
         let budget = self.budget.resolve();
-        let o =
-            self.search
-                .search_path(space, from, &Target(goal), &h, &budget, &mut self.piece)?;
+        let target = Target(goal);
+        let query = SearchQuery::new(from, &target, &h).within(&budget);
+
+        let o = self.search.search_path(space, query, &mut self.piece)?;
         if let SearchStatus::BudgetExhausted(_) = o.status {
             self.path.truncate(keep);
             let complete = keep > 0 && self.path.last() == Some(&goal);
@@ -139,12 +155,7 @@ where
         start: S::Node,
         goal: S::Node,
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
-        if space.index(goal) >= space.node_bound() {
-            return Err(ReplanError::InvalidGoal(format!("{goal:?}")));
-        }
-        if !space.is_valid_node(start) {
-            return Err(ReplanError::InvalidRobot(format!("{start:?}")));
-        }
+        check_plan(space, start, goal)?;
         self.goal = Some(goal);
         self.path.clear();
         self.search_from(space, start, goal, 0)
@@ -156,11 +167,9 @@ where
         robot: S::Node,
         _changed: &[S::Node],
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
-        let goal = self.goal.ok_or(ReplanError::NotPlanned)?;
-        if !space.is_valid_node(robot) {
-            return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
-        }
+        let goal = check_update(self.goal, space, robot)?;
         let keep = self.valid_prefix(space, robot);
+
         self.search_from(space, robot, goal, keep)
     }
 

@@ -2,12 +2,13 @@
 
 use super::marks::Marks;
 use super::relay::{MinF, RelayCandidate, RelayPolicy, SecondDifference, TurningRule};
-use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
-use crate::{
-    BestFirst, Budget, BudgetLimit, Cost, DenseSpace, Heuristic, PathSearch, SearchSpace,
-    SearchStats, SearchStatus, Target, costs_agree,
+use super::{
+    HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner, check_plan, check_update,
 };
-use num_traits::Zero;
+use crate::{
+    BestFirst, Budget, BudgetLimit, Cost, DenseSpace, Heuristic, PathSearch, SearchOutcome,
+    SearchQuery, SearchSpace, SearchStats, SearchStatus, Target, costs_agree,
+};
 
 /// Where a spliced search from the relay point ends.
 #[derive(Copy, Clone, PartialEq, Eq, Debug, Hash, Default)]
@@ -148,6 +149,14 @@ pub struct Splicing<N, C, P, R, F, T = SecondDifference> {
     /// Whether a node whose entering edge became more expensive counts as invalid (default
     /// `true`; with `false` such paths are kept and merely re-costed).
     pub invalidate_on_cost_increase: bool,
+    /// The goal, the path and the buffers every call reuses (the fields above are settings).
+    held: Held<N, C>,
+}
+
+/// What a splicing replanner keeps between calls: the goal, the path with its step costs and
+/// turning marks, and the scratch buffers of the searches and splices.
+#[derive(Debug)]
+struct Held<N, C> {
     goal: Option<N>,
     path: Vec<N>,
     /// `step[i]`: cost of the edge `path[i-1] → path[i]` when it was last validated; `step[0] = 0`.
@@ -160,6 +169,24 @@ pub struct Splicing<N, C, P, R, F, T = SecondDifference> {
     h_buf: Vec<C>,
     to_go: Vec<C>,
     candidates: Vec<RelayCandidate<C>>,
+}
+
+impl<N, C> Default for Held<N, C> {
+    fn default() -> Self {
+        Held {
+            goal: None,
+            path: Vec::new(),
+            step: Vec::new(),
+            turning: Vec::new(),
+            marks: Marks::default(),
+            piece: Vec::new(),
+            joined: Vec::new(),
+            g_buf: Vec::new(),
+            h_buf: Vec::new(),
+            to_go: Vec::new(),
+            candidates: Vec::new(),
+        }
+    }
 }
 
 impl<N: Copy + core::fmt::Debug, C: Cost, F> Splicing<N, C, BestFirst<N, C>, MinF, F> {
@@ -181,17 +208,7 @@ impl<N, C, P, R, F> Splicing<N, C, P, R, F> {
             target: SpliceTarget::Goal,
             budget: Budget::unlimited(),
             invalidate_on_cost_increase: true,
-            goal: None,
-            path: Vec::new(),
-            step: Vec::new(),
-            turning: Vec::new(),
-            marks: Marks::default(),
-            piece: Vec::new(),
-            joined: Vec::new(),
-            g_buf: Vec::new(),
-            h_buf: Vec::new(),
-            to_go: Vec::new(),
-            candidates: Vec::new(),
+            held: Held::default(),
         }
     }
 }
@@ -208,17 +225,7 @@ impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T> {
             target: self.target,
             budget: self.budget,
             invalidate_on_cost_increase: self.invalidate_on_cost_increase,
-            goal: self.goal,
-            path: self.path,
-            step: self.step,
-            turning: self.turning,
-            marks: self.marks,
-            piece: self.piece,
-            joined: self.joined,
-            g_buf: self.g_buf,
-            h_buf: self.h_buf,
-            to_go: self.to_go,
-            candidates: self.candidates,
+            held: self.held,
         }
     }
 
@@ -237,36 +244,118 @@ impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T> {
 
     /// Turning-point marks (eq. 2) of the current path, one per node.
     pub fn turning_marks(&self) -> &[bool] {
-        &self.turning
+        &self.held.turning
+    }
+
+    /// The current path (as [`Replanner::path`], without naming the space type).
+    pub fn path(&self) -> &[N] {
+        &self.held.path
     }
 }
 
-/// The outcome of a successful splice (spliced paths carry no suboptimality bound).
-fn spliced<N, C>(
-    target: SpliceTarget,
-    cost: C,
-    relay: N,
+impl<N: Copy, C, P, R, F, T> Splicing<N, C, P, R, F, T> {
+    /// The goal of the current plan (as [`Replanner::goal`], without naming the space type).
+    pub fn goal(&self) -> Option<N> {
+        self.held.goal
+    }
+}
+
+/// The work of one call so far: the searches run and their summed counters.
+#[derive(Copy, Clone, Debug, Default)]
+struct Work {
     stats: SearchStats,
     searches: u32,
-) -> ReplanOutcome<N, C> {
-    ReplanOutcome {
-        status: SearchStatus::Found,
-        action: ReplanAction::Spliced { target },
-        cost: Some(cost),
-        relay: Some(relay),
-        bound: f64::INFINITY,
-        stats,
-        searches,
+}
+
+impl Work {
+    /// Counts one more search.
+    fn add(&mut self, stats: &SearchStats) {
+        self.stats.accumulate(stats);
+        self.searches += 1;
+    }
+
+    /// An outcome without a path, carrying this work.
+    fn outcome<N, C>(self, status: SearchStatus, action: ReplanAction) -> ReplanOutcome<N, C> {
+        let mut out = ReplanOutcome::empty(status, action);
+        out.stats = self.stats;
+        out.searches = self.searches;
+        out
+    }
+
+    /// The outcome of a successful splice (spliced paths carry no suboptimality bound).
+    fn spliced<N, C>(self, target: SpliceTarget, cost: C, relay: N) -> ReplanOutcome<N, C> {
+        let mut out = self.outcome(SearchStatus::Found, ReplanAction::Spliced { target });
+        out.cost = Some(cost);
+        out.relay = Some(relay);
+        out
     }
 }
 
-/// Result of validating the remaining path.
-struct Validation {
-    first_invalid: Option<usize>,
-    last_invalid: usize,
+/// One `plan`/`update` call: the goal, heuristic and resolved budget shared by every inner
+/// search, and the work done so far.
+struct Call<'c, N, H> {
+    goal: Target<N>,
+    heuristic: &'c H,
+    budget: &'c Budget,
+    work: Work,
 }
 
-impl<N, C, P, R, F, T> Splicing<N, C, P, R, F, T>
+impl<'c, N: Copy, H> Call<'c, N, H> {
+    fn new(goal: N, heuristic: &'c H, budget: &'c Budget) -> Self {
+        Call {
+            goal: Target(goal),
+            heuristic,
+            budget,
+            work: Work::default(),
+        }
+    }
+
+    fn goal(&self) -> N {
+        self.goal.0
+    }
+
+    /// A query from `start` to any node of `goal`, under the call's heuristic and budget.
+    fn query<'q, G: ?Sized>(&'q self, start: N, goal: &'q G) -> SearchQuery<'q, N, G, H> {
+        SearchQuery::new(start, goal, self.heuristic).within(self.budget)
+    }
+
+    /// A query from `start` to the goal.
+    fn to_goal(&self, start: N) -> SearchQuery<'_, N, Target<N>, H> {
+        self.query(start, &self.goal)
+    }
+}
+
+/// Where the remaining path is broken (indices into it).
+#[derive(Copy, Clone, Debug)]
+struct Cut {
+    /// The first invalid node (the path's length when only its end is missing).
+    first: usize,
+    /// The last invalid node: the valid suffix starts after it.
+    last: usize,
+}
+
+/// The relay point a splice starts from.
+#[derive(Copy, Clone, Debug)]
+struct Relay<N> {
+    /// Its index on the path.
+    index: usize,
+    /// Its node.
+    node: N,
+    /// Where the path is broken.
+    cut: Cut,
+}
+
+/// How one splice attempt ended.
+enum Attempt<N, C> {
+    /// The call is over with this outcome (spliced, or out of budget with the prefix kept).
+    Done(ReplanOutcome<N, C>),
+    /// The search proved the goal unreachable from the relay.
+    Unreachable,
+    /// Nothing usable came out (a piece that did not rejoin, a missing edge): try on.
+    Failed,
+}
+
+impl<N, C> Held<N, C>
 where
     N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
     C: Cost,
@@ -277,15 +366,34 @@ where
         self.turning.clear();
     }
 
-    /// Validates the path on `space`, refreshing the step costs of valid edges.
-    fn validate<S: DenseSpace<Node = N, Cost = C>>(&mut self, space: &S) -> Validation {
-        let mut first_invalid = None;
-        let mut last_invalid = 0;
+    /// Drops the travelled prefix up to `robot`, re-basing `g` there (eq. 3); `false` when
+    /// the robot is not on the path.
+    fn drop_travelled(&mut self, robot: N) -> bool {
+        let Some(r) = self.path.iter().position(|&n| n == robot) else {
+            return false;
+        };
+        self.path.drain(..r);
+        self.step.drain(..r);
+        self.turning.drain(..r);
+        self.step[0] = C::zero();
+        true
+    }
+
+    /// Validates the path on `space`, refreshing the step costs of valid edges: `None` when
+    /// nothing is invalid and the path reaches `goal`. A path stopping short of the goal
+    /// (kept when an earlier call ran out of budget) is invalid past its end, and has no
+    /// suffix to rejoin.
+    fn validate<S>(&mut self, space: &S, goal: N, on_cost_increase: bool) -> Option<Cut>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+    {
+        let mut first = None;
+        let mut last = 0;
         for i in 1..self.path.len() {
-            let ok = if space.is_valid_node(self.path[i]) {
-                match space.edge_cost(self.path[i - 1], self.path[i]) {
+            let ok = space.is_valid_node(self.path[i])
+                && match space.edge_cost(self.path[i - 1], self.path[i]) {
                     Some(c) => {
-                        let worse = self.invalidate_on_cost_increase
+                        let worse = on_cost_increase
                             && c > self.step[i]
                             && !costs_agree(c, self.step[i], 1e-12);
                         if !worse {
@@ -294,24 +402,33 @@ where
                         !worse
                     }
                     None => false,
-                }
-            } else {
-                false
-            };
+                };
             if !ok {
-                first_invalid.get_or_insert(i);
-                last_invalid = i;
+                first.get_or_insert(i);
+                last = i;
             }
         }
-        Validation {
-            first_invalid,
-            last_invalid,
+        let len = self.path.len();
+        match first {
+            _ if self.path.last() != Some(&goal) => Some(Cut {
+                first: first.unwrap_or(len),
+                last: len - 1,
+            }),
+            Some(first) => Some(Cut { first, last }),
+            None => None,
         }
     }
 
-    /// Installs `nodes` (a connected walk on `space`) as the path: cuts loops, costs every
-    /// edge and marks the turning points. Returns the cost, or `None` if an edge is missing.
-    fn install<S, H>(&mut self, space: &S, heuristic: &H, from_joined: bool) -> Option<C>
+    /// Installs the piece (or, with `from_joined`, the joined walk) as the path: cuts loops,
+    /// costs every edge and marks the turning points. Returns the cost, or `None` if an edge
+    /// is missing.
+    fn install<S, H, T>(
+        &mut self,
+        space: &S,
+        heuristic: &H,
+        from_joined: bool,
+        turning_rule: &T,
+    ) -> Option<C>
     where
         S: DenseSpace<Node = N, Cost = C>,
         H: Heuristic<N, C>,
@@ -357,7 +474,7 @@ where
             self.g_buf.push(g);
             self.h_buf.push(heuristic.estimate(n));
         }
-        self.turning_rule.mark(
+        turning_rule.mark(
             space,
             &self.path,
             &self.g_buf,
@@ -367,7 +484,8 @@ where
         Some(g)
     }
 
-    fn path_cost_now(&self) -> C {
+    /// The cost of the held path, from the step costs of its last validation.
+    fn cost(&self) -> C {
         self.step
             .iter()
             .fold(C::zero(), |g, &c| g.add_saturating(c))
@@ -379,8 +497,7 @@ where
         nodes: usize,
         goal: N,
         limit: BudgetLimit,
-        stats: SearchStats,
-        searches: u32,
+        work: Work,
     ) -> ReplanOutcome<N, C> {
         self.path.truncate(nodes);
         self.step.truncate(nodes);
@@ -388,17 +505,40 @@ where
         if let Some(last) = self.turning.last_mut() {
             *last = true; // the end of a kept prefix is where the next search may start
         }
-        let mut out = ReplanOutcome::empty(
+        let complete = self.path.last() == Some(&goal);
+        let mut out = work.outcome(
             SearchStatus::BudgetExhausted(limit),
-            ReplanAction::KeptPrefix {
-                nodes,
-                complete: self.path.last() == Some(&goal),
-            },
+            ReplanAction::KeptPrefix { nodes, complete },
         );
-        out.cost = (!self.path.is_empty()).then(|| self.path_cost_now());
-        out.stats = stats;
-        out.searches = searches;
+        out.cost = (!self.path.is_empty()).then(|| self.cost());
         out
+    }
+
+    /// Accounts for one splice search from `relay`: what ends the attempt unless a path was
+    /// found (out of budget: the still-valid prefix is kept).
+    fn after_search<H>(
+        &mut self,
+        o: &SearchOutcome<N, C>,
+        call: &mut Call<'_, N, H>,
+        relay: &Relay<N>,
+    ) -> Option<Attempt<N, C>> {
+        call.work.add(&o.stats);
+        match o.status {
+            SearchStatus::Found => None,
+            SearchStatus::NoPath => Some(Attempt::Unreachable),
+            SearchStatus::BudgetExhausted(limit) => Some(Attempt::Done(self.keep_prefix(
+                relay.cut.first,
+                call.goal(),
+                limit,
+                call.work,
+            ))),
+        }
+    }
+
+    /// Starts the joined walk with the old path up to (not including) the relay.
+    fn join_from(&mut self, relay: &Relay<N>) {
+        self.joined.clear();
+        self.joined.extend_from_slice(&self.path[..relay.index]);
     }
 }
 
@@ -409,17 +549,12 @@ where
 {
     /// A full search from `from` to the goal; installs the result. Out of budget, keeps the
     /// first `keep` nodes of the old path (none when `keep` is 0).
-    #[allow(clippy::too_many_arguments)]
     fn full<S, H>(
         &mut self,
         space: &S,
         from: N,
-        goal: N,
-        heuristic: &H,
-        budget: &Budget,
+        call: &mut Call<'_, N, H>,
         keep: usize,
-        mut stats: SearchStats,
-        mut searches: u32,
     ) -> Result<ReplanOutcome<N, C>, ReplanError>
     where
         S: DenseSpace<Node = N, Cost = C>,
@@ -427,42 +562,216 @@ where
         H: Heuristic<N, C>,
         T: TurningRule<S>,
     {
+        let goal = call.goal();
         if !space.is_valid_node(goal) {
-            self.clear_path();
-            return Ok(ReplanOutcome::empty(
-                SearchStatus::NoPath,
-                ReplanAction::Full,
-            ));
+            self.held.clear_path();
+            return Ok(call.work.outcome(SearchStatus::NoPath, ReplanAction::Full));
         }
-        let o = self.search.search_path(
-            space,
-            from,
-            &Target(goal),
-            heuristic,
-            budget,
-            &mut self.piece,
-        )?;
-        stats.accumulate(&o.stats);
-        searches += 1;
+        let o = self
+            .search
+            .search_path(space, call.to_goal(from), &mut self.held.piece)?;
+        call.work.add(&o.stats);
         if let SearchStatus::BudgetExhausted(limit) = o.status {
-            return Ok(self.keep_prefix(keep, goal, limit, stats, searches));
+            return Ok(self.held.keep_prefix(keep, goal, limit, call.work));
         }
-        let mut out = ReplanOutcome::empty(o.status, ReplanAction::Full);
-        out.stats = stats;
-        out.searches = searches;
+        let mut out = call.work.outcome(o.status, ReplanAction::Full);
         if o.status.is_found() {
-            if let Some(cost) = self.install(space, heuristic, false) {
+            let installed = self
+                .held
+                .install(space, call.heuristic, false, &self.turning_rule);
+            if let Some(cost) = installed {
                 out.cost = Some(cost);
                 out.bound = o.bound;
                 return Ok(out);
             }
-        }
-        self.clear_path();
-        if o.status.is_found() {
             // The search reported an edge the space does not confirm: treat as no path.
             out.status = SearchStatus::NoPath;
         }
+        self.held.clear_path();
         Ok(out)
+    }
+
+    /// Step 4: the relay, picked by the policy among the turning points strictly before the
+    /// first invalid node, plus the robot's node.
+    fn choose_relay<H>(&mut self, heuristic: &H, cut: Cut) -> Relay<N>
+    where
+        R: RelayPolicy<C>,
+        H: Heuristic<N, C>,
+    {
+        let held = &mut self.held;
+        held.candidates.clear();
+        let mut g = C::zero();
+        for i in 0..cut.first {
+            if i > 0 {
+                g = g.add_saturating(held.step[i]);
+            }
+            if i == 0 || held.turning[i] {
+                held.candidates.push(RelayCandidate {
+                    index: i,
+                    g,
+                    h: heuristic.estimate(held.path[i]),
+                });
+            }
+        }
+        let index = self
+            .policy
+            .choose(&held.candidates, cut.first)
+            .min(cut.first - 1);
+        Relay {
+            index,
+            node: held.path[index],
+            cut,
+        }
+    }
+
+    /// Installs the joined walk as the spliced path.
+    fn install_splice<S, H>(
+        &mut self,
+        space: &S,
+        call: &Call<'_, N, H>,
+        relay: &Relay<N>,
+        target: SpliceTarget,
+    ) -> Attempt<N, C>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        H: Heuristic<N, C>,
+        T: TurningRule<S>,
+    {
+        match self
+            .held
+            .install(space, call.heuristic, true, &self.turning_rule)
+        {
+            Some(cost) => Attempt::Done(call.work.spliced(target, cost, relay.node)),
+            None => Attempt::Failed,
+        }
+    }
+
+    /// Step 5a ([`SpliceTarget::Rejoin`]): a search from the relay back onto the old path's
+    /// valid suffix (which always contains the goal).
+    fn rejoin<S, H>(
+        &mut self,
+        space: &S,
+        call: &mut Call<'_, N, H>,
+        relay: &Relay<N>,
+    ) -> Result<Attempt<N, C>, ReplanError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        P: PathSearch<S>,
+        H: Heuristic<N, C>,
+        T: TurningRule<S>,
+    {
+        let held = &mut self.held;
+        let len = held.path.len();
+        held.marks.clear(space.node_bound());
+        for j in relay.cut.last + 1..len {
+            held.marks.set(space.index(held.path[j]), j as u32);
+        }
+        held.marks.set(space.index(call.goal()), (len - 1) as u32);
+        let o = {
+            let marks = &held.marks;
+            let on_suffix = |n: N| marks.get(space.index(n)).is_some();
+            self.search
+                .search_path(space, call.query(relay.node, &on_suffix), &mut held.piece)?
+        };
+        if let Some(end) = held.after_search(&o, call, relay) {
+            return Ok(end);
+        }
+        let Some(j) = o.reached.and_then(|q| held.marks.get(space.index(q))) else {
+            return Ok(Attempt::Failed);
+        };
+        held.join_from(relay);
+        held.joined.extend_from_slice(&held.piece);
+        held.joined.extend_from_slice(&held.path[j as usize + 1..]);
+        Ok(self.install_splice(space, call, relay, SpliceTarget::Rejoin))
+    }
+
+    /// Step 5a' ([`SpliceTarget::RejoinCheapest`]): the cheapest of rejoining the valid
+    /// suffix and a new way to the goal, as one search over [`SuffixShortcut`].
+    fn rejoin_cheapest<S, H>(
+        &mut self,
+        space: &S,
+        call: &mut Call<'_, N, H>,
+        relay: &Relay<N>,
+    ) -> Result<Attempt<N, C>, ReplanError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        P: for<'a> PathSearch<SuffixShortcut<'a, S>>,
+        H: Heuristic<N, C>,
+        T: TurningRule<S>,
+    {
+        let held = &mut self.held;
+        let len = held.path.len();
+        let goal = call.goal();
+        held.marks.clear(space.node_bound());
+        held.to_go.clear();
+        held.to_go.resize(len, C::zero());
+        // to_go[j]: the cost from path[j] to the goal along the old path.
+        let mut acc = C::zero();
+        for j in (relay.cut.last + 1..len).rev() {
+            held.to_go[j] = acc;
+            acc = acc.add_saturating(held.step[j]);
+        }
+        for j in relay.cut.last + 1..len - 1 {
+            held.marks.set(space.index(held.path[j]), j as u32);
+        }
+        let o = {
+            let via = SuffixShortcut {
+                inner: space,
+                marks: &held.marks,
+                to_go: &held.to_go,
+                goal,
+            };
+            self.search
+                .search_path(&via, call.to_goal(relay.node), &mut held.piece)?
+        };
+        if let Some(end) = held.after_search(&o, call, relay) {
+            return Ok(end);
+        }
+        // Replace a final shortcut edge by the old suffix it stands for.
+        let n = held.piece.len();
+        let tail_from = (n >= 2).then(|| held.piece[n - 2]).and_then(|q| {
+            let j = held.marks.get(space.index(q))? as usize;
+            let real = space.edge_cost(q, goal);
+            real.is_none_or(|c| c > held.to_go[j]).then_some(j)
+        });
+        held.join_from(relay);
+        let target = match tail_from {
+            Some(j) => {
+                held.joined.extend_from_slice(&held.piece[..n - 1]);
+                held.joined.extend_from_slice(&held.path[j + 1..]);
+                SpliceTarget::Rejoin
+            }
+            None => {
+                held.joined.extend_from_slice(&held.piece);
+                SpliceTarget::Goal
+            }
+        };
+        Ok(self.install_splice(space, call, relay, target))
+    }
+
+    /// Step 5b: a search from the relay to the goal, spliced after the old prefix.
+    fn splice_to_goal<S, H>(
+        &mut self,
+        space: &S,
+        call: &mut Call<'_, N, H>,
+        relay: &Relay<N>,
+    ) -> Result<Attempt<N, C>, ReplanError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        P: PathSearch<S>,
+        H: Heuristic<N, C>,
+        T: TurningRule<S>,
+    {
+        let held = &mut self.held;
+        let o = self
+            .search
+            .search_path(space, call.to_goal(relay.node), &mut held.piece)?;
+        if let Some(end) = held.after_search(&o, call, relay) {
+            return Ok(end);
+        }
+        held.join_from(relay);
+        held.joined.extend_from_slice(&held.piece);
+        Ok(self.install_splice(space, call, relay, SpliceTarget::Goal))
     }
 }
 
@@ -480,26 +789,12 @@ where
         start: S::Node,
         goal: S::Node,
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
-        if space.index(goal) >= space.node_bound() {
-            return Err(ReplanError::InvalidGoal(format!("{goal:?}")));
-        }
-        if !space.is_valid_node(start) {
-            return Err(ReplanError::InvalidRobot(format!("{start:?}")));
-        }
-        self.goal = Some(goal);
-        self.clear_path();
+        check_plan(space, start, goal)?;
+        self.held.goal = Some(goal);
+        self.held.clear_path();
         let h = self.heuristics.toward(space, goal);
         let budget = self.budget.resolve();
-        self.full(
-            space,
-            start,
-            goal,
-            &h,
-            &budget,
-            0,
-            SearchStats::default(),
-            0,
-        )
+        self.full(space, start, &mut Call::new(goal, &h, &budget), 0)
     }
 
     fn update(
@@ -508,211 +803,51 @@ where
         robot: S::Node,
         _changed: &[S::Node],
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
-        let goal = self.goal.ok_or(ReplanError::NotPlanned)?;
-        if !space.is_valid_node(robot) {
-            return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
-        }
+        let goal = check_update(self.held.goal, space, robot)?;
         let budget = self.budget.resolve();
         let h = self.heuristics.toward(space, goal);
-        if !space.is_valid_node(goal) {
-            let stats = SearchStats::default();
-            return self.full(space, robot, goal, &h, &budget, 0, stats, 0);
-        }
+        let call = &mut Call::new(goal, &h, &budget);
         // 1. Drop the travelled prefix (re-basing g at the robot, eq. 3).
-        let Some(r) = self.path.iter().position(|&n| n == robot) else {
-            let stats = SearchStats::default();
-            return self.full(space, robot, goal, &h, &budget, 0, stats, 0);
-        };
-        self.path.drain(..r);
-        self.step.drain(..r);
-        self.turning.drain(..r);
-        self.step[0] = S::Cost::zero();
-        // 2. Validate on the current map. A path stopping short of the goal (kept when an
-        //    earlier call ran out of budget) is invalid past its end, and has no suffix to
-        //    rejoin.
-        let reaches_goal = self.path.last() == Some(&goal);
-        let mut v = self.validate(space);
-        let first = match v.first_invalid {
-            Some(first) => first,
-            None if reaches_goal => {
-                // 3. Untouched: keep it.
-                let mut out = ReplanOutcome::empty(SearchStatus::Found, ReplanAction::Kept);
-                out.cost = Some(self.path_cost_now());
-                return Ok(out);
-            }
-            None => self.path.len(),
-        };
-        if !reaches_goal {
-            v.last_invalid = self.path.len() - 1;
+        if !space.is_valid_node(goal) || !self.held.drop_travelled(robot) {
+            return self.full(space, robot, call, 0);
         }
-        // 4. Relay candidates: turning points before the first invalid node, plus the robot.
-        self.candidates.clear();
-        let mut g = S::Cost::zero();
-        for i in 0..first {
-            if i > 0 {
-                g = g.add_saturating(self.step[i]);
-            }
-            if i == 0 || self.turning[i] {
-                self.candidates.push(RelayCandidate {
-                    index: i,
-                    g,
-                    h: h.estimate(self.path[i]),
-                });
-            }
-        }
-        let relay_idx = self.policy.choose(&self.candidates, first).min(first - 1);
-        let relay = self.path[relay_idx];
-        let mut stats = SearchStats::default();
-        let mut searches = 0;
-        let mut goal_unreachable_from_relay = false;
-
-        // 5a. Rejoin the valid suffix (which always contains the goal).
-        if self.target == SpliceTarget::Rejoin {
-            let len = self.path.len();
-            self.marks.clear(space.node_bound());
-            for j in v.last_invalid + 1..len {
-                self.marks.set(space.index(self.path[j]), j as u32);
-            }
-            self.marks.set(space.index(goal), (len - 1) as u32);
-            let o = {
-                let marks = &self.marks;
-                let on_suffix = |n: S::Node| marks.get(space.index(n)).is_some();
-                self.search
-                    .search_path(space, relay, &on_suffix, &h, &budget, &mut self.piece)?
-            };
-            stats.accumulate(&o.stats);
-            searches += 1;
-            if let SearchStatus::BudgetExhausted(limit) = o.status {
-                return Ok(self.keep_prefix(first, goal, limit, stats, searches));
-            }
-            if o.status.is_found() {
-                let join = o
-                    .reached
-                    .and_then(|q| self.marks.get(space.index(q)))
-                    .map(|j| j as usize);
-                if let Some(j) = join {
-                    self.joined.clear();
-                    self.joined.extend_from_slice(&self.path[..relay_idx]);
-                    self.joined.extend_from_slice(&self.piece);
-                    self.joined.extend_from_slice(&self.path[j + 1..]);
-                    if let Some(cost) = self.install(space, &h, true) {
-                        return Ok(spliced(SpliceTarget::Rejoin, cost, relay, stats, searches));
-                    }
-                }
-            } else if o.status == SearchStatus::NoPath {
-                goal_unreachable_from_relay = true;
-            }
-        }
-
-        // 5a'. The cheapest of rejoining the valid suffix and a new way to the goal.
-        if self.target == SpliceTarget::RejoinCheapest {
-            let len = self.path.len();
-            self.marks.clear(space.node_bound());
-            self.to_go.clear();
-            self.to_go.resize(len, S::Cost::zero());
-            // to_go[j]: the cost from path[j] to the goal along the old path.
-            let mut acc = S::Cost::zero();
-            for j in (v.last_invalid + 1..len).rev() {
-                self.to_go[j] = acc;
-                acc = acc.add_saturating(self.step[j]);
-            }
-            for j in v.last_invalid + 1..len - 1 {
-                self.marks.set(space.index(self.path[j]), j as u32);
-            }
-            let o = {
-                let via = SuffixShortcut {
-                    inner: space,
-                    marks: &self.marks,
-                    to_go: &self.to_go,
-                    goal,
-                };
-                self.search
-                    .search_path(&via, relay, &Target(goal), &h, &budget, &mut self.piece)?
-            };
-            stats.accumulate(&o.stats);
-            searches += 1;
-            if let SearchStatus::BudgetExhausted(limit) = o.status {
-                return Ok(self.keep_prefix(first, goal, limit, stats, searches));
-            }
-            if o.status.is_found() {
-                // Replace a final shortcut edge by the old suffix it stands for.
-                let n = self.piece.len();
-                let mut tail_from = None;
-                if n >= 2 {
-                    let q = self.piece[n - 2];
-                    if let Some(j) = self.marks.get(space.index(q)) {
-                        let j = j as usize;
-                        let real = space.edge_cost(q, goal);
-                        if real.is_none_or(|c| c > self.to_go[j]) {
-                            tail_from = Some(j);
-                        }
-                    }
-                }
-                self.joined.clear();
-                self.joined.extend_from_slice(&self.path[..relay_idx]);
-                match tail_from {
-                    Some(j) => {
-                        self.joined.extend_from_slice(&self.piece[..n - 1]);
-                        self.joined.extend_from_slice(&self.path[j + 1..]);
-                    }
-                    None => self.joined.extend_from_slice(&self.piece),
-                }
-                let target = if tail_from.is_some() {
-                    SpliceTarget::Rejoin
-                } else {
-                    SpliceTarget::Goal
-                };
-                if let Some(cost) = self.install(space, &h, true) {
-                    return Ok(spliced(target, cost, relay, stats, searches));
-                }
-            } else if o.status == SearchStatus::NoPath {
-                goal_unreachable_from_relay = true;
-            }
-        }
-
-        // 5b. Splice to the goal.
-        if !goal_unreachable_from_relay {
-            let o = self.search.search_path(
-                space,
-                relay,
-                &Target(goal),
-                &h,
-                &budget,
-                &mut self.piece,
-            )?;
-            stats.accumulate(&o.stats);
-            searches += 1;
-            if let SearchStatus::BudgetExhausted(limit) = o.status {
-                return Ok(self.keep_prefix(first, goal, limit, stats, searches));
-            }
-            if o.status.is_found() {
-                self.joined.clear();
-                self.joined.extend_from_slice(&self.path[..relay_idx]);
-                self.joined.extend_from_slice(&self.piece);
-                if let Some(cost) = self.install(space, &h, true) {
-                    return Ok(spliced(SpliceTarget::Goal, cost, relay, stats, searches));
-                }
-            } else if o.status == SearchStatus::NoPath {
-                goal_unreachable_from_relay = true;
-            }
-        }
-
-        // 6. Fall back to a full search from the robot (pointless if that is what just failed).
-        if relay_idx == 0 && goal_unreachable_from_relay {
-            self.clear_path();
-            let mut out = ReplanOutcome::empty(SearchStatus::NoPath, ReplanAction::Full);
-            out.stats = stats;
-            out.searches = searches;
+        // 2. Validate on the current map; 3. untouched: keep it.
+        let on_cost_increase = self.invalidate_on_cost_increase;
+        let Some(cut) = self.held.validate(space, goal, on_cost_increase) else {
+            let mut out = ReplanOutcome::empty(SearchStatus::Found, ReplanAction::Kept);
+            out.cost = Some(self.held.cost());
             return Ok(out);
+        };
+        // 4. The relay point.
+        let relay = self.choose_relay(&h, cut);
+        // 5. Splice: rejoin the old suffix (5a, 5a'), then to the goal (5b) unless the goal
+        //    is already proven unreachable from the relay.
+        let first_try = match self.target {
+            SpliceTarget::Goal => Attempt::Failed,
+            SpliceTarget::Rejoin => self.rejoin(space, call, &relay)?,
+            SpliceTarget::RejoinCheapest => self.rejoin_cheapest(space, call, &relay)?,
+        };
+        let tried = match first_try {
+            Attempt::Failed => self.splice_to_goal(space, call, &relay)?,
+            other => other,
+        };
+        match tried {
+            Attempt::Done(out) => Ok(out),
+            // 6. Fall back to a full search from the robot (pointless if that is what just
+            //    failed).
+            Attempt::Unreachable if relay.index == 0 => {
+                self.held.clear_path();
+                Ok(call.work.outcome(SearchStatus::NoPath, ReplanAction::Full))
+            }
+            _ => self.full(space, robot, call, cut.first),
         }
-        self.full(space, robot, goal, &h, &budget, first, stats, searches)
     }
 
     fn path(&self) -> &[S::Node] {
-        &self.path
+        &self.held.path
     }
 
     fn goal(&self) -> Option<S::Node> {
-        self.goal
+        self.held.goal
     }
 }
