@@ -3,6 +3,7 @@
 //! outer walls, a corridor, rooms with doors, pillars and scattered rubble.
 
 use adfa_grid_maps::GridMap;
+use adfa_search_core::rng::SplitMix64;
 
 /// Cell size of the demo map in metres.
 pub const RESOLUTION: f64 = 0.05;
@@ -17,21 +18,10 @@ pub const GOAL: (i64, i64) = (300, 178);
 /// Body of the demo robot: length × width in metres (a mid-size quadruped).
 pub const BODY: (f64, f64) = (0.7, 0.3);
 
-/// Deterministic 64-bit generator for the map's rubble (SplitMix64).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn below(&mut self, n: u32) -> u32 {
-        (self.next() % u64::from(n)) as u32
-    }
+/// A draw in `0..n` for the map's rubble (the workspace's SplitMix64, by modulo as the map
+/// was first drawn: the map stays the same).
+fn below(rng: &mut SplitMix64, n: u32) -> u32 {
+    rng.next_mod(u64::from(n)) as u32
 }
 
 fn block(grid: &mut GridMap, x0: u32, y0: u32, x1: u32, y1: u32) {
@@ -95,10 +85,10 @@ pub fn grid() -> GridMap {
     block(&mut g, 180, 140, 200, 175);
     block(&mut g, 20, 140, 60, 150);
     // Rubble: small random blocks, away from the start and goal.
-    let mut rng = SplitMix(0x00AD_FA5E_ED00_2024);
+    let mut rng = SplitMix64::new(0x00AD_FA5E_ED00_2024);
     for _ in 0..120 {
-        let (x, y) = (rng.below(WIDTH), rng.below(HEIGHT));
-        let (w, h) = (1 + rng.below(4), 1 + rng.below(4));
+        let (x, y) = (below(&mut rng, WIDTH), below(&mut rng, HEIGHT));
+        let (w, h) = (1 + below(&mut rng, 4), 1 + below(&mut rng, 4));
         let near =
             |(px, py): (i64, i64)| (i64::from(x) - px).abs() < 20 && (i64::from(y) - py).abs() < 20;
         if near(START) || near(GOAL) || (84..116).contains(&y) {

@@ -47,6 +47,7 @@ pub mod outcome;
 pub mod paths;
 pub mod prefetch;
 pub mod replan;
+pub mod rng;
 pub mod search;
 
 pub mod space;

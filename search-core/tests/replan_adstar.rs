@@ -101,7 +101,7 @@ proptest! {
 }
 
 fn plain_case(seed: u64) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (mut grid, start, goal) = random_grid(&mut rng, 13, 11, 0.2);
     let schedule = EpsList::new(vec![3.0, 2.0, 1.5, 1.0]).unwrap();
     let mut d = AdStar::new(octile_to)
@@ -162,7 +162,7 @@ fn plain_case(seed: u64) -> Result<(), TestCaseError> {
 }
 
 fn layer_case(seed: u64) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (grid, start, goal) = random_grid(&mut rng, 12, 10, 0.1);
     let n = grid.w * grid.h;
     let mut layer: Vec<Option<f64>> = (0..n)
@@ -223,7 +223,7 @@ fn layer_case(seed: u64) -> Result<(), TestCaseError> {
 }
 
 fn budget_case(seed: u64) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (mut grid, start, goal) = random_grid(&mut rng, 13, 11, 0.15);
     let mut d = AdStar::new(octile_to);
     let out = d.plan(&grid, start, goal).unwrap();
@@ -303,7 +303,7 @@ fn reopening_regressions() {
 
 #[test]
 fn anytime_steps_on_a_still_map_reach_the_optimum() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let (grid, start, goal) = random_grid(&mut rng, 40, 30, 0.25);
     let opt = optimum(&grid, start, goal);
     let mut d = AdStar::new(octile_to);
@@ -333,7 +333,7 @@ fn anytime_steps_on_a_still_map_reach_the_optimum() {
 
 #[test]
 fn zero_time_first_plan_then_resume() {
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     let (grid, start, goal) = random_grid(&mut rng, 20, 20, 0.1);
     let mut d =
         AdStar::new(octile_to).with_budget(Budget::unlimited().with_time_limit(Duration::ZERO));
@@ -403,7 +403,7 @@ fn errors_and_bad_schedules() {
 #[test]
 fn expansions_against_dstar_lite() {
     for seed in [1u64, 2, 3, 4, 5] {
-        let mut rng = Rng(seed);
+        let mut rng = Rng::new(seed);
         let (mut grid, start, goal) = random_grid(&mut rng, 120, 90, 0.2);
         let mut ad = AdStar::new(octile_to);
         let mut ds = DStarLite::new(octile_to);

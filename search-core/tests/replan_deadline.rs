@@ -252,7 +252,7 @@ fn toggle(rng: &mut Rng, grid: &mut Grid, path: &[usize], robot: usize, goal: us
 /// previous path; every held path is a valid walk; a roomy budget again reaches the goal
 /// (optimally for D* Lite and A* from scratch).
 fn tiny_budget_case(seed: u64, which: usize) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (mut grid, start, goal) = random_grid(&mut rng, 14, 12, 0.2);
     let (name, mut r) = subjects().swap_remove(which);
     let tiny = |rng: &mut Rng| match rng.below(4) {
@@ -316,7 +316,7 @@ proptest! {
 /// calls reported a path to the goal;
 /// panics if a path is lost or invalid, or if a call ran out of time before `limit`.
 fn walk_updates(name: &str, r: &mut dyn Subject, n: usize, limit: Duration) -> usize {
-    let mut rng = Rng(0x5EED ^ name.len() as u64);
+    let mut rng = Rng::new(0x5EED ^ name.len() as u64);
     let (mut grid, start, mut goal) = random_grid(&mut rng, 30, 30, 0.15);
     let out = r.plan(&grid, start, goal).unwrap();
     let mut robot = start;

@@ -73,7 +73,7 @@ proptest! {
 }
 
 fn plain_case(seed: u64) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (mut grid, start, goal) = random_grid(&mut rng, 13, 11, 0.2);
     let mut d = DStarLite::new(octile_to);
     let out = d.plan(&grid, start, goal).unwrap();
@@ -107,7 +107,7 @@ fn plain_case(seed: u64) -> Result<(), TestCaseError> {
 }
 
 fn layer_case(seed: u64) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (grid, start, goal) = random_grid(&mut rng, 12, 10, 0.1);
     let n = grid.w * grid.h;
     let mut layer: Vec<Option<f64>> = (0..n)

@@ -81,7 +81,7 @@ fn check_sequence<R: Replanner<Grid>>(
     seed: u64,
     min_f_oracle: bool,
 ) -> Result<(), TestCaseError> {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (mut grid, start, goal) = random_grid(&mut rng, 14, 12, 0.22);
     let first = replanner.plan(&grid, start, goal).unwrap();
     let opt = optimum(&grid, start, goal);
@@ -196,7 +196,7 @@ proptest! {
 
     #[test]
     fn from_scratch_is_optimal(seed in any::<u64>()) {
-        let mut rng = Rng(seed);
+        let mut rng = Rng::new(seed);
         let (grid, start, goal) = random_grid(&mut rng, 14, 12, 0.25);
         let mut astar = FromScratch::astar(boxed_octile as fn(&Grid, usize) -> Box<dyn Fn(usize) -> f64>);
         let out = astar.plan(&grid, start, goal).unwrap();

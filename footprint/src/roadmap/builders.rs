@@ -4,8 +4,8 @@
 use super::geometry::{Bounds, Point2, Polygon, orient, sub};
 use super::graph::{NodeId, Roadmap};
 use super::obstacles::ObstacleId;
-use super::rng::SplitMix64;
 use super::{RoadmapConfig, RoadmapError};
+use adfa_search_core::rng::SplitMix64;
 
 /// Settings of a probabilistic roadmap (PRM): uniform samples in a box, each connected to its
 /// `neighbours` nearest samples.

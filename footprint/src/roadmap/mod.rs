@@ -43,7 +43,6 @@ mod geometry;
 mod graph;
 mod obstacles;
 mod relay;
-mod rng;
 
 pub use builders::{PrmConfig, VisibilityConfig};
 pub use changes::{RoadmapChange, RoadmapChanges};

@@ -2,6 +2,7 @@
 //! search-core cannot depend on grid-maps, so the tests bring their own.
 #![allow(dead_code)]
 
+use adfa_search_core::rng::SplitMix64;
 use adfa_search_core::{DenseSpace, Predecessors, SearchSpace};
 
 pub const SQRT2: f64 = std::f64::consts::SQRT_2;
@@ -124,26 +125,26 @@ pub fn octile_to(grid: &Grid, target: usize) -> impl Fn(usize) -> f64 + use<> {
     }
 }
 
-/// A small deterministic generator for test scenarios (proptest supplies the seed).
+/// The tests' generator for scenarios (proptest supplies the seed): the workspace's
+/// SplitMix64, drawing indices by modulo as the scenarios were first written.
 #[derive(Clone, Debug)]
-pub struct Rng(pub u64);
+pub struct Rng(SplitMix64);
 
 impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(SplitMix64::new(seed))
+    }
+
     pub fn next(&mut self) -> u64 {
-        // SplitMix64.
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     pub fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
+        self.0.next_mod(n as u64) as usize
     }
 
     pub fn chance(&mut self, p: f64) -> bool {
-        ((self.next() >> 11) as f64 / (1u64 << 53) as f64) < p
+        self.0.chance(p)
     }
 }
 
