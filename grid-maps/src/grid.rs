@@ -303,13 +303,29 @@ impl GridMap {
     /// assert!((grid.path_length(&path) - (2f64.sqrt() + 2.0)).abs() < 1e-12);
     /// ```
     pub fn path_length(&self, cells: &[Cell]) -> f64 {
-        cells
-            .windows(2)
-            .map(|w| {
-                let (a, b) = (self.xy(w[0]), self.xy(w[1]));
-                (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
-            })
-            .sum()
+        self.polyline_length(cells.iter().copied())
+    }
+
+    /// [`GridMap::path_length`] of any sequence of cells (e.g. the cells of a pose path; a
+    /// cell repeated, a turn in place, adds nothing).
+    ///
+    /// ```
+    /// use adfa_grid_maps::GridMap;
+    /// let grid = GridMap::new(4, 4).unwrap();
+    /// let (a, b) = (grid.cell(0, 0).unwrap(), grid.cell(1, 1).unwrap());
+    /// assert_eq!(grid.polyline_length([a, a, b]), std::f64::consts::SQRT_2);
+    /// ```
+    pub fn polyline_length(&self, cells: impl IntoIterator<Item = Cell>) -> f64 {
+        let mut cells = cells.into_iter().map(|c| self.xy(c));
+        let Some(mut a) = cells.next() else {
+            return 0.0;
+        };
+        let mut total = 0.0;
+        for b in cells {
+            total += (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1));
+            a = b;
+        }
+        total
     }
 
     /// Number of free cells.

@@ -512,17 +512,6 @@ struct LatRun<'c> {
     config: &'c ReplayConfig,
 }
 
-/// Length of a walk in cells (turns in place add nothing).
-fn walked_length(grid: &GridMap, poses: &[LatticePose]) -> f64 {
-    poses
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (grid.xy(w[0].cell), grid.xy(w[1].cell));
-            (f64::from(a.0) - f64::from(b.0)).hypot(f64::from(a.1) - f64::from(b.1))
-        })
-        .sum()
-}
-
 impl LatRun<'_> {
     fn path_ok<L, A: LatAgent<L>>(
         &self,
@@ -598,7 +587,11 @@ impl LatRun<'_> {
             let path = agent.path();
             if path.len() > 1 {
                 let k = (cfg.step as usize).min(path.len() - 1);
-                row.travelled += walked_length(&world.w.grid, &path[..=k]);
+                // Turns in place add nothing.
+                row.travelled += world
+                    .w
+                    .grid
+                    .polyline_length(path[..=k].iter().map(|p| p.cell));
                 robot = path[k];
             }
             if robot == self.goal {

@@ -93,21 +93,6 @@ struct Run<'c> {
     config: &'c ReplayConfig,
 }
 
-/// Length of a walk in cells: 1 per straight move, √2 per diagonal.
-fn walked_length(grid: &GridMap, cells: &[Cell]) -> f64 {
-    cells
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (grid.xy(w[0]), grid.xy(w[1]));
-            if a.0 != b.0 && a.1 != b.1 {
-                core::f64::consts::SQRT_2
-            } else {
-                1.0
-            }
-        })
-        .sum()
-}
-
 impl Run<'_> {
     /// Whether the agent's reported outcome is a valid path from `robot` to the goal on the
     /// current world.
@@ -183,7 +168,7 @@ impl Run<'_> {
             let path = agent.path();
             if path.len() > 1 {
                 let k = (cfg.step as usize).min(path.len() - 1);
-                row.travelled += walked_length(&world.grid, &path[..=k]);
+                row.travelled += world.grid.path_length(&path[..=k]);
                 robot = path[k];
             }
             if robot == self.goal {
