@@ -94,22 +94,7 @@ impl<S: SearchSpace, L: NodeCost<S::Node, S::Cost>> SearchSpace for Layered<S, L
 }
 
 impl<S: DenseSpace, L: NodeCost<S::Node, S::Cost>> DenseSpace for Layered<S, L> {
-    #[inline(always)]
-    fn node_bound(&self) -> usize {
-        self.inner.node_bound()
-    }
-    #[inline(always)]
-    fn index(&self, node: Self::Node) -> usize {
-        self.inner.index(node)
-    }
-    #[inline(always)]
-    fn node(&self, index: usize) -> Self::Node {
-        self.inner.node(index)
-    }
-    #[inline(always)]
-    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
-        self.inner.prefetch_successors(index, slot)
-    }
+    crate::space::forward_dense_space!();
 }
 
 impl<S: Predecessors, L: NodeCost<S::Node, S::Cost>> Predecessors for Layered<S, L> {

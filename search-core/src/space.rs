@@ -149,3 +149,27 @@ impl<S: Predecessors + ?Sized> Predecessors for &S {
         (**self).predecessors(node, out)
     }
 }
+
+/// The [`DenseSpace`] methods of a wrapper space, forwarded to its `inner` space (the
+/// wrappers change costs or add edges, never the node numbering).
+macro_rules! forward_dense_space {
+    () => {
+        #[inline(always)]
+        fn node_bound(&self) -> usize {
+            self.inner.node_bound()
+        }
+        #[inline(always)]
+        fn index(&self, node: Self::Node) -> usize {
+            self.inner.index(node)
+        }
+        #[inline(always)]
+        fn node(&self, index: usize) -> Self::Node {
+            self.inner.node(index)
+        }
+        #[inline(always)]
+        fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+            self.inner.prefetch_successors(index, slot)
+        }
+    };
+}
+pub(crate) use forward_dense_space;

@@ -84,22 +84,7 @@ impl<S: DenseSpace> SearchSpace for SuffixShortcut<'_, S> {
 }
 
 impl<S: DenseSpace> DenseSpace for SuffixShortcut<'_, S> {
-    #[inline(always)]
-    fn node_bound(&self) -> usize {
-        self.inner.node_bound()
-    }
-    #[inline(always)]
-    fn index(&self, node: S::Node) -> usize {
-        self.inner.index(node)
-    }
-    #[inline(always)]
-    fn node(&self, index: usize) -> S::Node {
-        self.inner.node(index)
-    }
-    #[inline(always)]
-    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
-        self.inner.prefetch_successors(index, slot)
-    }
+    crate::space::forward_dense_space!();
 }
 
 /// Incremental replanning by path splicing (DA*; DFA* when the space carries the FA* layer).
@@ -535,10 +520,80 @@ where
         }
     }
 
-    /// Starts the joined walk with the old path up to (not including) the relay.
-    fn join_from(&mut self, relay: &Relay<N>) {
+    /// Marks the old path's valid suffix (and the goal) with their indices, for
+    /// [`SpliceTarget::Rejoin`].
+    fn mark_suffix<S: DenseSpace<Node = N>>(&mut self, space: &S, cut: Cut, goal: N) {
+        let len = self.path.len();
+        self.marks.clear(space.node_bound());
+        for j in cut.last + 1..len {
+            self.marks.set(space.index(self.path[j]), j as u32);
+        }
+        self.marks.set(space.index(goal), (len - 1) as u32);
+    }
+
+    /// Marks the valid suffix short of the goal and fills `to_go[j]`, the cost from
+    /// `path[j]` to the goal along the old path, for [`SpliceTarget::RejoinCheapest`].
+    fn mark_shortcuts<S: DenseSpace<Node = N>>(&mut self, space: &S, cut: Cut) {
+        let len = self.path.len();
+        self.marks.clear(space.node_bound());
+        self.to_go.clear();
+        self.to_go.resize(len, C::zero());
+        let mut acc = C::zero();
+        for j in (cut.last + 1..len).rev() {
+            self.to_go[j] = acc;
+            acc = acc.add_saturating(self.step[j]);
+        }
+        for j in cut.last + 1..len - 1 {
+            self.marks.set(space.index(self.path[j]), j as u32);
+        }
+    }
+
+    /// Joins the old prefix, the new piece and (when the piece rejoined) the old suffix
+    /// into the joined walk; returns where the splice ended, `None` when a rejoin search
+    /// ended off the suffix.
+    fn join<S>(
+        &mut self,
+        space: &S,
+        relay: &Relay<N>,
+        target: SpliceTarget,
+        reached: Option<N>,
+        goal: N,
+    ) -> Option<SpliceTarget>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+    {
+        // Where the old path takes over after the piece: after the node the piece reached
+        // (Rejoin), or after the node whose shortcut edge ends the piece (RejoinCheapest,
+        // unless the real edge is as cheap: then the piece simply reached the goal).
+        let n = self.piece.len();
+        let (piece_end, tail_from) = match target {
+            SpliceTarget::Goal => (n, None),
+            SpliceTarget::Rejoin => {
+                let j = self.marks.get(space.index(reached?))? as usize;
+                (n, Some(j))
+            }
+            SpliceTarget::RejoinCheapest => {
+                let shortcut = (n >= 2).then(|| self.piece[n - 2]).and_then(|q| {
+                    let j = self.marks.get(space.index(q))? as usize;
+                    let real = space.edge_cost(q, goal);
+                    real.is_none_or(|c| c > self.to_go[j]).then_some(j)
+                });
+                match shortcut {
+                    Some(j) => (n - 1, Some(j)),
+                    None => (n, None),
+                }
+            }
+        };
         self.joined.clear();
         self.joined.extend_from_slice(&self.path[..relay.index]);
+        self.joined.extend_from_slice(&self.piece[..piece_end]);
+        match tail_from {
+            Some(j) => {
+                self.joined.extend_from_slice(&self.path[j + 1..]);
+                Some(SpliceTarget::Rejoin)
+            }
+            None => Some(SpliceTarget::Goal),
+        }
     }
 }
 
@@ -646,132 +701,56 @@ where
         }
     }
 
-    /// Step 5a ([`SpliceTarget::Rejoin`]): a search from the relay back onto the old path's
-    /// valid suffix (which always contains the goal).
-    fn rejoin<S, H>(
+    /// Step 5: a search from the relay to `target` (the goal, the old path's valid suffix,
+    /// or the cheaper of the two through [`SuffixShortcut`]), spliced after the old prefix.
+    fn splice<S, H>(
         &mut self,
         space: &S,
         call: &mut Call<'_, N, H>,
         relay: &Relay<N>,
+        target: SpliceTarget,
     ) -> Result<Attempt<N, C>, ReplanError>
     where
         S: DenseSpace<Node = N, Cost = C>,
-        P: PathSearch<S>,
+        P: PathSearch<S> + for<'a> PathSearch<SuffixShortcut<'a, S>>,
         H: Heuristic<N, C>,
         T: TurningRule<S>,
     {
         let held = &mut self.held;
-        let len = held.path.len();
-        held.marks.clear(space.node_bound());
-        for j in relay.cut.last + 1..len {
-            held.marks.set(space.index(held.path[j]), j as u32);
-        }
-        held.marks.set(space.index(call.goal()), (len - 1) as u32);
-        let o = {
-            let marks = &held.marks;
-            let on_suffix = |n: N| marks.get(space.index(n)).is_some();
-            self.search
-                .search_path(space, call.query(relay.node, &on_suffix), &mut held.piece)?
-        };
-        if let Some(end) = held.after_search(&o, call, relay) {
-            return Ok(end);
-        }
-        let Some(j) = o.reached.and_then(|q| held.marks.get(space.index(q))) else {
-            return Ok(Attempt::Failed);
-        };
-        held.join_from(relay);
-        held.joined.extend_from_slice(&held.piece);
-        held.joined.extend_from_slice(&held.path[j as usize + 1..]);
-        Ok(self.install_splice(space, call, relay, SpliceTarget::Rejoin))
-    }
-
-    /// Step 5a' ([`SpliceTarget::RejoinCheapest`]): the cheapest of rejoining the valid
-    /// suffix and a new way to the goal, as one search over [`SuffixShortcut`].
-    fn rejoin_cheapest<S, H>(
-        &mut self,
-        space: &S,
-        call: &mut Call<'_, N, H>,
-        relay: &Relay<N>,
-    ) -> Result<Attempt<N, C>, ReplanError>
-    where
-        S: DenseSpace<Node = N, Cost = C>,
-        P: for<'a> PathSearch<SuffixShortcut<'a, S>>,
-        H: Heuristic<N, C>,
-        T: TurningRule<S>,
-    {
-        let held = &mut self.held;
-        let len = held.path.len();
-        let goal = call.goal();
-        held.marks.clear(space.node_bound());
-        held.to_go.clear();
-        held.to_go.resize(len, C::zero());
-        // to_go[j]: the cost from path[j] to the goal along the old path.
-        let mut acc = C::zero();
-        for j in (relay.cut.last + 1..len).rev() {
-            held.to_go[j] = acc;
-            acc = acc.add_saturating(held.step[j]);
-        }
-        for j in relay.cut.last + 1..len - 1 {
-            held.marks.set(space.index(held.path[j]), j as u32);
-        }
-        let o = {
-            let via = SuffixShortcut {
-                inner: space,
-                marks: &held.marks,
-                to_go: &held.to_go,
-                goal,
-            };
-            self.search
-                .search_path(&via, call.to_goal(relay.node), &mut held.piece)?
-        };
-        if let Some(end) = held.after_search(&o, call, relay) {
-            return Ok(end);
-        }
-        // Replace a final shortcut edge by the old suffix it stands for.
-        let n = held.piece.len();
-        let tail_from = (n >= 2).then(|| held.piece[n - 2]).and_then(|q| {
-            let j = held.marks.get(space.index(q))? as usize;
-            let real = space.edge_cost(q, goal);
-            real.is_none_or(|c| c > held.to_go[j]).then_some(j)
-        });
-        held.join_from(relay);
-        let target = match tail_from {
-            Some(j) => {
-                held.joined.extend_from_slice(&held.piece[..n - 1]);
-                held.joined.extend_from_slice(&held.path[j + 1..]);
-                SpliceTarget::Rejoin
+        let from = relay.node;
+        let o = match target {
+            SpliceTarget::Goal => {
+                self.search
+                    .search_path(space, call.to_goal(from), &mut held.piece)?
             }
-            None => {
-                held.joined.extend_from_slice(&held.piece);
-                SpliceTarget::Goal
+            SpliceTarget::Rejoin => {
+                held.mark_suffix(space, relay.cut, call.goal());
+                let marks = &held.marks;
+                let on_suffix = |n: N| marks.get(space.index(n)).is_some();
+                self.search
+                    .search_path(space, call.query(from, &on_suffix), &mut held.piece)?
+            }
+            SpliceTarget::RejoinCheapest => {
+                held.mark_shortcuts(space, relay.cut);
+                let via = SuffixShortcut {
+                    inner: space,
+                    marks: &held.marks,
+                    to_go: &held.to_go,
+                    goal: call.goal(),
+                };
+                self.search
+                    .search_path(&via, call.to_goal(from), &mut held.piece)?
             }
         };
-        Ok(self.install_splice(space, call, relay, target))
-    }
-
-    /// Step 5b: a search from the relay to the goal, spliced after the old prefix.
-    fn splice_to_goal<S, H>(
-        &mut self,
-        space: &S,
-        call: &mut Call<'_, N, H>,
-        relay: &Relay<N>,
-    ) -> Result<Attempt<N, C>, ReplanError>
-    where
-        S: DenseSpace<Node = N, Cost = C>,
-        P: PathSearch<S>,
-        H: Heuristic<N, C>,
-        T: TurningRule<S>,
-    {
-        let held = &mut self.held;
-        let o = self
-            .search
-            .search_path(space, call.to_goal(relay.node), &mut held.piece)?;
         if let Some(end) = held.after_search(&o, call, relay) {
             return Ok(end);
         }
-        held.join_from(relay);
-        held.joined.extend_from_slice(&held.piece);
-        Ok(self.install_splice(space, call, relay, SpliceTarget::Goal))
+        Ok(
+            match held.join(space, relay, target, o.reached, call.goal()) {
+                Some(spliced) => self.install_splice(space, call, relay, spliced),
+                None => Attempt::Failed,
+            },
+        )
     }
 }
 
@@ -822,14 +801,11 @@ where
         let relay = self.choose_relay(&h, cut);
         // 5. Splice: rejoin the old suffix (5a, 5a'), then to the goal (5b) unless the goal
         //    is already proven unreachable from the relay.
-        let first_try = match self.target {
-            SpliceTarget::Goal => Attempt::Failed,
-            SpliceTarget::Rejoin => self.rejoin(space, call, &relay)?,
-            SpliceTarget::RejoinCheapest => self.rejoin_cheapest(space, call, &relay)?,
-        };
-        let tried = match first_try {
-            Attempt::Failed => self.splice_to_goal(space, call, &relay)?,
-            other => other,
+        let tried = match self.splice(space, call, &relay, self.target)? {
+            Attempt::Failed if self.target != SpliceTarget::Goal => {
+                self.splice(space, call, &relay, SpliceTarget::Goal)?
+            }
+            tried => tried,
         };
         match tried {
             Attempt::Done(out) => Ok(out),
