@@ -144,55 +144,36 @@ fn map_header_errors() {
 #[test]
 fn map_row_errors() {
     let header = "type octile\nheight 3\nwidth 4\nmap\n";
-    let parse = |rows: &str| parse_map(&format!("{header}{rows}"));
-    assert_eq!(
-        err_at(parse("....\n...\n....\n"), 6),
-        ParseErrorKind::WrongRowLength {
-            row: 1,
-            found: 3,
-            expected: 4
-        }
-    );
-    assert_eq!(
-        err_at(parse("....\n.....\n....\n"), 6),
-        ParseErrorKind::WrongRowLength {
-            row: 1,
-            found: 5,
-            expected: 4
-        }
-    );
-    assert_eq!(
-        err_at(parse("....\n....\n.x..\n"), 7),
-        ParseErrorKind::UnknownCell { ch: 'x', column: 1 }
-    );
-    assert_eq!(
-        err_at(parse("....\n..😀.\n....\n"), 6),
-        ParseErrorKind::UnknownCell {
-            ch: '😀',
-            column: 2
-        }
-    );
-    assert_eq!(
-        err_at(parse("....\n....\n"), 7),
-        ParseErrorKind::WrongRowCount {
-            found: 2,
-            expected: 3
-        }
-    );
-    assert_eq!(
-        err_at(parse("....\n....\n....\n....\n\n@@@@\n"), 8),
-        ParseErrorKind::WrongRowCount {
-            found: 5,
-            expected: 3
-        }
-    );
-    assert_eq!(
-        err_at(parse("....\n....\n....\nthe end\n"), 8),
-        ParseErrorKind::WrongRowCount {
-            found: 4,
-            expected: 3
-        }
-    );
+    let row_length = |found| ParseErrorKind::WrongRowLength {
+        row: 1,
+        found,
+        expected: 4,
+    };
+    let row_count = |found| ParseErrorKind::WrongRowCount { found, expected: 3 };
+    let cases = [
+        ("....\n...\n....\n", 6, row_length(3)),
+        ("....\n.....\n....\n", 6, row_length(5)),
+        (
+            "....\n....\n.x..\n",
+            7,
+            ParseErrorKind::UnknownCell { ch: 'x', column: 1 },
+        ),
+        (
+            "....\n..😀.\n....\n",
+            6,
+            ParseErrorKind::UnknownCell {
+                ch: '😀',
+                column: 2,
+            },
+        ),
+        ("....\n....\n", 7, row_count(2)),
+        ("....\n....\n....\n....\n\n@@@@\n", 8, row_count(5)),
+        ("....\n....\n....\nthe end\n", 8, row_count(4)),
+    ];
+    for (rows, line, want) in cases {
+        let got = err_at(parse_map(&format!("{header}{rows}")), line);
+        assert_eq!(got, want, "{rows:?}");
+    }
 }
 
 #[test]

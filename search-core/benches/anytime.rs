@@ -15,13 +15,28 @@ mod anytime_common;
 
 use adfa_grid_maps::{Cell, GridSpace, Octile};
 use adfa_search_core::{
-    AnytimeConfig, AnytimeSearch, AraStar, BestFirst, Budget, EpsList, PathSearch,
-    RestartingWeighted, SearchQuery, Target,
+    AnytimeConfig, AraStar, BestFirst, EpsList, PathSearch, RestartingWeighted, SearchQuery, Target,
 };
 use anytime_common::{data_dir, load_map, load_scen, longest};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
+
+/// Runs every query once (the anytime drivers through [`PathSearch`]: their whole run).
+fn run_all<'g, P: PathSearch<GridSpace<'g, f64>>>(
+    search: &mut P,
+    space: &GridSpace<'g, f64>,
+    queries: &[(Cell, Cell)],
+    path: &mut Vec<Cell>,
+) {
+    for &(s, g) in queries {
+        let h = Octile::new(space, g);
+        let target = Target(g);
+        let query = SearchQuery::new(s, &target, &h);
+
+        black_box(search.search_path(space, query, path).unwrap());
+    }
+}
 
 fn bench(c: &mut Criterion) {
     let Some(dir) = data_dir() else { return };
@@ -51,79 +66,23 @@ fn bench(c: &mut Criterion) {
             .sample_size(10)
             .warm_up_time(Duration::from_millis(500))
             .measurement_time(Duration::from_secs(3));
-        let budget = Budget::unlimited();
         let mut path = Vec::new();
-
         let mut astar = BestFirst::<Cell, f64>::astar();
         group.bench_function("astar", |b| {
-            b.iter(|| {
-                for &(s, g) in &queries {
-                    let h = Octile::new(&space, g);
-                    black_box(
-                        astar
-                            .search_path(
-                                &space,
-                                SearchQuery::new(s, &Target(g), &h).within(&budget),
-                                &mut path,
-                            )
-                            .unwrap(),
-                    );
-                }
-            })
+            b.iter(|| run_all(&mut astar, &space, &queries, &mut path))
         });
         let mut first =
             AraStar::<Cell, f64>::new(AnytimeConfig::new(EpsList::new(vec![2.5]).unwrap()));
         group.bench_function("ara_first", |b| {
-            b.iter(|| {
-                for &(s, g) in &queries {
-                    let h = Octile::new(&space, g);
-                    black_box(
-                        first
-                            .search_anytime(
-                                &space,
-                                SearchQuery::new(s, &Target(g), &h).within(&budget),
-                                &mut path,
-                                |_, _| {},
-                            )
-                            .unwrap(),
-                    );
-                }
-            })
+            b.iter(|| run_all(&mut first, &space, &queries, &mut path))
         });
         let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::default());
         group.bench_function("ara_full", |b| {
-            b.iter(|| {
-                for &(s, g) in &queries {
-                    let h = Octile::new(&space, g);
-                    black_box(
-                        ara.search_anytime(
-                            &space,
-                            SearchQuery::new(s, &Target(g), &h).within(&budget),
-                            &mut path,
-                            |_, _| {},
-                        )
-                        .unwrap(),
-                    );
-                }
-            })
+            b.iter(|| run_all(&mut ara, &space, &queries, &mut path))
         });
         let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
         group.bench_function("restart_full", |b| {
-            b.iter(|| {
-                for &(s, g) in &queries {
-                    let h = Octile::new(&space, g);
-                    black_box(
-                        restart
-                            .search_anytime(
-                                &space,
-                                SearchQuery::new(s, &Target(g), &h).within(&budget),
-                                &mut path,
-                                |_, _| {},
-                            )
-                            .unwrap(),
-                    );
-                }
-            })
+            b.iter(|| run_all(&mut restart, &space, &queries, &mut path))
         });
         group.finish();
     }

@@ -66,15 +66,17 @@ pub trait Cost:
     fn from_f64(v: f64) -> Option<Self>;
 }
 
-macro_rules! impl_cost_uint {
-    ($($t:ty),*) => {$(
+/// One integer cost type; `$x` names the value in the three expressions that differ
+/// between unsigned and signed types.
+macro_rules! impl_cost_integer {
+    (@one $t:ty, $x:ident, key: $key:expr, tie: $tie:expr, valid: $valid:expr) => {
         impl Cost for $t {
             #[inline(always)]
-            fn key(self) -> u64 { self as u64 }
+            fn key(self) -> u64 { let $x = self; $key }
             #[inline(always)]
-            fn tie_key(self) -> u32 { self.min(u32::MAX as $t) as u32 }
+            fn tie_key(self) -> u32 { let $x = self; $tie }
             #[inline(always)]
-            fn is_valid_edge(self) -> bool { true }
+            fn is_valid_edge(self) -> bool { let $x = self; $valid }
             #[inline(always)]
             fn add_saturating(self, other: Self) -> Self { self.saturating_add(other) }
             #[inline(always)]
@@ -89,36 +91,19 @@ macro_rules! impl_cost_uint {
                 (v >= 0.0 && v <= <$t>::MAX as f64).then(|| v.round() as $t)
             }
         }
+    };
+    (unsigned: $($t:ty),*) => {$(
+        impl_cost_integer!(@one $t, x,
+            key: x as u64, tie: x.min(u32::MAX as $t) as u32, valid: { let _ = x; true });
+    )*};
+    (signed: $($t:ty),*) => {$(
+        impl_cost_integer!(@one $t, x,
+            key: (x as i64 as u64) ^ (1 << 63), tie: x.clamp(0, u32::MAX as $t) as u32,
+            valid: x >= 0);
     )*};
 }
-impl_cost_uint!(u16, u32, u64, usize);
-
-macro_rules! impl_cost_int {
-    ($($t:ty),*) => {$(
-        impl Cost for $t {
-            #[inline(always)]
-            fn key(self) -> u64 { (self as i64 as u64) ^ (1 << 63) }
-            #[inline(always)]
-            fn tie_key(self) -> u32 { self.clamp(0, u32::MAX as $t) as u32 }
-            #[inline(always)]
-            fn is_valid_edge(self) -> bool { self >= 0 }
-            #[inline(always)]
-            fn add_saturating(self, other: Self) -> Self { self.saturating_add(other) }
-            #[inline(always)]
-            fn weighted(self, w: f64) -> Self {
-                if w == 1.0 { self } else { (self as f64 * w) as $t }
-            }
-            #[inline(always)]
-            fn times(self, k: u32) -> Self { self.saturating_mul(k as $t) }
-            #[inline(always)]
-            fn to_f64(self) -> f64 { self as f64 }
-            fn from_f64(v: f64) -> Option<Self> {
-                (v >= 0.0 && v <= <$t>::MAX as f64).then(|| v.round() as $t)
-            }
-        }
-    )*};
-}
-impl_cost_int!(i32, i64);
+impl_cost_integer!(unsigned: u16, u32, u64, usize);
+impl_cost_integer!(signed: i32, i64);
 
 macro_rules! impl_cost_float {
     ($($t:ty => $bits:ty, $sbits:ty, $shift:expr),*) => {$(

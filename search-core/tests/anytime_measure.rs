@@ -113,31 +113,19 @@ fn figures() {
             let s = grid.cell(q.start.0, q.start.1).unwrap();
             let g = grid.cell(q.goal.0, q.goal.1).unwrap();
             let h = Octile::new(&space, g);
-            let b = Budget::unlimited();
+            let target = Target(g);
+            let query = SearchQuery::new(s, &target, &h);
             // Interleaved repetitions, the fastest of each kept (least disturbed by load).
             let (mut ta, mut tf, mut t1, mut tr) = (f64::MAX, f64::MAX, f64::MAX, f64::MAX);
             let (mut oa, mut of, mut or) = (None, None, None);
             let mut x1 = 0;
             for _ in 0..reps.max(1) {
-                let (t, o) = best_of(1, || {
-                    astar
-                        .search_path(
-                            &space,
-                            SearchQuery::new(s, &Target(g), &h).within(&b),
-                            &mut path,
-                        )
-                        .unwrap()
-                });
+                let (t, o) = best_of(1, || astar.search_path(&space, query, &mut path).unwrap());
                 ta = ta.min(t.as_secs_f64());
                 oa = Some(o);
                 let (t, o) = best_of(1, || {
-                    ara.search_anytime(
-                        &space,
-                        SearchQuery::new(s, &Target(g), &h).within(&b),
-                        &mut path,
-                        |_, _| {},
-                    )
-                    .unwrap()
+                    ara.search_anytime(&space, query, &mut path, |_, _| {})
+                        .unwrap()
                 });
                 tf = tf.min(t.as_secs_f64());
                 t1 = t1.min(ara.improvements()[0].seconds);
@@ -145,12 +133,7 @@ fn figures() {
                 of = Some(o);
                 let (t, o) = best_of(1, || {
                     restart
-                        .search_anytime(
-                            &space,
-                            SearchQuery::new(s, &Target(g), &h).within(&b),
-                            &mut path,
-                            |_, _| {},
-                        )
+                        .search_anytime(&space, query, &mut path, |_, _| {})
                         .unwrap()
                 });
                 tr = tr.min(t.as_secs_f64());
@@ -325,22 +308,12 @@ fn per_iteration() {
             let s = grid.cell(q.start.0, q.start.1).unwrap();
             let g = grid.cell(q.goal.0, q.goal.1).unwrap();
             let h = Octile::new(&space, g);
-            let b = Budget::unlimited();
+            let target = Target(g);
+            let query = SearchQuery::new(s, &target, &h);
             let mut path = Vec::new();
-            let oa = astar
-                .search_path(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                )
-                .unwrap();
+            let oa = astar.search_path(&space, query, &mut path).unwrap();
             let o = ara
-                .search_anytime(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                    |_, _| {},
-                )
+                .search_anytime(&space, query, &mut path, |_, _| {})
                 .unwrap();
             let mut imps: Vec<String> = ara
                 .improvements()
@@ -358,12 +331,7 @@ fn per_iteration() {
                 .collect();
             let mut restart = RestartingWeighted::<Cell, f64>::new(AnytimeConfig::default());
             let orst = restart
-                .search_anytime(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                    |_, _| {},
-                )
+                .search_anytime(&space, query, &mut path, |_, _| {})
                 .unwrap();
             imps.push(format!(
                 "restart: {:?} total exp {} {:.1}ms",
@@ -407,22 +375,12 @@ fn per_iteration_int() {
             let s = grid.cell(q.start.0, q.start.1).unwrap();
             let g = grid.cell(q.goal.0, q.goal.1).unwrap();
             let h = Octile::new(&space, g);
-            let b = Budget::unlimited();
+            let target = Target(g);
+            let query = SearchQuery::new(s, &target, &h);
             let mut path = Vec::new();
-            let oa = astar
-                .search_path(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                )
-                .unwrap();
+            let oa = astar.search_path(&space, query, &mut path).unwrap();
             let o = ara
-                .search_anytime(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                    |_, _| {},
-                )
+                .search_anytime(&space, query, &mut path, |_, _| {})
                 .unwrap();
             let imps: Vec<String> = ara
                 .improvements()
@@ -529,40 +487,27 @@ fn profile_one() {
     let s = grid.cell(q.start.0, q.start.1).unwrap();
     let g = grid.cell(q.goal.0, q.goal.1).unwrap();
     let h = Octile::new(&space, g);
-    let b = Budget::unlimited();
+    let target = Target(g);
+    let query = SearchQuery::new(s, &target, &h);
     let mut path = Vec::new();
     let which = std::env::var("ADFA_PROFILE").unwrap_or_else(|_| "ara".into());
     let t = Instant::now();
     let exp = match which.as_str() {
         "astar" => {
             BestFirst::<Cell, f64>::astar()
-                .search_path(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                )
+                .search_path(&space, query, &mut path)
                 .unwrap()
                 .stats
         }
         "restart" => {
             RestartingWeighted::<Cell, f64>::new(schedule())
-                .search_anytime(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                    |_, _| {},
-                )
+                .search_anytime(&space, query, &mut path, |_, _| {})
                 .unwrap()
                 .stats
         }
         _ => {
             AraStar::<Cell, f64>::new(schedule())
-                .search_anytime(
-                    &space,
-                    SearchQuery::new(s, &Target(g), &h).within(&b),
-                    &mut path,
-                    |_, _| {},
-                )
+                .search_anytime(&space, query, &mut path, |_, _| {})
                 .unwrap()
                 .stats
         }

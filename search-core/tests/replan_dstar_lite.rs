@@ -7,7 +7,7 @@ use adfa_search_core::{
     path_cost,
 };
 use proptest::prelude::*;
-use replan_common::{Grid, Rng, octile_to, random_grid};
+use replan_common::{Grid, Rng, octile_to, random_grid, random_layer, random_layer_changes};
 
 fn optimum<S: adfa_search_core::DenseSpace<Node = usize, Cost = f64>>(
     space: &S,
@@ -109,16 +109,8 @@ fn plain_case(seed: u64) -> Result<(), TestCaseError> {
 fn layer_case(seed: u64) -> Result<(), TestCaseError> {
     let mut rng = Rng::new(seed);
     let (grid, start, goal) = random_grid(&mut rng, 12, 10, 0.1);
-    let n = grid.w * grid.h;
-    let mut layer: Vec<Option<f64>> = (0..n)
-        .map(|_| {
-            Some(if rng.chance(0.3) {
-                0.5 * rng.below(4) as f64
-            } else {
-                0.0
-            })
-        })
-        .collect();
+    let mut layer = random_layer(&mut rng, grid.w * grid.h);
+
     let factory =
         |s: &Layered<&Grid, &dyn Fn(usize) -> Option<f64>>, t: usize| octile_to(s.inner, t);
     let mut d = DStarLite::new(factory);
@@ -139,23 +131,9 @@ fn layer_case(seed: u64) -> Result<(), TestCaseError> {
         if robot == goal {
             break;
         }
-        let mut changed = Vec::new();
-        for _ in 0..1 + rng.below(4) {
-            let cell = if path.len() > 2 && rng.chance(0.6) {
-                path[1 + rng.below(path.len() - 1)]
-            } else {
-                rng.below(n)
-            };
-            if cell == robot {
-                continue;
-            }
-            layer[cell] = match rng.below(4) {
-                0 => None,
-                k => Some(0.75 * (k - 1) as f64),
-            };
-            changed.push(cell);
-        }
+        let changed = random_layer_changes(&mut rng, &mut layer, &path, robot);
         let l = |i: usize| layer[i];
+
         let space = Layered::new(&grid, &l as &dyn Fn(usize) -> Option<f64>);
         let out = d.update(&space, robot, &changed).unwrap();
         check_against_dijkstra(&space, &d, out.cost, robot, goal)?;

@@ -1,7 +1,8 @@
 //! [`Dilation`]: obstacles grown by a radius (the robot's inscribed radius).
 
-use super::{Boundary, CellLayer, CellRect, DistanceField, LayerError, LayerUpdate, check_param};
-use crate::{Cell, CellChange, GridMap};
+use super::{Boundary, CellRect, DistanceField, FieldLayer, LayerError, check_param};
+
+use crate::{Cell, GridMap};
 use adfa_search_core::{Cost, NodeCost};
 
 /// Cells whose centre is closer than `radius` (in cells) to an obstacle cell are impassable;
@@ -125,21 +126,16 @@ impl<C: Cost> NodeCost<Cell, C> for &Dilation {
     }
 }
 
-impl CellLayer for Dilation {
-    fn reach(&self) -> u32 {
-        self.field.reach() as u32
+impl FieldLayer for Dilation {
+    fn field(&self) -> &DistanceField {
+        &self.field
     }
 
-    fn update(
-        &mut self,
-        grid: &GridMap,
-        changes: &[CellChange],
-    ) -> Result<LayerUpdate, LayerError> {
-        let regions = self.field.update(grid, changes)?;
-        let mut changed = Vec::new();
-        for r in &regions {
-            self.recompute(grid, *r, &mut changed);
-        }
-        Ok(LayerUpdate { regions, changed })
+    fn field_mut(&mut self) -> &mut DistanceField {
+        &mut self.field
+    }
+
+    fn recompute_region(&mut self, grid: &GridMap, region: CellRect, changed: &mut Vec<Cell>) {
+        self.recompute(grid, region, changed);
     }
 }

@@ -1,9 +1,7 @@
 //! [`Inflation`]: Nav2-style exponential inflation around obstacles.
 
-use super::{
-    Boundary, CellLayer, CellRect, Codes, DistanceField, LayerError, LayerUpdate, check_param,
-};
-use crate::{Cell, CellChange, GridMap};
+use super::{Boundary, CellRect, Codes, DistanceField, FieldLayer, LayerError, check_param};
+use crate::{Cell, GridMap};
 use adfa_search_core::{Cost, NodeCost};
 
 /// Parameters of the [`Inflation`] layer. Distances in cells, the cost in the layer's units.
@@ -188,21 +186,16 @@ impl<C: Cost> NodeCost<Cell, C> for &Inflation<C> {
     }
 }
 
-impl<C: Cost> CellLayer for Inflation<C> {
-    fn reach(&self) -> u32 {
-        self.field.reach() as u32
+impl<C: Cost> FieldLayer for Inflation<C> {
+    fn field(&self) -> &DistanceField {
+        &self.field
     }
 
-    fn update(
-        &mut self,
-        grid: &GridMap,
-        changes: &[CellChange],
-    ) -> Result<LayerUpdate, LayerError> {
-        let regions = self.field.update(grid, changes)?;
-        let mut changed = Vec::new();
-        for r in &regions {
-            self.recompute(grid, *r, &mut changed);
-        }
-        Ok(LayerUpdate { regions, changed })
+    fn field_mut(&mut self) -> &mut DistanceField {
+        &mut self.field
+    }
+
+    fn recompute_region(&mut self, grid: &GridMap, region: CellRect, changed: &mut Vec<Cell>) {
+        self.recompute(grid, region, changed);
     }
 }

@@ -206,7 +206,41 @@ pub trait CellLayer {
     -> Result<LayerUpdate, LayerError>;
 }
 
+/// A layer computed region by region from a [`DistanceField`] (dilation, inflation): it
+/// reaches as far as the field, and its update is the field's, then a recomputation of every
+/// region the field reports.
+pub(crate) trait FieldLayer {
+    /// The field the layer is computed from.
+    fn field(&self) -> &DistanceField;
+
+    /// The same, to update.
+    fn field_mut(&mut self) -> &mut DistanceField;
+
+    /// Recomputes the costs in `region`, appending the cells whose cost changed.
+    fn recompute_region(&mut self, grid: &GridMap, region: CellRect, changed: &mut Vec<Cell>);
+}
+
+impl<L: FieldLayer> CellLayer for L {
+    fn reach(&self) -> u32 {
+        self.field().reach() as u32
+    }
+
+    fn update(
+        &mut self,
+        grid: &GridMap,
+        changes: &[CellChange],
+    ) -> Result<LayerUpdate, LayerError> {
+        let regions = self.field_mut().update(grid, changes)?;
+        let mut changed = Vec::new();
+        for r in &regions {
+            self.recompute_region(grid, *r, &mut changed);
+        }
+        Ok(LayerUpdate { regions, changed })
+    }
+}
+
 /// Shared storage of coded layers: one byte per cell indexing a cost table.
+
 #[derive(Clone, Debug)]
 pub(crate) struct Codes<C> {
     pub codes: Vec<u8>,

@@ -3,7 +3,7 @@
 use super::driver::{AnytimeDriver, Repairing};
 use super::schedule::validate_into;
 use super::{AnytimeEnd, AnytimeOutcome, AnytimeSearch, Improvement, lower_bound_ratio};
-use crate::engine::LoopEnd;
+use crate::engine::{LoopEnd, LoopRun};
 use crate::{
     Budget, BudgetLimit, ClosedPolicy, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError,
     SearchParams, SearchQuery, SearchStats, SearchStatus, path_cost,
@@ -138,9 +138,16 @@ impl<N: Copy + core::fmt::Debug, C: Cost> AraStar<N, C> {
         let mut proven = f64::INFINITY;
         let mut done_eps = f64::INFINITY;
         let end = loop {
-            let r = eng.run_loop(
-                space, goal, heuristic, &params, observer, &mut stats, &mut best,
-            )?;
+            let r = eng.run_loop(LoopRun {
+                space,
+                goal,
+                heuristic,
+                params: &params,
+                observer,
+                stats: &mut stats,
+                best: &mut best,
+            })?;
+
             match r {
                 LoopEnd::Goal(slot) => {
                     goal_slot = Some(slot);

@@ -164,6 +164,19 @@ fn reopen_closed<C: Cost>(
     }
 }
 
+/// What one run of the best-first loop reads and fills: the space, the goal and the
+/// heuristic, the parameters, the observer, and the counters and best node carried across
+/// the iterations of one query.
+pub(crate) struct LoopRun<'a, S, G: ?Sized, H, O, C> {
+    pub(crate) space: &'a S,
+    pub(crate) goal: &'a G,
+    pub(crate) heuristic: &'a H,
+    pub(crate) params: &'a SearchParams,
+    pub(crate) observer: &'a mut O,
+    pub(crate) stats: &'a mut SearchStats,
+    pub(crate) best: &'a mut Option<(C, u32)>,
+}
+
 /// Why the inner loop stopped.
 #[derive(Copy, Clone, PartialEq, Eq, Debug)]
 pub(crate) enum LoopEnd {
@@ -341,19 +354,12 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     }
 
     /// The best-first loop: expands until a goal is expanded, the open list empties or the
-    /// budget ends. Expansions already counted in `stats` (earlier iterations of the same
+    /// budget ends. Expansions already counted in `run.stats` (earlier iterations of the same
     /// query) count against the budget's expansion limit.
-    #[allow(clippy::too_many_arguments)]
     #[inline]
     pub(crate) fn run_loop<S, G, H, O>(
         &mut self,
-        space: &S,
-        goal: &G,
-        heuristic: &H,
-        params: &SearchParams,
-        observer: &mut O,
-        stats: &mut SearchStats,
-        best: &mut Option<(C, u32)>,
+        run: LoopRun<'_, S, G, H, O, C>,
     ) -> Result<LoopEnd, SearchError>
     where
         S: DenseSpace<Node = N, Cost = C>,
@@ -363,29 +369,18 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     {
         // A* and Dijkstra get a loop without the weighting: for integer costs it is a float
         // multiply and two conversions on the way to every push.
-        if params.weight == 1.0 {
-            self.run_loop_weighted::<false, _, _, _, _>(
-                space, goal, heuristic, params, observer, stats, best,
-            )
+        if run.params.weight == 1.0 {
+            self.run_loop_weighted::<false, _, _, _, _>(run)
         } else {
-            self.run_loop_weighted::<true, _, _, _, _>(
-                space, goal, heuristic, params, observer, stats, best,
-            )
+            self.run_loop_weighted::<true, _, _, _, _>(run)
         }
     }
 
     /// [`run_loop`](Self::run_loop) with `f = g + ε·h` when `WEIGHTED`, `g + h` otherwise.
-    #[allow(clippy::too_many_arguments)]
     #[inline]
     fn run_loop_weighted<const WEIGHTED: bool, S, G, H, O>(
         &mut self,
-        space: &S,
-        goal: &G,
-        heuristic: &H,
-        params: &SearchParams,
-        observer: &mut O,
-        stats: &mut SearchStats,
-        best: &mut Option<(C, u32)>,
+        run: LoopRun<'_, S, G, H, O, C>,
     ) -> Result<LoopEnd, SearchError>
     where
         S: DenseSpace<Node = N, Cost = C>,
@@ -393,6 +388,15 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         H: Heuristic<N, C>,
         O: Observer<N, C>,
     {
+        let LoopRun {
+            space,
+            goal,
+            heuristic,
+            params,
+            observer,
+            stats,
+            best,
+        } = run;
         let weight = params.weight;
         let max_expansions = params.budget.max_expansions.unwrap_or(u64::MAX);
         // Callers resolve relative limits when their search starts (`Budget::resolve`).
@@ -590,9 +594,16 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
         self.start_slot = self.seed(space, start, C::zero(), heuristic, params.weight)?;
         let mut stats = SearchStats::default();
         let mut best = None;
-        let end = self.run_loop(
-            space, goal, heuristic, params, observer, &mut stats, &mut best,
-        )?;
+        let end = self.run_loop(LoopRun {
+            space,
+            goal,
+            heuristic,
+            params,
+            observer,
+            stats: &mut stats,
+            best: &mut best,
+        })?;
+
         let (status, reached) = match end {
             LoopEnd::Goal(slot) => (SearchStatus::Found, Some(slot)),
             LoopEnd::Exhausted => (SearchStatus::NoPath, None),

@@ -163,3 +163,43 @@ pub fn random_grid(rng: &mut Rng, w: usize, h: usize, density: f64) -> (Grid, us
     g.free[goal] = true;
     (g, start, goal)
 }
+
+/// One to four random entry-cost changes of `layer` (`None`: blocked), mostly on `path`
+/// ahead of the robot, never on the robot's node; returns the changed nodes.
+pub fn random_layer_changes(
+    rng: &mut Rng,
+    layer: &mut [Option<f64>],
+    path: &[usize],
+    robot: usize,
+) -> Vec<usize> {
+    let mut changed = Vec::new();
+    for _ in 0..1 + rng.below(4) {
+        let cell = if path.len() > 2 && rng.chance(0.6) {
+            path[1 + rng.below(path.len() - 1)]
+        } else {
+            rng.below(layer.len())
+        };
+        if cell == robot {
+            continue;
+        }
+        layer[cell] = match rng.below(4) {
+            0 => None,
+            k => Some(0.75 * (k - 1) as f64),
+        };
+        changed.push(cell);
+    }
+    changed
+}
+
+/// A random entry-cost layer over `n` nodes: about 30 % of them cost 0, 0.5, 1 or 1.5 extra.
+pub fn random_layer(rng: &mut Rng, n: usize) -> Vec<Option<f64>> {
+    (0..n)
+        .map(|_| {
+            Some(if rng.chance(0.3) {
+                0.5 * rng.below(4) as f64
+            } else {
+                0.0
+            })
+        })
+        .collect()
+}
