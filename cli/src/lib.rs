@@ -2,6 +2,7 @@
 //! `map`), the Moving AI scenario runner, the dynamic replay, the demo and the JSON graph
 //! format. The planning library itself is the `adfa` crate; this package only drives it.
 #![deny(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod cli;
 pub mod demo;

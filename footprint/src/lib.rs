@@ -19,6 +19,7 @@
 //! angles from +x towards +y. Contacts shallower than [`CONTACT_TOLERANCE`] are not
 //! collisions. parry2d types never leave this crate.
 #![deny(missing_docs)]
+#![forbid(unsafe_code)]
 
 mod body;
 mod checker;
