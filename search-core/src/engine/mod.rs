@@ -369,25 +369,6 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
     {
         // A* and Dijkstra get a loop without the weighting: for integer costs it is a float
         // multiply and two conversions on the way to every push.
-        if run.params.weight == 1.0 {
-            self.run_loop_weighted::<false, _, _, _, _>(run)
-        } else {
-            self.run_loop_weighted::<true, _, _, _, _>(run)
-        }
-    }
-
-    /// [`run_loop`](Self::run_loop) with `f = g + ε·h` when `WEIGHTED`, `g + h` otherwise.
-    #[inline]
-    fn run_loop_weighted<const WEIGHTED: bool, S, G, H, O>(
-        &mut self,
-        run: LoopRun<'_, S, G, H, O, C>,
-    ) -> Result<LoopEnd, SearchError>
-    where
-        S: DenseSpace<Node = N, Cost = C>,
-        G: Goal<N> + ?Sized,
-        H: Heuristic<N, C>,
-        O: Observer<N, C>,
-    {
         let LoopRun {
             space,
             goal,
@@ -397,6 +378,38 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
             stats,
             best,
         } = run;
+        if params.weight == 1.0 {
+            self.run_loop_weighted::<false, _, _, _, _>(
+                space, goal, heuristic, params, observer, stats, best,
+            )
+        } else {
+            self.run_loop_weighted::<true, _, _, _, _>(
+                space, goal, heuristic, params, observer, stats, best,
+            )
+        }
+    }
+
+    /// [`run_loop`](Self::run_loop) with `f = g + ε·h` when `WEIGHTED`, `g + h` otherwise.
+    /// (The arguments stay apart here: references passed inside a struct lose their
+    /// no-alias facts, which cost 1.5 % more instructions in grid A*, by callgrind.)
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn run_loop_weighted<const WEIGHTED: bool, S, G, H, O>(
+        &mut self,
+        space: &S,
+        goal: &G,
+        heuristic: &H,
+        params: &SearchParams,
+        observer: &mut O,
+        stats: &mut SearchStats,
+        best: &mut Option<(C, u32)>,
+    ) -> Result<LoopEnd, SearchError>
+    where
+        S: DenseSpace<Node = N, Cost = C>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, C>,
+        O: Observer<N, C>,
+    {
         let weight = params.weight;
         let max_expansions = params.budget.max_expansions.unwrap_or(u64::MAX);
         // Callers resolve relative limits when their search starts (`Budget::resolve`).
