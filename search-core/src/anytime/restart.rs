@@ -25,7 +25,6 @@ use std::time::Instant;
 /// let mut restart = RestartingWeighted::default();
 /// let h = |n: i64| (4 - n) as u32;
 /// let r = restart.run(&HashIndexed::new(Line), SearchQuery::new(0, &Target(4), &h)).unwrap();
-
 /// assert_eq!((r.solution().unwrap().cost, r.bound), (4, 1.0));
 /// assert_eq!(r.improvements.len(), 3); // one per step: the bound tightens each time
 /// ```
