@@ -3,8 +3,9 @@
 //!
 //! - [`EpsSchedule`]: the ε steps — [`PaperSchedule`] (2.5 → 1.5 → 1, the default),
 //!   [`EpsDecrement`] (fixed decrement) and [`EpsList`] (user list, parses `"2.5,1.5,1"`).
-//! - [`AnytimeConfig`]: the schedule and the at-least-one-solution policy; the [`Budget`]
-//!   (time limit or deadline, expansions, cancel flag) is passed per query. A relative time
+//! - [`AnytimeConfig`]: the schedule and the at-least-one-solution policy; the
+//!   [`Budget`](crate::Budget) (time limit or deadline, expansions, cancel flag) is passed per
+//!   query in the [`SearchQuery`]. A relative time
 //!   limit is resolved once when the run starts and shared by all its ε iterations, so one
 //!   budget can be reused for every query.
 //! - [`AraStar`]: ARA*, reusing the previous iteration (inconsistent nodes carried over).
