@@ -4,7 +4,9 @@
 //!
 //! Run: `cargo run --example adfa_star`
 
-use adfa::core::{AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, Target};
+use adfa::core::{
+    AnytimeConfig, AnytimeSearch, AraStar, Budget, EpsList, Layered, SearchQuery, Target,
+};
 use adfa::grid::{ChangeSet, GridMap, GridSpace, LevelParams, ObstacleLevel, Octile};
 use adfa::planner::{Algorithm, GridPlanner, PlannerOptions};
 use std::time::Duration;
@@ -28,7 +30,9 @@ fn main() {
     let mut ara = AraStar::new(AnytimeConfig::new(schedule));
     let h = Octile::new(&space.inner, goal);
     let budget = Budget::unlimited().with_time_limit(Duration::from_secs(5));
-    let result = ara.run(&space, start, &Target(goal), &h, &budget).unwrap();
+    let target = Target(goal);
+    let query = SearchQuery::new(start, &target, &h).within(&budget);
+    let result = ara.run(&space, query).unwrap();
     for imp in &result.improvements {
         println!(
             "eps {:.1}: cost {:.2}, bound {:.3}, {} expansions",

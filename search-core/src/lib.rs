@@ -48,15 +48,17 @@ pub mod paths;
 pub mod positions;
 pub mod prefetch;
 pub mod replan;
+pub mod rng;
 pub mod search;
+
 pub mod space;
 
 #[cfg(feature = "petgraph")]
 pub use adapters::{EdgeCost, MapWeight, PetgraphSpace, Weight};
 pub use adapters::{FillSpace, FnSpace, astar_fn, dijkstra_fn};
 pub use anytime::{
-    AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch, AraStar, EpsDecrement,
-    EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
+    AnytimeConfig, AnytimeDriver, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch,
+    AraStar, EpsDecrement, EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
 };
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
@@ -76,5 +78,6 @@ pub use replan::{
     AdStar, DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome,
     Replanner, SpliceTarget, Splicing,
 };
-pub use search::{BestFirst, PathSearch, TimeLimited};
+pub use search::{BestFirst, PathSearch, SearchQuery, TimeLimited};
+
 pub use space::{DenseSpace, Predecessors, SearchSpace};

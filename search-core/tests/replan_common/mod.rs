@@ -2,6 +2,7 @@
 //! search-core cannot depend on grid-maps, so the tests bring their own.
 #![allow(dead_code)]
 
+use adfa_search_core::rng::SplitMix64;
 use adfa_search_core::{DenseSpace, Predecessors, SearchSpace};
 
 pub const SQRT2: f64 = std::f64::consts::SQRT_2;
@@ -124,26 +125,26 @@ pub fn octile_to(grid: &Grid, target: usize) -> impl Fn(usize) -> f64 + use<> {
     }
 }
 
-/// A small deterministic generator for test scenarios (proptest supplies the seed).
+/// The tests' generator for scenarios (proptest supplies the seed): the workspace's
+/// SplitMix64, drawing indices by modulo as the scenarios were first written.
 #[derive(Clone, Debug)]
-pub struct Rng(pub u64);
+pub struct Rng(SplitMix64);
 
 impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(SplitMix64::new(seed))
+    }
+
     pub fn next(&mut self) -> u64 {
-        // SplitMix64.
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     pub fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
+        self.0.next_mod(n as u64) as usize
     }
 
     pub fn chance(&mut self, p: f64) -> bool {
-        ((self.next() >> 11) as f64 / (1u64 << 53) as f64) < p
+        self.0.chance(p)
     }
 }
 
@@ -161,4 +162,44 @@ pub fn random_grid(rng: &mut Rng, w: usize, h: usize, density: f64) -> (Grid, us
     g.free[start] = true;
     g.free[goal] = true;
     (g, start, goal)
+}
+
+/// One to four random entry-cost changes of `layer` (`None`: blocked), mostly on `path`
+/// ahead of the robot, never on the robot's node; returns the changed nodes.
+pub fn random_layer_changes(
+    rng: &mut Rng,
+    layer: &mut [Option<f64>],
+    path: &[usize],
+    robot: usize,
+) -> Vec<usize> {
+    let mut changed = Vec::new();
+    for _ in 0..1 + rng.below(4) {
+        let cell = if path.len() > 2 && rng.chance(0.6) {
+            path[1 + rng.below(path.len() - 1)]
+        } else {
+            rng.below(layer.len())
+        };
+        if cell == robot {
+            continue;
+        }
+        layer[cell] = match rng.below(4) {
+            0 => None,
+            k => Some(0.75 * (k - 1) as f64),
+        };
+        changed.push(cell);
+    }
+    changed
+}
+
+/// A random entry-cost layer over `n` nodes: about 30 % of them cost 0, 0.5, 1 or 1.5 extra.
+pub fn random_layer(rng: &mut Rng, n: usize) -> Vec<Option<f64>> {
+    (0..n)
+        .map(|_| {
+            Some(if rng.chance(0.3) {
+                0.5 * rng.below(4) as f64
+            } else {
+                0.0
+            })
+        })
+        .collect()
 }
