@@ -454,3 +454,101 @@ fn expansions_against_dstar_lite() {
         );
     }
 }
+
+/// FNV-1a over a sequence of numbers: a fingerprint of every call's work.
+struct Fingerprint(u64);
+
+impl Fingerprint {
+    fn add(&mut self, x: u64) {
+        for b in x.to_le_bytes() {
+            self.0 = (self.0 ^ b as u64).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+
+    fn outcome(&mut self, out: &ReplanOutcome<usize, f64>, path: &[usize]) {
+        self.add(out.stats.expanded);
+        self.add(out.stats.generated);
+        self.add(out.cost.map_or(u64::MAX, f64::to_bits));
+        self.add(out.bound.to_bits());
+        self.add(path.len() as u64);
+    }
+}
+
+/// One replanner over a seeded change sequence (walls toggled, entry costs changed on odd
+/// seeds, some calls with no change), into `fp`; returns the expansions.
+fn fingerprint_run<R: Replanner<Grid>>(seed: u64, r: &mut R, fp: &mut Fingerprint) -> u64 {
+    let mut rng = Rng(seed);
+    let (mut grid, start, goal) = random_grid(&mut rng, 30, 24, 0.2);
+    let weighted = seed % 2 == 1;
+    if weighted {
+        for e in &mut grid.extra {
+            if rng.chance(0.3) {
+                *e = 0.5 * rng.below(4) as f64;
+            }
+        }
+    }
+    let out = r.plan(&grid, start, goal).unwrap();
+    fp.outcome(&out, r.path());
+    let mut total = out.stats.expanded;
+    let mut robot = start;
+    for _ in 0..20 {
+        let path = r.path().to_vec();
+        if path.len() > 1 && rng.chance(0.7) {
+            robot = path[1];
+        }
+        if robot == goal {
+            break;
+        }
+        let mut changed = Vec::new();
+        for _ in 0..rng.below(4) {
+            let cell = if path.len() > 2 && rng.chance(0.6) {
+                path[rng.below(path.len())]
+            } else {
+                rng.below(grid.w * grid.h)
+            };
+            if cell != robot && !changed.contains(&cell) {
+                if weighted && rng.chance(0.5) {
+                    grid.extra[cell] = 0.75 * rng.below(3) as f64;
+                } else {
+                    grid.free[cell] = !grid.free[cell];
+                }
+                changed.push(cell);
+            }
+        }
+        let out = r.update(&grid, robot, &changed).unwrap();
+        fp.outcome(&out, r.path());
+        total += out.stats.expanded;
+    }
+    total
+}
+
+/// Not a timed test: prints a fingerprint of D* Lite's and AD*'s work (expansions,
+/// generated nodes, costs, bounds, path lengths of every call) over 200 seeded change
+/// sequences, so that a refactoring of their shared core can show it changed nothing
+/// (`cargo test -p adfa-search-core --test replan_adstar -- --nocapture fingerprint`).
+#[test]
+fn expansion_fingerprint() {
+    let (mut fp_ds, mut fp_ad, mut fp_cut) = (Fingerprint(0), Fingerprint(0), Fingerprint(0));
+    let (mut ex_ds, mut ex_ad, mut ex_cut) = (0, 0, 0);
+    for seed in 0..200u64 {
+        ex_ds += fingerprint_run(seed, &mut DStarLite::new(octile_to), &mut fp_ds);
+        ex_ad += fingerprint_run(seed, &mut AdStar::new(octile_to), &mut fp_ad);
+        let limit = Budget::unlimited().with_max_expansions(40 + seed % 50);
+        ex_cut += fingerprint_run(
+            seed,
+            &mut DStarLite::new(octile_to).with_budget(limit.clone()),
+            &mut fp_cut,
+        );
+        ex_cut += fingerprint_run(
+            seed,
+            &mut AdStar::new(octile_to).with_budget(limit),
+            &mut fp_cut,
+        );
+    }
+    assert!(ex_ad > 0 && ex_ds > 0 && ex_cut > 0);
+    println!(
+        "fingerprint: D* Lite {ex_ds} expansions {:016x}; AD* {ex_ad} expansions {:016x}; \
+         expansion-limited both {ex_cut} expansions {:016x}",
+        fp_ds.0, fp_ad.0, fp_cut.0
+    );
+}
