@@ -1,17 +1,14 @@
 //! [`AdStar`]: Anytime Dynamic A* (Likhachev, Ferguson, Gordon, Stentz & Thrun, ICAPS 2005).
 
-use super::keyed_heap::KeyedHeap;
+use super::backward::{Backward, Rules, ordered};
 use super::marks::Marks;
 use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanner};
 use crate::anytime::MAX_SCHEDULE_STEPS;
 use crate::{
-    Budget, BudgetLimit, Cost, DenseSpace, EpsList, EpsSchedule, Heuristic, Predecessors,
-    SearchError, SearchStats, SearchStatus,
+    Budget, Cost, DenseSpace, EpsList, EpsSchedule, Heuristic, Predecessors, SearchError,
+    SearchStats,
 };
-use num_traits::{Bounded, Zero};
 use std::time::Instant;
-
-type Key = (u64, u64);
 
 /// Mark of a node expanded (over-consistent) in the current iteration.
 const CLOSED: u32 = 1;
@@ -132,28 +129,59 @@ pub struct AdStar<N, C: Cost, F> {
     keyed_eps: Option<f64>,
     /// Bound proven for the current path (∞ when there is none or it is only a prefix).
     proven: f64,
-    /// Whether the last iteration was interrupted (its queue is still to be processed).
-    pending: bool,
-    g: Vec<C>,
-    rhs: Vec<C>,
-    /// The key each open node was queued with, as costs (for the tolerant stop test).
-    kval: Vec<(C, C)>,
-    open: KeyedHeap<Key>,
+    core: Backward<N, C>,
+    rules: Inflated,
+}
+
+/// AD*'s rules in the shared backward core: the ε-inflated key of over-consistent nodes,
+/// CLOSED and INCONS.
+#[derive(Debug, Default)]
+struct Inflated {
+    /// The current ε (kept equal to `schedule[step]`).
+    eps: f64,
     /// CLOSED of the current iteration (stamped: emptied in O(1)).
     closed: Marks,
     /// INCONS: closed nodes that became inconsistent (may hold stale entries).
     incons: Vec<u32>,
     in_incons: Vec<bool>,
-    km: C,
-    start: Option<N>,
-    last: Option<N>,
-    goal: Option<N>,
-    bound: usize,
-    path: Vec<N>,
-    buf: Vec<(N, C)>,
-    nbrs: Vec<(N, C)>,
-    marks: Marks,
-    affected: Vec<N>,
+}
+
+impl<C: Cost> Rules<C> for Inflated {
+    const REMOVE_RAISED: bool = true;
+
+    #[inline]
+    fn key(&self, g: C, rhs: C, h: C, km: C) -> (C, C) {
+        key_of(g, rhs, h, self.eps, km)
+    }
+
+    #[inline]
+    fn start_unsettled(&self, g: C, rhs: C) -> bool {
+        rhs != g
+    }
+
+    #[inline]
+    fn admit(&mut self, i: usize, under: bool) -> bool {
+        if self.closed.get(i) != Some(CLOSED) {
+            return true;
+        }
+        if under {
+            // Under-consistent: reopened, so that its `g` (too low now) is raised in this
+            // iteration. Float keys may close a node an ulp before the under-consistent
+            // node it depends on; deferring it would leave a dead end in the path.
+            self.closed.set(i, REOPENED);
+            return true;
+        }
+        if !self.in_incons[i] {
+            self.in_incons[i] = true;
+            self.incons.push(i as u32);
+        }
+        false
+    }
+
+    #[inline]
+    fn settled(&mut self, i: usize) {
+        self.closed.set(i, CLOSED);
+    }
 }
 
 impl<N, C: Cost, F> AdStar<N, C, F> {
@@ -167,24 +195,11 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
             step: 0,
             keyed_eps: None,
             proven: f64::INFINITY,
-            pending: false,
-            g: Vec::new(),
-            rhs: Vec::new(),
-            kval: Vec::new(),
-            open: KeyedHeap::default(),
-            closed: Marks::default(),
-            incons: Vec::new(),
-            in_incons: Vec::new(),
-            km: C::zero(),
-            start: None,
-            last: None,
-            goal: None,
-            bound: 0,
-            path: Vec::new(),
-            buf: Vec::new(),
-            nbrs: Vec::new(),
-            marks: Marks::default(),
-            affected: Vec::new(),
+            core: Backward::default(),
+            rules: Inflated {
+                eps: 2.5,
+                ..Inflated::default()
+            },
         }
     }
 
@@ -203,7 +218,7 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
             .collect();
         let list = EpsList::new(steps)?;
         self.schedule = list.steps().to_vec();
-        self.step = self.step.min(self.schedule.len() - 1);
+        self.set_step(self.step.min(self.schedule.len() - 1));
         self.keyed_eps = None;
         Ok(self)
     }
@@ -239,29 +254,14 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
     /// The current `g` of the node with dense index `index` (cost to the goal; the maximum
     /// cost value stands for infinity).
     pub fn g_of(&self, index: usize) -> Option<C> {
-        self.g.get(index).copied()
+        self.core.g.get(index).copied()
     }
-}
 
-/// The heap order of a key.
-#[inline]
-fn ordered<C: Cost>(k: (C, C)) -> Key {
-    (k.0.key(), k.1.key())
-}
-
-/// The tolerant stop test (see D* Lite): whether the top key `a` may still be below `b`.
-#[inline]
-fn key_below<C: Cost>(a: (C, C), b: (C, C)) -> bool {
-    if b.0 >= C::max_value() {
-        return a.0 < b.0;
+    /// Moves to step `step` of the schedule.
+    fn set_step(&mut self, step: usize) {
+        self.step = step;
+        self.rules.eps = self.schedule[step];
     }
-    let (a1, b1) = (a.0.to_f64(), b.0.to_f64());
-    a1 <= b1 + 1e-9 * b1.abs().max(1.0)
-}
-
-#[inline]
-fn min_c<C: Cost>(a: C, b: C) -> C {
-    if b < a { b } else { a }
 }
 
 /// The AD* key of a node: `[rhs + ε·h; rhs]` when over-consistent, `[g + h; g]` otherwise,
@@ -278,110 +278,11 @@ fn key_of<C: Cost>(g: C, rhs: C, h: C, eps: f64, km: C) -> (C, C) {
     }
 }
 
-fn index_error(index: usize, bound: usize) -> ReplanError {
-    SearchError::IndexOutOfBounds { index, bound }.into()
-}
-
 impl<N, C, F> AdStar<N, C, F>
 where
     N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
     C: Cost,
 {
-    fn key<H: Heuristic<N, C>>(&self, i: usize, node: N, h: &H) -> (C, C) {
-        key_of(
-            self.g[i],
-            self.rhs[i],
-            h.estimate(node),
-            self.epsilon(),
-            self.km,
-        )
-    }
-
-    /// The paper's `UpdateState` (after `rhs` was recomputed): queue an inconsistent node,
-    /// or put it on INCONS when it was expanded in this iteration.
-    fn update_state<H: Heuristic<N, C>>(
-        &mut self,
-        i: usize,
-        node: N,
-        h: &H,
-        stats: &mut SearchStats,
-    ) {
-        if self.g[i] != self.rhs[i] {
-            if self.closed.get(i) == Some(CLOSED) {
-                if self.g[i] < self.rhs[i] {
-                    // Under-consistent: reopened, so that its `g` (too low now) is raised
-                    // in this iteration. Float keys may close a node an ulp before the
-                    // under-consistent node it depends on; deferring it would leave a
-                    // dead end in the path.
-                    self.closed.set(i, REOPENED);
-                } else {
-                    self.open.remove(i as u32);
-                    if !self.in_incons[i] {
-                        self.in_incons[i] = true;
-                        self.incons.push(i as u32);
-                    }
-                    return;
-                }
-            }
-            let k = self.key(i, node, h);
-            if !self.open.contains(i as u32) {
-                stats.generated += 1;
-            }
-            self.kval[i] = k;
-            self.open.upsert(i as u32, ordered(k));
-        } else {
-            self.open.remove(i as u32);
-        }
-    }
-
-    /// `min over successors s' of c(node, s') + g(s')`, infinity for an invalid node.
-    fn best_successor_cost<S: DenseSpace<Node = N, Cost = C>>(
-        &mut self,
-        space: &S,
-        node: N,
-    ) -> Result<C, ReplanError> {
-        let inf = S::Cost::max_value();
-        if !space.is_valid_node(node) {
-            return Ok(inf);
-        }
-        let mut buf = core::mem::take(&mut self.buf);
-        buf.clear();
-        space.successors(node, &mut buf);
-        let mut best = Ok(inf);
-        for &(m, c) in &buf {
-            let mi = space.index(m);
-            if mi >= self.bound {
-                best = Err(index_error(mi, self.bound));
-                break;
-            }
-            if let Err(e) = Self::check_edge(node, m, c) {
-                best = Err(e);
-                break;
-            }
-            let gm = self.g[mi];
-            if let Ok(b) = &mut best {
-                if gm < inf {
-                    *b = min_c(*b, c.add_saturating(gm));
-                }
-            }
-        }
-        self.buf = buf;
-        best
-    }
-
-    fn check_edge(from: N, to: N, c: C) -> Result<(), ReplanError> {
-        if c.is_valid_edge() {
-            Ok(())
-        } else {
-            Err(SearchError::InvalidEdgeCost {
-                from: format!("{from:?}"),
-                to: format!("{to:?}"),
-                cost: format!("{c}"),
-            }
-            .into())
-        }
-    }
-
     /// Starts an iteration: empties CLOSED and, unless the queue's keys are still valid
     /// lower bounds for this ε (then `km` re-bases them), moves INCONS into OPEN and
     /// re-keys OPEN for the robot's node.
@@ -390,30 +291,29 @@ where
         S: DenseSpace<Node = N, Cost = C>,
         H: Heuristic<N, C>,
     {
-        self.closed.clear(self.bound);
-        let eps = self.epsilon();
-        let rekey = self.keyed_eps != Some(eps) || !self.incons.is_empty();
+        let (core, rules) = (&mut self.core, &mut self.rules);
+        rules.closed.clear(core.bound);
+        let eps = rules.eps;
+        let rekey = self.keyed_eps != Some(eps) || !rules.incons.is_empty();
         if !rekey {
-            let last = self.last.unwrap_or(robot);
-            self.km = self.km.add_saturating(h.estimate(last).weighted(eps));
-            self.last = Some(robot);
+            let last = core.last.unwrap_or(robot);
+            core.km = core.km.add_saturating(h.estimate(last).weighted(eps));
+            core.last = Some(robot);
             return;
         }
-        self.km = C::zero();
-        self.last = Some(robot);
-        let incons = core::mem::take(&mut self.incons);
-        for &i in &incons {
+        core.km = C::zero();
+        core.last = Some(robot);
+        for &i in &rules.incons {
             let iu = i as usize;
-            self.in_incons[iu] = false;
-            if self.g[iu] != self.rhs[iu] {
+            rules.in_incons[iu] = false;
+            if core.g[iu] != core.rhs[iu] {
                 // Any key: the re-keying below sets it.
-                self.open.upsert(i, (0, 0));
+                core.open.upsert(i, (0, 0));
             }
         }
-        self.incons = incons;
-        self.incons.clear();
-        let (g, rhs, kval) = (&self.g, &self.rhs, &mut self.kval);
-        self.open.rekey(|i| {
+        rules.incons.clear();
+        let (g, rhs, kval) = (&core.g, &core.rhs, &mut core.kval);
+        core.open.rekey(|i| {
             let iu = i as usize;
             let k = key_of(g[iu], rhs[iu], h.estimate(space.node(iu)), eps, C::zero());
             kval[iu] = k;
@@ -422,237 +322,7 @@ where
         self.keyed_eps = Some(eps);
     }
 
-    /// `ComputeOrImprovePath`; `Ok(Some(limit))` when `budget` ran out first (the queue then
-    /// holds the rest of the work).
-    fn compute_or_improve_path<S, H>(
-        &mut self,
-        space: &S,
-        h: &H,
-        budget: &Budget,
-        stats: &mut SearchStats,
-    ) -> Result<Option<BudgetLimit>, ReplanError>
-    where
-        S: DenseSpace<Node = N, Cost = C> + Predecessors,
-        H: Heuristic<N, C>,
-    {
-        let inf = S::Cost::max_value();
-        let start = self.start.expect("planned");
-        let goal = self.goal.expect("planned");
-        let si = space.index(start);
-        let max_expansions = budget.max_expansions.unwrap_or(u64::MAX);
-        let clocked = budget.deadline_at.is_some() || budget.cancel.is_some();
-        let mut steps = 0u64;
-        let mut nbrs = core::mem::take(&mut self.nbrs);
-        let result = loop {
-            let Some((k_old, ui)) = self.open.top() else {
-                break Ok(None);
-            };
-            let ui = ui as usize;
-            if !(key_below(self.kval[ui], self.key(si, start, h)) || self.rhs[si] != self.g[si]) {
-                break Ok(None);
-            }
-            if stats.expanded >= max_expansions {
-                break Ok(Some(BudgetLimit::Expansions));
-            }
-            if clocked && steps % crate::budget::CHECK_INTERVAL == 0 {
-                if let Some(limit) = budget.interrupted() {
-                    break Ok(Some(limit));
-                }
-            }
-            steps += 1;
-            let u = space.node(ui);
-            let k_new = self.key(ui, u, h);
-            if k_old < ordered(k_new) {
-                // A stale key (the robot moved, km re-based it): queue it at its true key.
-                self.kval[ui] = k_new;
-                self.open.upsert(ui as u32, ordered(k_new));
-            } else if self.g[ui] > self.rhs[ui] {
-                // Over-consistent: settle it, close it and relax its predecessors.
-                self.g[ui] = self.rhs[ui];
-                self.open.remove(ui as u32);
-                self.closed.set(ui, CLOSED);
-                stats.expanded += 1;
-                if !space.is_valid_node(u) {
-                    continue; // only the goal can get here; nothing enters an invalid node
-                }
-                let gu = self.g[ui];
-                nbrs.clear();
-                space.predecessors(u, &mut nbrs);
-                for &(s, c) in &nbrs {
-                    if let Err(e) = Self::check_edge(s, u, c) {
-                        self.nbrs = nbrs;
-                        return Err(e);
-                    }
-                    let si2 = space.index(s);
-                    if si2 >= self.bound {
-                        self.nbrs = nbrs;
-                        return Err(index_error(si2, self.bound));
-                    }
-                    if s != goal && space.is_valid_node(s) {
-                        let via = c.add_saturating(gu);
-                        if via < self.rhs[si2] {
-                            self.rhs[si2] = via;
-                            self.update_state(si2, s, h, stats);
-                        }
-                    }
-                }
-            } else {
-                // Under-consistent: make it infinite and re-derive what depended on it.
-                let g_old = self.g[ui];
-                self.g[ui] = inf;
-                self.open.remove(ui as u32);
-                stats.expanded += 1;
-                nbrs.clear();
-                space.predecessors(u, &mut nbrs);
-                for &(s, c) in &nbrs {
-                    let si2 = space.index(s);
-                    if si2 >= self.bound {
-                        self.nbrs = nbrs;
-                        return Err(index_error(si2, self.bound));
-                    }
-                    if s != goal && self.rhs[si2] == c.add_saturating(g_old) {
-                        match self.best_successor_cost(space, s) {
-                            Ok(b) => self.rhs[si2] = b,
-                            Err(e) => {
-                                self.nbrs = nbrs;
-                                return Err(e);
-                            }
-                        }
-                    }
-                    self.update_state(si2, s, h, stats);
-                }
-                if u != goal {
-                    match self.best_successor_cost(space, u) {
-                        Ok(b) => self.rhs[ui] = b,
-                        Err(e) => {
-                            self.nbrs = nbrs;
-                            return Err(e);
-                        }
-                    }
-                }
-                self.update_state(ui, u, h, stats);
-            }
-        };
-        self.nbrs = nbrs;
-        result
-    }
-
-    /// Follows `argmin c(s, s') + g(s')` from the start to the goal into `self.path`.
-    fn extract_path<S: DenseSpace<Node = N, Cost = C>>(&mut self, space: &S) -> Option<C> {
-        let inf = S::Cost::max_value();
-        let start = self.start.expect("planned");
-        let goal = self.goal.expect("planned");
-        self.path.clear();
-        if self.rhs[space.index(start)] >= inf && start != goal {
-            return None;
-        }
-        let mut s = start;
-        let mut cost = S::Cost::zero();
-        self.path.push(s);
-        let mut buf = core::mem::take(&mut self.buf);
-        while s != goal {
-            if self.path.len() > self.bound {
-                self.path.clear();
-                break;
-            }
-            buf.clear();
-            space.successors(s, &mut buf);
-            let mut best: Option<(C, N, C)> = None;
-            for &(m, c) in &buf {
-                let gm = self.g[space.index(m)];
-                if gm >= inf {
-                    continue;
-                }
-                let via = c.add_saturating(gm);
-                if best.is_none_or(|(b, _, _)| via < b) {
-                    best = Some((via, m, c));
-                }
-            }
-            match best {
-                Some((_, m, c)) => {
-                    cost = cost.add_saturating(c);
-                    s = m;
-                    self.path.push(s);
-                }
-                None => {
-                    self.path.clear();
-                    break;
-                }
-            }
-        }
-        self.buf = buf;
-        (!self.path.is_empty()).then_some(cost)
-    }
-
-    /// Drops the old path's travelled part up to `robot` and returns the length of its
-    /// still-valid prefix (0 when the robot is not on it).
-    fn valid_prefix<S: DenseSpace<Node = N, Cost = C>>(&mut self, space: &S, robot: N) -> usize {
-        let Some(r) = self.path.iter().position(|&n| n == robot) else {
-            return 0;
-        };
-        self.path.drain(..r);
-        (1..self.path.len())
-            .find(|&i| {
-                !space.is_valid_node(self.path[i])
-                    || space.edge_cost(self.path[i - 1], self.path[i]).is_none()
-            })
-            .unwrap_or(self.path.len())
-    }
-
-    /// Out of budget: keeps the first `keep` nodes of the old path.
-    fn keep_prefix<S: DenseSpace<Node = N, Cost = C>>(
-        &mut self,
-        space: &S,
-        keep: usize,
-        limit: BudgetLimit,
-        stats: SearchStats,
-    ) -> ReplanOutcome<N, C> {
-        self.path.truncate(keep);
-        self.proven = f64::INFINITY;
-        let complete = keep > 0 && self.path.last() == self.goal.as_ref();
-        let mut o = ReplanOutcome::empty(
-            SearchStatus::BudgetExhausted(limit),
-            ReplanAction::KeptPrefix {
-                nodes: keep,
-                complete,
-            },
-        );
-        o.cost = crate::path_cost(space, &self.path);
-        o.stats = stats;
-        o.searches = 1;
-        o
-    }
-
-    fn finish<S: DenseSpace<Node = N, Cost = C>>(
-        &mut self,
-        space: &S,
-        action: ReplanAction,
-        stats: SearchStats,
-    ) -> ReplanOutcome<N, C> {
-        match self.extract_path(space) {
-            Some(cost) => {
-                self.proven = self.epsilon();
-                ReplanOutcome {
-                    status: SearchStatus::Found,
-                    action,
-                    cost: Some(cost),
-                    relay: None,
-                    bound: self.proven,
-                    stats,
-                    searches: 1,
-                }
-            }
-            None => {
-                self.proven = f64::INFINITY;
-                let mut o = ReplanOutcome::empty(SearchStatus::NoPath, action);
-                o.stats = stats;
-                o.searches = 1;
-                o
-            }
-        }
-    }
-
-    /// Runs one iteration from `robot` and builds the outcome.
+    /// Runs one iteration (`ComputeOrImprovePath`) from the robot and builds the outcome.
     fn iterate<S, H>(
         &mut self,
         space: &S,
@@ -666,22 +336,20 @@ where
         S: DenseSpace<Node = N, Cost = C> + Predecessors,
         H: Heuristic<N, C>,
     {
-        let robot = self.start.expect("planned");
+        let robot = self.core.start.expect("planned");
         self.begin_iteration(space, robot, h);
-        let interrupted = self.compute_or_improve_path(space, h, budget, &mut stats)?;
-        self.pending = interrupted.is_some();
-        Ok(match interrupted {
-            Some(limit) => self.keep_prefix(space, keep, limit, stats),
-            None => self.finish(space, action, stats),
-        })
+        let interrupted = self
+            .core
+            .repair(space, h, &mut self.rules, budget, &mut stats)?;
+        self.core.pending = interrupted.is_some();
+        let out = match interrupted {
+            Some(limit) => self.core.keep_prefix(space, keep, limit, stats),
+            None => self.core.finish(space, action, stats, self.epsilon()),
+        };
+        self.proven = out.bound;
+        Ok(out)
     }
-}
 
-impl<N, C, F> AdStar<N, C, F>
-where
-    N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
-    C: Cost,
-{
     /// The anytime step while the map is still: the same as
     /// [`update`](Replanner::update) with the robot where it was and no changes (ε falls
     /// one step when the last iteration completed, and the path is improved).
@@ -693,7 +361,7 @@ where
         S: DenseSpace<Node = N, Cost = C> + Predecessors,
         F: HeuristicFactory<S>,
     {
-        let robot = self.start.ok_or(ReplanError::NotPlanned)?;
+        let robot = self.core.start.ok_or(ReplanError::NotPlanned)?;
         self.update(space, robot, &[])
     }
 }
@@ -711,44 +379,21 @@ where
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
         let t0 = Instant::now();
         let budget = self.budget.resolve_at(t0);
-        self.path.clear();
-        self.pending = false;
         self.proven = f64::INFINITY;
-        let bound = space.node_bound();
-        if bound > u32::MAX as usize - 1 {
-            return Err(SearchError::TooManyNodes(bound).into());
-        }
-        let gi = space.index(goal);
-        if gi >= bound {
-            return Err(ReplanError::InvalidGoal(format!("{goal:?}")));
-        }
-        if space.index(start) >= bound || !space.is_valid_node(start) {
-            return Err(ReplanError::InvalidRobot(format!("{start:?}")));
-        }
-        let inf = S::Cost::max_value();
-        self.bound = bound;
-        self.g.clear();
-        self.g.resize(bound, inf);
-        self.rhs.clear();
-        self.rhs.resize(bound, inf);
-        self.kval.clear();
-        self.kval.resize(bound, (inf, inf));
-        self.in_incons.clear();
-        self.in_incons.resize(bound, false);
-        self.incons.clear();
-        self.open.reset(bound);
-        self.closed.clear(bound);
-        self.km = S::Cost::zero();
-        self.step = 0;
+        self.core.reset(space, start, goal)?;
+        let bound = self.core.bound;
+        self.rules.in_incons.clear();
+        self.rules.in_incons.resize(bound, false);
+        self.rules.incons.clear();
+        self.rules.closed.clear(bound);
+        self.set_step(0);
         self.keyed_eps = None;
-        self.start = Some(start);
-        self.last = Some(start);
-        self.goal = Some(goal);
-        self.rhs[gi] = S::Cost::zero();
         let h = self.heuristics.toward(space, start);
         let mut stats = SearchStats::default();
         if space.is_valid_node(goal) {
-            self.update_state(gi, goal, &h, &mut stats);
+            let gi = space.index(goal);
+            self.core
+                .update_state(gi, goal, &h, &mut self.rules, &mut stats);
         }
         let mut out = self.iterate(space, &h, &budget, 0, ReplanAction::Full, stats)?;
         out.stats.elapsed = t0.elapsed();
@@ -767,77 +412,29 @@ where
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
         let t0 = Instant::now();
         let budget = self.budget.resolve_at(t0);
-        let goal = self.goal.ok_or(ReplanError::NotPlanned)?;
-        if space.node_bound() != self.bound {
-            return Err(ReplanError::BoundChanged {
-                planned: self.bound,
-                now: space.node_bound(),
-            });
-        }
-        if space.index(robot) >= self.bound || !space.is_valid_node(robot) {
-            return Err(ReplanError::InvalidRobot(format!("{robot:?}")));
-        }
-        // Check every changed node before touching any state.
-        for &v in changed {
-            let vi = space.index(v);
-            if vi >= self.bound {
-                return Err(index_error(vi, self.bound));
-            }
-        }
-        self.start = Some(robot);
-        let keep = self.valid_prefix(space, robot);
+        let (_, keep) = self.core.begin_update(space, robot, changed)?;
         let h = self.heuristics.toward(space, robot);
         let mut stats = SearchStats::default();
-        // The nodes whose outgoing edges may have changed.
-        self.marks.clear(self.bound);
-        self.affected.clear();
-        let mut nbrs = core::mem::take(&mut self.nbrs);
-        for &v in changed {
-            nbrs.clear();
-            space.predecessors(v, &mut nbrs);
-            space.successors(v, &mut nbrs);
-            for n in core::iter::once(v).chain(nbrs.iter().map(|&(n, _)| n)) {
-                let ni = space.index(n);
-                if ni < self.bound && self.marks.get(ni).is_none() {
-                    self.marks.set(ni, 0);
-                    self.affected.push(n);
-                }
-            }
-        }
-        self.nbrs = nbrs;
         // ε for this iteration (the paper's Fig. 4).
         if changed.len() >= self.significant_change {
-            self.step = 0;
-        } else if !self.pending {
-            self.step = (self.step + 1).min(self.schedule.len() - 1);
+            self.set_step(0);
+        } else if !self.core.pending {
+            self.set_step((self.step + 1).min(self.schedule.len() - 1));
         }
         // Repair the changed edges: `UpdateState` of every affected node. The previous
         // iteration's CLOSED still holds, so a closed node goes to INCONS, as in the paper.
-        let affected = core::mem::take(&mut self.affected);
-        for &u in &affected {
-            let ui = space.index(u);
-            if u != goal {
-                match self.best_successor_cost(space, u) {
-                    Ok(b) => self.rhs[ui] = b,
-                    Err(e) => {
-                        self.affected = affected;
-                        return Err(e);
-                    }
-                }
-            }
-            self.update_state(ui, u, &h, &mut stats);
-        }
-        self.affected = affected;
+        self.core
+            .repair_affected(space, &h, &mut self.rules, &mut stats)?;
         let mut out = self.iterate(space, &h, &budget, keep, ReplanAction::Repaired, stats)?;
         out.stats.elapsed = t0.elapsed();
         Ok(out)
     }
 
     fn path(&self) -> &[S::Node] {
-        &self.path
+        &self.core.path
     }
 
     fn goal(&self) -> Option<S::Node> {
-        self.goal
+        self.core.goal
     }
 }

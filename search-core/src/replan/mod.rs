@@ -85,6 +85,7 @@
 //! ```
 
 mod adstar;
+mod backward;
 mod dstar_lite;
 mod keyed_heap;
 mod marks;
