@@ -55,7 +55,8 @@ pub use adapters::{EdgeCost, MapWeight, PetgraphSpace, Weight};
 pub use adapters::{FillSpace, FnSpace, astar_fn, dijkstra_fn};
 pub use anytime::{
     AnytimeConfig, AnytimeEnd, AnytimeOutcome, AnytimeResult, AnytimeSearch, AraStar, EpsDecrement,
-    EpsList, EpsSchedule, Improvement, PaperSchedule, RestartingWeighted,
+    EpsList, EpsSchedule, Improvement, PaperSchedule, ProfilePoint, QualityProfile,
+    RestartingWeighted, profile_anytime,
 };
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
@@ -71,8 +72,8 @@ pub use outcome::{Path, SearchOutcome, SearchResult, SearchStats, SearchStatus};
 pub use paths::{costs_agree, path_cost};
 pub use prefetch::prefetch;
 pub use replan::{
-    AdStar, DStarLite, FromScratch, HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome,
-    Replanner, SpliceTarget, Splicing,
+    AdStar, AdStarRun, AdStarStart, DStarLite, FromScratch, HeuristicFactory, ReplanAction,
+    ReplanError, ReplanOutcome, Replanner, SpliceTarget, Splicing,
 };
 pub use search::{BestFirst, PathSearch, TimeLimited};
 pub use space::{DenseSpace, Predecessors, SearchSpace};

@@ -552,3 +552,171 @@ fn expansion_fingerprint() {
         fp_ds.0, fp_ad.0, fp_cut.0
     );
 }
+
+/// AD* run as an anytime search: one improvement per ε on a still map, each within its
+/// bound of Dijkstra, the last optimal; the same after a map change (an update run).
+#[test]
+fn run_anytime_records_every_iteration() {
+    use adfa_search_core::AdStarStart;
+    for seed in 0..20u64 {
+        let mut rng = Rng(seed);
+        let (mut grid, start, goal) = random_grid(&mut rng, 30, 24, 0.2);
+        let mut d = AdStar::new(octile_to);
+        let run = d
+            .run_anytime(
+                &grid,
+                AdStarStart::Plan { start, goal },
+                &Budget::unlimited(),
+            )
+            .unwrap();
+        let Some(opt) = optimum(&grid, start, goal) else {
+            assert!(run.improvements.is_empty() && run.last.cost.is_none());
+            continue;
+        };
+        let bounds: Vec<f64> = run.improvements.iter().map(|i| i.bound).collect();
+        assert_eq!(bounds, [2.5, 1.5, 1.0], "seed {seed}");
+        assert_eq!(run.calls, 3);
+        for w in run.improvements.windows(2) {
+            assert!(w[1].cost <= w[0].cost && w[1].expansions >= w[0].expansions);
+            assert!(w[1].seconds >= w[0].seconds);
+        }
+        for i in &run.improvements {
+            assert!(
+                i.cost <= i.bound * opt + 1e-9,
+                "seed {seed}: {i:?} vs {opt}"
+            );
+        }
+        assert!(costs_agree(run.improvements[2].cost, opt, 1e-9));
+        assert_eq!(run.stats.expanded, run.improvements[2].expansions);
+        // Block the middle of the path: the update run starts at ε = 1 (the change is not
+        // significant) and is optimal at once.
+        let path = d.path().to_vec();
+        if path.len() < 5 {
+            continue;
+        }
+        let changed = vec![path[path.len() / 2]];
+        grid.free[changed[0]] = false;
+        let robot = path[1];
+        let again = d
+            .run_anytime(
+                &grid,
+                AdStarStart::Update {
+                    robot,
+                    changed: &changed,
+                },
+                &Budget::unlimited(),
+            )
+            .unwrap();
+        match optimum(&grid, robot, goal) {
+            Some(o) => {
+                assert_eq!(again.improvements.len(), 1);
+                assert_eq!(again.improvements[0].bound, 1.0);
+                assert!(costs_agree(again.improvements[0].cost, o, 1e-9));
+            }
+            None => assert!(again.improvements.is_empty()),
+        }
+    }
+}
+
+/// An expansion limit covers the whole run, and the budget AD* had is restored.
+#[test]
+fn run_anytime_shares_one_budget() {
+    use adfa_search_core::AdStarStart;
+    let mut rng = Rng(3);
+    let (grid, start, goal) = random_grid(&mut rng, 60, 40, 0.2);
+    let opt = optimum(&grid, start, goal).unwrap();
+    for limit in [0u64, 5, 50, 300, 1000] {
+        let mut d = AdStar::new(octile_to).with_budget(Budget::unlimited().with_max_expansions(7));
+        let run = d
+            .run_anytime(
+                &grid,
+                AdStarStart::Plan { start, goal },
+                &Budget::unlimited().with_max_expansions(limit),
+            )
+            .unwrap();
+        assert!(
+            run.stats.expanded <= limit,
+            "{} > {limit}",
+            run.stats.expanded
+        );
+        assert_eq!(d.budget.max_expansions, Some(7));
+        for i in &run.improvements {
+            assert!(i.expansions <= limit && i.cost <= i.bound * opt + 1e-9);
+        }
+        if run.improvements.len() < 3 {
+            assert!(matches!(run.last.status, SearchStatus::BudgetExhausted(_)));
+        }
+    }
+}
+
+/// The profiles of ARA* and restarting weighted A*: at every instant the best-so-far cost
+/// is within the proven bound of Dijkstra, and neither cost nor bound ever rises.
+#[test]
+fn quality_profiles_hold_their_bounds() {
+    use adfa_search_core::{AraStar, QualityProfile, RestartingWeighted, Target, profile_anytime};
+    let mut rng = Rng(9);
+    let (grid, start, goal) = random_grid(&mut rng, 80, 60, 0.25);
+    let Some(opt) = optimum(&grid, start, goal) else {
+        return;
+    };
+    let instants: Vec<Duration> = [0u64, 1, 2, 5, 10, 20, 50, 2000]
+        .iter()
+        .map(|&ms| Duration::from_millis(ms))
+        .collect();
+    let h = octile_to(&grid, goal);
+    let check = |p: &QualityProfile<f64>| {
+        assert_eq!(p.points.len(), instants.len());
+        for (pt, &at) in p.points.iter().zip(&instants) {
+            assert_eq!(pt.at, at);
+            match pt.cost {
+                Some(c) => assert!(c <= pt.bound * opt + 1e-9 && pt.bound >= 1.0),
+                None => assert_eq!(pt.bound, f64::INFINITY),
+            }
+        }
+        for w in p.points.windows(2) {
+            assert!(w[1].bound <= w[0].bound);
+            if let (Some(a), Some(b)) = (w[0].cost, w[1].cost) {
+                assert!(b <= a);
+            } else {
+                assert!(w[0].cost.is_none());
+            }
+        }
+    };
+    let mut ara = AraStar::default();
+    let p = profile_anytime(
+        &mut ara,
+        &grid,
+        start,
+        &Target(goal),
+        &h,
+        &Budget::unlimited(),
+        &instants,
+    )
+    .unwrap();
+    check(&p);
+    let mut restart = RestartingWeighted::default();
+    let p = profile_anytime(
+        &mut restart,
+        &grid,
+        start,
+        &Target(goal),
+        &h,
+        &Budget::unlimited(),
+        &instants,
+    )
+    .unwrap();
+    check(&p);
+    // AD*'s improvements sample the same way.
+    let mut d = AdStar::new(octile_to);
+    let run = d
+        .run_anytime(
+            &grid,
+            adfa_search_core::AdStarStart::Plan { start, goal },
+            &Budget::unlimited().with_time_limit(Duration::from_secs(2)),
+        )
+        .unwrap();
+    check(&QualityProfile::from_improvements(
+        &run.improvements,
+        &instants,
+    ));
+}

@@ -9,6 +9,8 @@
 //!   budget can be reused for every query.
 //! - [`AraStar`]: ARA*, reusing the previous iteration (inconsistent nodes carried over).
 //! - [`RestartingWeighted`]: weighted A* restarted at each ε, the reference.
+//! - [`QualityProfile`]: best-so-far cost and proven bound at given instants of one query
+//!   ([`profile_anytime`]; AD*'s with [`AdStar::run_anytime`](crate::AdStar::run_anytime)).
 //! - [`AnytimeSearch`]: the interface both implement, with a callback per [`Improvement`];
 //!   both also implement [`PathSearch`](crate::PathSearch), so a replanner runs them like A*
 //!   (ADFA* = splicing replanner ∘ [`AraStar`]).
@@ -57,6 +59,7 @@
 
 mod ara;
 mod config;
+mod profile;
 mod report;
 mod restart;
 mod reuse;
@@ -64,6 +67,9 @@ mod schedule;
 
 pub use ara::AraStar;
 pub use config::AnytimeConfig;
+pub use profile::{
+    DEFAULT_PROFILE_MS, ProfilePoint, QualityProfile, default_instants, profile_anytime,
+};
 pub use report::{AnytimeEnd, AnytimeOutcome, AnytimeResult, Improvement};
 pub use restart::RestartingWeighted;
 pub use schedule::{EpsDecrement, EpsList, EpsSchedule, MAX_SCHEDULE_STEPS, PaperSchedule};

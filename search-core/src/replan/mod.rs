@@ -85,6 +85,7 @@
 //! ```
 
 mod adstar;
+mod adstar_run;
 mod backward;
 mod dstar_lite;
 mod keyed_heap;
@@ -94,6 +95,7 @@ mod scratch;
 mod splice;
 
 pub use adstar::{AdStar, DEFAULT_SIGNIFICANT_CHANGE};
+pub use adstar_run::{AdStarRun, AdStarStart};
 pub use dstar_lite::DStarLite;
 pub use relay::{
     LastBefore, MinF, RelayCandidate, RelayPolicy, RelayRule, SecondDifference, TurningRule,
