@@ -9,6 +9,7 @@ mod demo;
 pub(crate) mod map;
 mod output;
 mod plan;
+mod profile;
 mod replay;
 mod replay_lattice;
 mod scen;

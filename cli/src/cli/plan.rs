@@ -38,6 +38,9 @@ pub enum Algo {
     /// ADFA* for one plan: ARA* over the FA* obstacle level (with --footprint, its layer;
     /// without, the paper's F0/F1 around a point robot).
     Adfa,
+    /// AD* (Anytime Dynamic A*) for one plan on a grid (point robot): on a still map it
+    /// behaves like ARA*, ε falling along --eps-schedule.
+    Adstar,
 }
 
 /// The cost layer of a footprint plan.
@@ -143,6 +146,12 @@ pub struct PlanArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+    /// Instead of one plan, print the anytime quality profile of the query: ARA*,
+    /// restarting weighted A* and AD* at 1, 2, 5, 10, 20 and 50 ms, then after blocking
+    /// the optimal path's middle (AD* updates its search, the others start over). `ara` and
+    /// `adstar` profile the grid, `adfa` the FA* obstacle level (point robot).
+    #[arg(long, conflicts_with_all = ["graph", "footprint", "time_limit", "at_least_one", "svg"])]
+    profile: bool,
 }
 
 impl PlanArgs {
@@ -150,7 +159,18 @@ impl PlanArgs {
     /// line naming the flag and saying what would make it meaningful.
     pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
         use super::inert;
-        let anytime = matches!(self.algo, Algo::Ara | Algo::Adfa);
+        let anytime = matches!(self.algo, Algo::Ara | Algo::Adfa | Algo::Adstar);
+        if self.algo == Algo::Adstar && (self.graph.is_some() || self.footprint.is_some()) {
+            return Err(CliError::new(
+                "--algo adstar plans on a map with a point robot (no --graph, no --footprint)",
+            ));
+        }
+        if self.profile && !anytime {
+            return Err(inert(
+                "--profile",
+                "it profiles the anytime planners: use --algo ara, adfa or adstar",
+            ));
+        }
         if given.has("eps") && self.algo != Algo::Wastar {
             return Err(inert(
                 "--eps",
@@ -168,7 +188,7 @@ impl PlanArgs {
             ));
         }
         if given.has("at_least_one") {
-            if !anytime {
+            if !matches!(self.algo, Algo::Ara | Algo::Adfa) {
                 return Err(inert(
                     "--at-least-one",
                     "it applies to --algo ara or adfa with --time-limit",
@@ -281,6 +301,24 @@ impl PlanArgs {
             _ => {}
         }
         Ok(())
+    }
+}
+
+impl PlanArgs {
+    /// What `--profile` reads (see `profile.rs`).
+    fn profile_query(&self) -> super::profile::ProfileQuery<'_> {
+        super::profile::ProfileQuery {
+            map: self.map.as_deref().unwrap_or(std::path::Path::new("")),
+            start: self.start,
+            goal: self.goal,
+            start_m: self.start_m,
+            goal_m: self.goal_m,
+            unknown: self.unknown,
+            connectivity: self.connectivity,
+            fa_level: (self.algo == Algo::Adfa).then_some((self.f0, self.f1, self.rings)),
+            schedule: &self.eps_schedule,
+            json: self.json,
+        }
     }
 }
 
@@ -442,6 +480,11 @@ where
                 &mut (),
             )?
         }
+        Algo::Adstar => {
+            return Err(CliError::new(
+                "--algo adstar plans on a map with a point robot",
+            ));
+        }
         Algo::Ara | Algo::Adfa => {
             let cfg =
                 AnytimeConfig::new(m.schedule.clone()).with_at_least_one_solution(m.at_least_one);
@@ -583,6 +626,9 @@ fn method(args: &PlanArgs, started: Instant) -> Method<'_> {
 
 pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
     let started = Instant::now();
+    if args.profile {
+        return super::profile::run(&args.profile_query(), limits);
+    }
     let report = match &args.graph {
         Some(file) => plan_graph(file, &args, limits, started)?,
         None => plan_grid(&args, limits, started)?,
@@ -652,7 +698,24 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             Connectivity::Eight
         };
         let space = GridSpace::new(&grid, conn, MoveCosts::unit());
-        let p = if args.algo == Algo::Adfa {
+        let p = if args.algo == Algo::Adstar {
+            let mut path = Vec::new();
+            let setup_seconds = started.elapsed().as_secs_f64();
+            let (outcome, list) = super::profile::adstar_plan(
+                &space,
+                start,
+                goal,
+                &args.eps_schedule,
+                &method.budget,
+                &mut path,
+            )?;
+            Planned {
+                outcome,
+                path,
+                improvements: Some(list),
+                setup_seconds,
+            }
+        } else if args.algo == Algo::Adfa {
             // ADFA* around a point robot: the paper's F0/F1 rings without dilation.
             let level = ObstacleLevel::new(
                 &grid,

@@ -257,6 +257,11 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
         self.core.g.get(index).copied()
     }
 
+    /// The current path, as [`Replanner::path`] (without naming the space's type).
+    pub fn current_path(&self) -> &[N] {
+        &self.core.path
+    }
+
     /// Moves to step `step` of the schedule.
     fn set_step(&mut self, step: usize) {
         self.step = step;
