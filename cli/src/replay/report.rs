@@ -1,6 +1,7 @@
 //! What a replay reports: per-algorithm totals (the `--json` keys), per-query rows for the
 //! paper's Tables 1–2, and a text table.
 
+use adfa_search_core::ReplanOutcome;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt;
@@ -47,6 +48,15 @@ pub struct AlgoTotals {
     pub queries: u64,
     /// Length walked by the robot over all queries, in cells (1 straight, √2 diagonal).
     pub travelled: f64,
+    /// Outcomes (initial plans and updates) that left the robot a path to follow (to the
+    /// goal, or a kept prefix): what the bound statistics are over.
+    pub bound_paths: u64,
+    /// Sum of those paths' proven bounds ([`ReplanOutcome::bound`]); ∞ once one proves none.
+    pub bound_sum: f64,
+    /// Largest of those bounds (∞ when one proves none).
+    pub bound_max: f64,
+    /// Of those paths, the ones without a proven bound (∞: spliced, kept, or a prefix).
+    pub bound_unproven: u64,
 }
 
 impl AlgoTotals {
@@ -70,6 +80,36 @@ impl AlgoTotals {
         self.no_path += o.no_path;
         self.queries += o.queries;
         self.travelled += o.travelled;
+        self.bound_paths += o.bound_paths;
+        self.bound_sum += o.bound_sum;
+        self.bound_max = self.bound_max.max(o.bound_max);
+        self.bound_unproven += o.bound_unproven;
+    }
+
+    /// Records the proven bound of the path a plan or update left the robot (the tick loop
+    /// calls it once per outcome). Outcomes without a path (no path to the goal, nothing
+    /// kept) are not counted.
+    pub fn record_bound<N, C>(&mut self, out: &ReplanOutcome<N, C>) {
+        if out.cost.is_none() {
+            return;
+        }
+        self.bound_paths += 1;
+        if !out.bound.is_finite() {
+            self.bound_unproven += 1;
+        }
+        self.bound_sum += out.bound;
+        self.bound_max = self.bound_max.max(out.bound);
+    }
+
+    /// Mean proven bound of the paths the robot followed: `None` without any, ∞ when one
+    /// of them had no proven bound.
+    pub fn bound_mean(&self) -> Option<f64> {
+        (self.bound_paths > 0).then(|| self.bound_sum / self.bound_paths as f64)
+    }
+
+    /// Largest proven bound of the paths the robot followed (`None` without any).
+    pub fn bound_max(&self) -> Option<f64> {
+        (self.bound_paths > 0).then_some(self.bound_max)
     }
 
     /// Mean of the cost ratios (path cost from the robot / fresh optimum) over all updates.
@@ -123,13 +163,17 @@ pub struct QueryRow {
 /// Serialises to the keys `missions`, `finished`, `reached_goal` (the same as `finished`,
 /// kept for older readers), `replans`, `invalid_paths`, `expansions`,
 /// `expansion_ratio_vs_astar`, `expansion_ratio_reference`, `cost_ratio_mean`,
-/// `cost_ratio_max`, `seconds`, each a map from algorithm name to value (each algorithm
+/// `cost_ratio_max`, `bound_mean`, `bound_max`, `bound_unproven`, `seconds`, each a map from
+/// algorithm name to value (each algorithm
 /// replays its own robot, so counts such as `replans` differ between algorithms), and
 /// `ratios_over_missions`: the ratios are computed over the missions **every** algorithm
 /// finished, whose number this is. Ratios without data are `null`; an infinite ratio is
 /// written as `null` too (expansion ratio: an algorithm that expanded nothing, told apart by
-/// `expansions` = 0; cost ratio: a path of positive cost where the optimum was 0). The
-/// README's command-line section lists every key that can be `null`.
+/// `expansions` = 0; cost ratio: a path of positive cost where the optimum was 0). The bound
+/// keys are over all missions: `bound_mean`/`bound_max` are `null` when no path was followed
+/// or when one of them had no proven bound (∞: splicing proves none), which
+/// `bound_unproven` > 0 tells apart. The README's command-line section lists every key that
+/// can be `null`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ReplayReport {
     /// Missions (queries) replayed per algorithm.
@@ -156,6 +200,14 @@ pub struct ReplayReport {
     pub cost_ratio_mean: BTreeMap<String, Option<f64>>,
     /// Maximum of the same.
     pub cost_ratio_max: BTreeMap<String, Option<f64>>,
+    /// Mean proven bound (`cost ≤ bound × optimal`) of the paths the robot followed (the
+    /// initial plan's and every update's), all missions; `null`: none, or ∞ (one had no
+    /// proven bound, see `bound_unproven`).
+    pub bound_mean: BTreeMap<String, Option<f64>>,
+    /// Largest of the same; `null` as for `bound_mean`.
+    pub bound_max: BTreeMap<String, Option<f64>>,
+    /// Paths followed without a proven bound (spliced or kept paths, prefixes).
+    pub bound_unproven: BTreeMap<String, u64>,
     /// Missions every algorithm finished: the ratios are over these.
     pub ratios_over_missions: u64,
     /// Seconds spent in update calls (all missions).
@@ -212,6 +264,12 @@ impl ReplayReport {
                 .map(|(n, t)| (n.clone(), finite(f(t))))
                 .collect::<BTreeMap<_, _>>()
         };
+        let all = |f: &dyn Fn(&AlgoTotals) -> Option<f64>| {
+            totals
+                .iter()
+                .map(|(n, t)| (n.clone(), finite(f(t))))
+                .collect::<BTreeMap<_, _>>()
+        };
         ReplayReport {
             missions: map(&|t| t.queries),
             finished: map(&|t| t.reached_goal),
@@ -226,6 +284,9 @@ impl ReplayReport {
                 .collect(),
             cost_ratio_mean: fmap(&|t| t.cost_ratio_mean()),
             cost_ratio_max: fmap(&|t| t.cost_ratio_max()),
+            bound_mean: all(&|t| t.bound_mean()),
+            bound_max: all(&|t| t.bound_max()),
+            bound_unproven: map(&|t| t.bound_unproven),
             ratios_over_missions: common,
             seconds: totals.iter().map(|(n, t)| (n.clone(), t.seconds)).collect(),
             totals,
@@ -310,7 +371,7 @@ impl fmt::Display for ReplayReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "{:<11} {:>7} {:>8} {:>7} {:>11} {:>13} {:>9} {:>9} {:>8} {:>8}  kept/spliced(rejoin)/full/repaired/none",
+            "{:<11} {:>7} {:>8} {:>7} {:>11} {:>13} {:>9} {:>9} {:>9} {:>8} {:>8}  kept/spliced(rejoin)/full/repaired/none",
             "algo",
             "replans",
             "finished",
@@ -319,6 +380,7 @@ impl fmt::Display for ReplayReport {
             "ratio vs ref",
             "cost mean",
             "cost max",
+            "bound max",
             "walked",
             "seconds"
         )?;
@@ -327,7 +389,7 @@ impl fmt::Display for ReplayReport {
             let r = reference_of(name);
             writeln!(
                 f,
-                "{:<11} {:>7} {:>8} {:>7} {:>11} {:>13} {:>9} {:>9} {:>8.1} {:>8.3}  {}/{}({})/{}/{}/{}",
+                "{:<11} {:>7} {:>8} {:>7} {:>11} {:>13} {:>9} {:>9} {:>9} {:>8.1} {:>8.3}  {}/{}({})/{}/{}/{}",
                 name,
                 t.replans,
                 format!("{}/{}", t.reached_goal, t.queries),
@@ -340,6 +402,7 @@ impl fmt::Display for ReplayReport {
                 ),
                 opt(ft.cost_ratio_mean(), 4),
                 opt(ft.cost_ratio_max(), 4),
+                opt(t.bound_max(), 2),
                 t.travelled / t.queries.max(1) as f64,
                 t.seconds,
                 t.kept,
@@ -361,5 +424,90 @@ impl fmt::Display for ReplayReport {
             "ratios over the {} of {} missions every algorithm finished; reference: A* from scratch (FA* from scratch, on the cost layer, for dfa/adfa)",
             self.ratios_over_missions, missions
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use adfa_search_core::{ReplanAction, SearchStats, SearchStatus, SpliceTarget};
+
+    fn outcome(cost: Option<f64>, bound: f64, action: ReplanAction) -> ReplanOutcome<u32, f64> {
+        ReplanOutcome {
+            status: if cost.is_some() {
+                SearchStatus::Found
+            } else {
+                SearchStatus::NoPath
+            },
+            action,
+            cost,
+            relay: None,
+            bound,
+            stats: SearchStats::default(),
+            searches: 1,
+        }
+    }
+
+    #[test]
+    fn bounds_of_the_followed_paths() {
+        let mut t = AlgoTotals::default();
+        assert_eq!((t.bound_mean(), t.bound_max()), (None, None));
+        t.record_bound(&outcome(Some(10.0), 2.5, ReplanAction::Full));
+        t.record_bound(&outcome(Some(9.0), 1.5, ReplanAction::Repaired));
+        t.record_bound(&outcome(Some(9.0), 1.0, ReplanAction::Repaired));
+        // No path: nothing followed, not counted.
+        t.record_bound(&outcome(None, f64::INFINITY, ReplanAction::Repaired));
+        assert_eq!(t.bound_paths, 3);
+        assert_eq!(t.bound_unproven, 0);
+        assert!((t.bound_mean().unwrap() - 5.0 / 3.0).abs() < 1e-12);
+        assert_eq!(t.bound_max(), Some(2.5));
+        // A spliced path proves nothing: the mean and the maximum become infinite.
+        let mut s = AlgoTotals::default();
+        let spliced = ReplanAction::Spliced {
+            target: SpliceTarget::Goal,
+        };
+        s.record_bound(&outcome(Some(1.0), 1.0, ReplanAction::Full));
+        s.record_bound(&outcome(Some(3.0), f64::INFINITY, spliced));
+        assert_eq!((s.bound_paths, s.bound_unproven), (2, 1));
+        assert_eq!(s.bound_mean(), Some(f64::INFINITY));
+        assert_eq!(s.bound_max(), Some(f64::INFINITY));
+        // Merging adds the counts and keeps the larger maximum.
+        let mut m = t.clone();
+        m.merge(&t);
+        assert_eq!((m.bound_paths, m.bound_max()), (6, Some(2.5)));
+        assert!((m.bound_mean().unwrap() - 5.0 / 3.0).abs() < 1e-12);
+        m.merge(&s);
+        assert_eq!((m.bound_paths, m.bound_unproven), (8, 1));
+        assert_eq!(m.bound_max(), Some(f64::INFINITY));
+    }
+
+    #[test]
+    fn bounds_in_the_json_are_finite_or_null() {
+        let mut proven = AlgoTotals::default();
+        proven.record_bound(&outcome(Some(4.0), 1.5, ReplanAction::Full));
+        proven.record_bound(&outcome(Some(4.0), 1.0, ReplanAction::Repaired));
+        let mut spliced = AlgoTotals::default();
+        spliced.record_bound(&outcome(Some(4.0), 1.0, ReplanAction::Full));
+        spliced.record_bound(&outcome(Some(4.0), f64::INFINITY, ReplanAction::Kept));
+        let none = AlgoTotals::default();
+        let r = ReplayReport::new(
+            vec![
+                ("adstar".into(), proven),
+                ("da".into(), spliced),
+                ("astar".into(), none),
+            ],
+            Vec::new(),
+        );
+        let v: serde_json::Value = serde_json::to_value(&r).unwrap();
+        assert_eq!(v["bound_mean"]["adstar"], serde_json::json!(1.25));
+        assert_eq!(v["bound_max"]["adstar"], serde_json::json!(1.5));
+        assert_eq!(v["bound_unproven"]["adstar"], serde_json::json!(0));
+        // ∞ is null, told apart from "no data" by bound_unproven.
+        assert!(v["bound_mean"]["da"].is_null() && v["bound_max"]["da"].is_null());
+        assert_eq!(v["bound_unproven"]["da"], serde_json::json!(1));
+        assert!(v["bound_mean"]["astar"].is_null());
+        assert_eq!(v["bound_unproven"]["astar"], serde_json::json!(0));
+        let text = r.to_string();
+        assert!(text.contains("bound max"), "{text}");
     }
 }

@@ -149,6 +149,7 @@ impl Run<'_> {
             .fresh(&world, self.start, self.goal)
             .map_err(|e| err(e.into()))?;
         t.plan_expansions += first.stats.expanded;
+        t.record_bound(&first);
         if !self.path_ok(&world, agent, &first, self.start)
             || first.cost.is_some() != opt0.is_some()
         {
@@ -226,6 +227,7 @@ impl Run<'_> {
             t.seconds += t0.elapsed().as_secs_f64();
             t.replans += 1;
             t.expansions += out.stats.expanded;
+            t.record_bound(&out);
             row.expansions += out.stats.expanded;
             match out.action {
                 _ if out.solution().is_none() => t.no_path += 1,

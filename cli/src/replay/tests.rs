@@ -215,6 +215,9 @@ fn json_has_exactly_the_documented_keys() {
         "expansion_ratio_reference",
         "cost_ratio_mean",
         "cost_ratio_max",
+        "bound_mean",
+        "bound_max",
+        "bound_unproven",
         "seconds",
         "ratios_over_missions",
     ];
