@@ -682,30 +682,18 @@ fn quality_profiles_hold_their_bounds() {
             }
         }
     };
+    let profile = |search: &mut dyn FnMut(&Budget) -> QualityProfile<f64>| {
+        check(&search(&Budget::unlimited()));
+    };
+    let target = Target(goal);
     let mut ara = AraStar::default();
-    let p = profile_anytime(
-        &mut ara,
-        &grid,
-        start,
-        &Target(goal),
-        &h,
-        &Budget::unlimited(),
-        &instants,
-    )
-    .unwrap();
-    check(&p);
+    profile(&mut |b: &Budget| {
+        profile_anytime(&mut ara, &grid, start, &target, &h, b, &instants).unwrap()
+    });
     let mut restart = RestartingWeighted::default();
-    let p = profile_anytime(
-        &mut restart,
-        &grid,
-        start,
-        &Target(goal),
-        &h,
-        &Budget::unlimited(),
-        &instants,
-    )
-    .unwrap();
-    check(&p);
+    profile(&mut |b: &Budget| {
+        profile_anytime(&mut restart, &grid, start, &target, &h, b, &instants).unwrap()
+    });
     // AD*'s improvements sample the same way.
     let mut d = AdStar::new(octile_to);
     let run = d

@@ -1,8 +1,10 @@
 //! `adfa plan --profile`: the anytime quality profile of one query, and the AD* arm of
 //! `adfa plan --algo adstar`.
 //!
-//! The profile runs ARA*, restarting weighted A* and AD* on the query, each once with a
-//! 50 ms horizon, and prints for each the best-so-far cost and proven bound at 1, 2, 5, 10,
+//! The profile runs ARA*, restarting weighted A* and AD* on the query, each with a 50 ms
+//! horizon (each planner first runs the query once untimed, so that the timed run reuses
+//! its allocations as a robot's long-lived planner does: the first touch of a large map's
+//! arrays otherwise costs more than the search), and prints for each the best-so-far cost and proven bound at 1, 2, 5, 10,
 //! 20 and 50 ms (from their improvement lists:
 //! [`QualityProfile`](adfa_search_core::QualityProfile)). Then the map changes: the cells
 //! within [`BLOCK_RADIUS`] of the middle of the optimal path are blocked (start and goal
@@ -22,9 +24,9 @@ use adfa_grid_maps::{
     ObstacleLevel,
 };
 use adfa_search_core::{
-    AdStar, AdStarStart, AnytimeConfig, AraStar, Budget, DenseSpace, EpsList, HeuristicFactory,
-    Layered, Predecessors, QualityProfile, RestartingWeighted, SearchOutcome, SearchStatus, Target,
-    profile_anytime,
+    AdStar, AdStarStart, AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, EpsList,
+    HeuristicFactory, Layered, Predecessors, QualityProfile, RestartingWeighted, SearchOutcome,
+    SearchStatus, Target, profile_anytime,
 };
 use serde::Serialize;
 use std::path::Path;
@@ -220,9 +222,10 @@ where
     }
     let mut planners = fresh_profiles(space, start, goal, schedule, instants)?;
     let mut ad = adstar(schedule)?;
-    let run = ad
-        .run_anytime(space, AdStarStart::Plan { start, goal }, &horizon(instants))
-        .map_err(|e| CliError::new(e.to_string()))?;
+    let plan = AdStarStart::Plan { start, goal };
+    let mut run = || ad.run_anytime(space, plan, &horizon(instants));
+    run().map_err(|e| CliError::new(e.to_string()))?; // warm-up, as for the others
+    let run = run().map_err(|e| CliError::new(e.to_string()))?;
     planners.push(row(
         "adstar",
         &QualityProfile::from_improvements(&run.improvements, instants),
@@ -307,28 +310,43 @@ where
 {
     let h = OctileTo.toward(space, goal);
     let cfg = AnytimeConfig::new(schedule.clone());
-    let unlimited = Budget::unlimited();
-    let mut ara = AraStar::new(cfg.clone());
-    let ara = profile_anytime(
-        &mut ara,
+    let query = (space, start, goal, &h, instants);
+    Ok(vec![
+        row("ara", &profile_of(AraStar::new(cfg.clone()), query)?),
+        row("restart", &profile_of(RestartingWeighted::new(cfg), query)?),
+    ])
+}
+
+/// The profile of one anytime search on (space, start, goal, heuristic, instants).
+fn profile_of<S, A, H>(
+    mut search: A,
+    (space, start, goal, h, instants): (&S, Cell, Cell, &H, &[Duration]),
+) -> Result<QualityProfile<f64>, CliError>
+where
+    S: DenseSpace<Node = Cell, Cost = f64>,
+    A: AnytimeSearch<S>,
+    H: adfa_search_core::Heuristic<Cell, f64>,
+{
+    let budget = Budget::unlimited();
+    // Warm-up: the same run untimed, so the timed one reuses the allocations.
+    profile_anytime(
+        &mut search,
         space,
         start,
         &Target(goal),
-        &h,
-        &unlimited,
+        h,
+        &budget,
         instants,
     )?;
-    let mut restart = RestartingWeighted::new(cfg);
-    let restart = profile_anytime(
-        &mut restart,
+    Ok(profile_anytime(
+        &mut search,
         space,
         start,
         &Target(goal),
-        &h,
-        &unlimited,
+        h,
+        &budget,
         instants,
-    )?;
-    Ok(vec![row("ara", &ara), row("restart", &restart)])
+    )?)
 }
 
 fn adstar(schedule: &EpsList) -> Result<AdStar<Cell, f64, OctileTo>, CliError> {
@@ -556,12 +574,30 @@ mod tests {
         }
     }
 
-    #[test]
-    fn grid_profile_against_dijkstra() {
+    /// The test query: map, start, goal, the paper's schedule, the default instants.
+    fn query() -> (GridMap, Cell, Cell, EpsList, Vec<Duration>) {
         let grid = map();
         let (start, goal) = (grid.cell(2, 3).unwrap(), grid.cell(37, 5).unwrap());
-        let schedule = EpsList::paper();
         let instants = adfa_search_core::anytime::default_instants();
+        (grid, start, goal, EpsList::paper(), instants)
+    }
+
+    /// The map as the profile changes it: blocked around the middle of the optimal path
+    /// AD* converges to on `space`.
+    fn changed_map<S>(grid: &GridMap, space: &S, start: Cell, goal: Cell) -> (GridMap, Vec<Cell>)
+    where
+        S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
+        OctileTo: HeuristicFactory<S>,
+    {
+        let mut ad = adstar(&EpsList::paper()).unwrap();
+        let plan = AdStarStart::Plan { start, goal };
+        ad.run_anytime(space, plan, &Budget::unlimited()).unwrap();
+        blocked_copy(grid, ad.current_path(), start, goal).unwrap()
+    }
+
+    #[test]
+    fn grid_profile_against_dijkstra() {
+        let (grid, start, goal, schedule, instants) = query();
         let r = profile_grid(
             &grid,
             Connectivity::Eight,
@@ -573,15 +609,7 @@ mod tests {
         .unwrap();
         let space = GridSpace::new(&grid, Connectivity::Eight, MoveCosts::unit());
         let before = dijkstra_cost(&space, start, goal);
-        // The change, as the profile makes it: around the middle of AD*'s optimal path.
-        let mut ad = adstar(&schedule).unwrap();
-        ad.run_anytime(
-            &space,
-            AdStarStart::Plan { start, goal },
-            &Budget::unlimited(),
-        )
-        .unwrap();
-        let (after, blocked) = blocked_copy(&grid, ad.current_path(), start, goal).unwrap();
+        let (after, blocked) = changed_map(&grid, &space, start, goal);
         assert!(
             blocked
                 .iter()
@@ -594,10 +622,7 @@ mod tests {
 
     #[test]
     fn level_profile_against_dijkstra() {
-        let grid = map();
-        let (start, goal) = (grid.cell(2, 3).unwrap(), grid.cell(37, 5).unwrap());
-        let schedule = EpsList::paper();
-        let instants = adfa_search_core::anytime::default_instants();
+        let (grid, start, goal, schedule, instants) = query();
         let r = profile_level(
             &grid,
             Connectivity::Eight,
@@ -621,14 +646,7 @@ mod tests {
             &level,
         );
         let before = dijkstra_cost(&space, start, goal);
-        let mut ad = adstar(&schedule).unwrap();
-        ad.run_anytime(
-            &space,
-            AdStarStart::Plan { start, goal },
-            &Budget::unlimited(),
-        )
-        .unwrap();
-        let (after, _) = blocked_copy(&grid, ad.current_path(), start, goal).unwrap();
+        let (after, _) = changed_map(&grid, &space, start, goal);
         // The level rebuilt from scratch on the changed map (the profile updates it).
         let level2 = ObstacleLevel::new(&after, params).unwrap();
         let space2 = Layered::new(
@@ -640,9 +658,8 @@ mod tests {
 
     #[test]
     fn adstar_plan_is_optimal_without_a_limit() {
-        let grid = map();
+        let (grid, start, goal, _, _) = query();
         let space = GridSpace::new(&grid, Connectivity::Four, MoveCosts::unit());
-        let (start, goal) = (grid.cell(2, 3).unwrap(), grid.cell(37, 5).unwrap());
         let mut path = Vec::new();
         let (o, list) = adstar_plan(
             &space,

@@ -9,8 +9,8 @@ use super::keyed_heap::KeyedHeap;
 use super::marks::Marks;
 use super::{ReplanAction, ReplanError, ReplanOutcome};
 use crate::{
-    Budget, BudgetLimit, Cost, DenseSpace, Heuristic, Predecessors, SearchError, SearchStats,
-    SearchStatus,
+    Budget, BudgetLimit, Cost, DenseSpace, Heuristic, Predecessors, SearchError, SearchSpace,
+    SearchStats, SearchStatus,
 };
 
 /// The heap order of a key.
@@ -46,17 +46,40 @@ fn index_error(index: usize, bound: usize) -> ReplanError {
     SearchError::IndexOutOfBounds { index, bound }.into()
 }
 
+#[inline]
 fn check_edge<N: core::fmt::Debug, C: Cost>(from: N, to: N, c: C) -> Result<(), ReplanError> {
     if c.is_valid_edge() {
         Ok(())
     } else {
-        Err(SearchError::InvalidEdgeCost {
-            from: format!("{from:?}"),
-            to: format!("{to:?}"),
-            cost: format!("{c}"),
-        }
-        .into())
+        Err(edge_error(from, to, c))
     }
+}
+
+#[cold]
+#[inline(never)]
+fn edge_error<N: core::fmt::Debug, C: Cost>(from: N, to: N, c: C) -> ReplanError {
+    SearchError::InvalidEdgeCost {
+        from: format!("{from:?}"),
+        to: format!("{to:?}"),
+        cost: format!("{c}"),
+    }
+    .into()
+}
+
+/// Drops the travelled part of `path` up to `robot` and returns the length of its
+/// still-valid prefix on `space` (0 when the robot is not on it).
+pub(super) fn valid_prefix<S: SearchSpace>(
+    path: &mut Vec<S::Node>,
+    space: &S,
+    robot: S::Node,
+) -> usize {
+    let Some(r) = path.iter().position(|&n| n == robot) else {
+        return 0;
+    };
+    path.drain(..r);
+    (1..path.len())
+        .find(|&i| !space.is_valid_node(path[i]) || space.edge_cost(path[i - 1], path[i]).is_none())
+        .unwrap_or(path.len())
 }
 
 /// What a backward incremental search adds to the shared core.
@@ -204,7 +227,7 @@ where
             }
         }
         self.start = Some(robot);
-        let keep = self.valid_prefix(space, robot);
+        let keep = valid_prefix(&mut self.path, space, robot);
         self.marks.clear(self.bound);
         self.affected.clear();
         let mut nbrs = core::mem::take(&mut self.nbrs);
@@ -351,112 +374,98 @@ where
         H: Heuristic<N, C>,
         R: Rules<C>,
     {
+        // The neighbour buffer is taken for the loop and put back however it ends.
         let mut nbrs = core::mem::take(&mut self.nbrs);
-        let result = self.repair_with(space, h, rules, budget, stats, &mut nbrs);
-        self.nbrs = nbrs;
-        result
-    }
-
-    fn repair_with<S, H, R>(
-        &mut self,
-        space: &S,
-        h: &H,
-        rules: &mut R,
-        budget: &Budget,
-        stats: &mut SearchStats,
-        nbrs: &mut Vec<(N, C)>,
-    ) -> Result<Option<BudgetLimit>, ReplanError>
-    where
-        S: DenseSpace<Node = N, Cost = C> + Predecessors,
-        H: Heuristic<N, C>,
-        R: Rules<C>,
-    {
-        let inf = C::max_value();
-        let start = self.start.expect("planned");
-        let goal = self.goal.expect("planned");
-        let si = space.index(start);
-        let max_expansions = budget.max_expansions.unwrap_or(u64::MAX);
-        let clocked = budget.deadline_at.is_some() || budget.cancel.is_some();
-        let mut steps = 0u64;
-        loop {
-            let Some((k_old, ui)) = self.open.top() else {
-                return Ok(None);
-            };
-            let ui = ui as usize;
-            if !(key_below(self.kval[ui], self.key(si, start, h, rules))
-                || rules.start_unsettled(self.g[si], self.rhs[si]))
-            {
-                return Ok(None);
-            }
-            // Between iterations the queue holds exactly the inconsistent vertices (but
-            // those kept out by the rules), so the repair may stop here and resume later.
-            if stats.expanded >= max_expansions {
-                return Ok(Some(BudgetLimit::Expansions));
-            }
-            if clocked && steps % crate::budget::CHECK_INTERVAL == 0 {
-                if let Some(limit) = budget.interrupted() {
-                    return Ok(Some(limit));
+        let result = (|| -> Result<Option<BudgetLimit>, ReplanError> {
+            let inf = C::max_value();
+            let start = self.start.expect("planned");
+            let goal = self.goal.expect("planned");
+            let si = space.index(start);
+            let max_expansions = budget.max_expansions.unwrap_or(u64::MAX);
+            let clocked = budget.deadline_at.is_some() || budget.cancel.is_some();
+            let mut steps = 0u64;
+            loop {
+                let Some((k_old, ui)) = self.open.top() else {
+                    return Ok(None);
+                };
+                let ui = ui as usize;
+                if !(key_below(self.kval[ui], self.key(si, start, h, rules))
+                    || rules.start_unsettled(self.g[si], self.rhs[si]))
+                {
+                    return Ok(None);
                 }
-            }
-            steps += 1;
-            let u = space.node(ui);
-            let k_new = self.key(ui, u, h, rules);
-            if k_old < ordered(k_new) {
-                // A stale key (the robot moved, km re-based it): queue it at its true key.
-                self.kval[ui] = k_new;
-                self.open.upsert(ui as u32, ordered(k_new));
-            } else if self.g[ui] > self.rhs[ui] {
-                // Over-consistent: settle it and relax its predecessors.
-                self.g[ui] = self.rhs[ui];
-                self.open.remove(ui as u32);
-                rules.settled(ui);
-                stats.expanded += 1;
-                if !space.is_valid_node(u) {
-                    continue; // only the goal can get here; nothing enters an invalid node
+                // Between iterations the queue holds exactly the inconsistent vertices (but
+                // those kept out by the rules), so the repair may stop here and resume later.
+                if stats.expanded >= max_expansions {
+                    return Ok(Some(BudgetLimit::Expansions));
                 }
-                let gu = self.g[ui];
-                nbrs.clear();
-                space.predecessors(u, nbrs);
-                for &(s, c) in nbrs.iter() {
-                    check_edge(s, u, c)?;
-                    let si2 = space.index(s);
-                    if si2 >= self.bound {
-                        return Err(index_error(si2, self.bound));
+                if clocked && steps % crate::budget::CHECK_INTERVAL == 0 {
+                    if let Some(limit) = budget.interrupted() {
+                        return Ok(Some(limit));
                     }
-                    if s != goal && space.is_valid_node(s) {
-                        let via = c.add_saturating(gu);
-                        if via < self.rhs[si2] {
-                            self.rhs[si2] = via;
-                            self.update_state(si2, s, h, rules, stats);
+                }
+                steps += 1;
+                let u = space.node(ui);
+                let k_new = self.key(ui, u, h, rules);
+                if k_old < ordered(k_new) {
+                    // A stale key (the robot moved, km re-based it): queue it at its true key.
+                    self.kval[ui] = k_new;
+                    self.open.upsert(ui as u32, ordered(k_new));
+                } else if self.g[ui] > self.rhs[ui] {
+                    // Over-consistent: settle it and relax its predecessors.
+                    self.g[ui] = self.rhs[ui];
+                    self.open.remove(ui as u32);
+                    rules.settled(ui);
+                    stats.expanded += 1;
+                    if !space.is_valid_node(u) {
+                        continue; // only the goal can get here; nothing enters an invalid node
+                    }
+                    let gu = self.g[ui];
+                    nbrs.clear();
+                    space.predecessors(u, &mut nbrs);
+                    for &(s, c) in nbrs.iter() {
+                        check_edge(s, u, c)?;
+                        let si2 = space.index(s);
+                        if si2 >= self.bound {
+                            return Err(index_error(si2, self.bound));
+                        }
+                        if s != goal && space.is_valid_node(s) {
+                            let via = c.add_saturating(gu);
+                            if via < self.rhs[si2] {
+                                self.rhs[si2] = via;
+                                self.update_state(si2, s, h, rules, stats);
+                            }
                         }
                     }
-                }
-            } else {
-                // Under-consistent: make it infinite and re-derive what depended on it.
-                let g_old = self.g[ui];
-                self.g[ui] = inf;
-                if R::REMOVE_RAISED {
-                    self.open.remove(ui as u32);
-                }
-                stats.expanded += 1;
-                nbrs.clear();
-                space.predecessors(u, nbrs);
-                for &(s, c) in nbrs.iter() {
-                    let si2 = space.index(s);
-                    if si2 >= self.bound {
-                        return Err(index_error(si2, self.bound));
+                } else {
+                    // Under-consistent: make it infinite and re-derive what depended on it.
+                    let g_old = self.g[ui];
+                    self.g[ui] = inf;
+                    if R::REMOVE_RAISED {
+                        self.open.remove(ui as u32);
                     }
-                    if s != goal && self.rhs[si2] == c.add_saturating(g_old) {
-                        self.rhs[si2] = self.best_successor_cost(space, s)?;
+                    stats.expanded += 1;
+                    nbrs.clear();
+                    space.predecessors(u, &mut nbrs);
+                    for &(s, c) in nbrs.iter() {
+                        let si2 = space.index(s);
+                        if si2 >= self.bound {
+                            return Err(index_error(si2, self.bound));
+                        }
+                        if s != goal && self.rhs[si2] == c.add_saturating(g_old) {
+                            self.rhs[si2] = self.best_successor_cost(space, s)?;
+                        }
+                        self.update_state(si2, s, h, rules, stats);
                     }
-                    self.update_state(si2, s, h, rules, stats);
+                    if u != goal {
+                        self.rhs[ui] = self.best_successor_cost(space, u)?;
+                    }
+                    self.update_state(ui, u, h, rules, stats);
                 }
-                if u != goal {
-                    self.rhs[ui] = self.best_successor_cost(space, u)?;
-                }
-                self.update_state(ui, u, h, rules, stats);
             }
-        }
+        })();
+        self.nbrs = nbrs;
+        result
     }
 
     /// Follows `argmin c(s, s') + g(s')` from the start to the goal into `self.path`.
@@ -504,21 +513,6 @@ where
         }
         self.buf = buf;
         (!self.path.is_empty()).then_some(cost)
-    }
-
-    /// Drops the old path's travelled part up to `robot` and returns the length of its
-    /// still-valid prefix (0 when the robot is not on it).
-    fn valid_prefix<S: DenseSpace<Node = N, Cost = C>>(&mut self, space: &S, robot: N) -> usize {
-        let Some(r) = self.path.iter().position(|&n| n == robot) else {
-            return 0;
-        };
-        self.path.drain(..r);
-        (1..self.path.len())
-            .find(|&i| {
-                !space.is_valid_node(self.path[i])
-                    || space.edge_cost(self.path[i - 1], self.path[i]).is_none()
-            })
-            .unwrap_or(self.path.len())
     }
 
     /// Out of budget: keeps the first `keep` nodes of the old path (bound ∞).
