@@ -148,8 +148,8 @@ pub struct PlanArgs {
     json: bool,
     /// Instead of one plan, print the anytime quality profile of the query: ARA*,
     /// restarting weighted A* and AD* at 1, 2, 5, 10, 20 and 50 ms, then after blocking
-    /// the optimal path's middle (AD* updates its search, the others start over). `ara` and
-    /// `adstar` profile the grid, `adfa` the FA* obstacle level (point robot).
+    /// the optimal path 12 cells ahead and at its middle (AD* updates its search, the others
+    /// start over). `ara`/`adstar` profile the grid, `adfa` the FA* level (point robot).
     #[arg(long, conflicts_with_all = ["graph", "footprint", "time_limit", "at_least_one", "svg"])]
     profile: bool,
 }

@@ -6,9 +6,11 @@
 //! its allocations as a robot's long-lived planner does: the first touch of a large map's
 //! arrays otherwise costs more than the search), and prints for each the best-so-far cost and proven bound at 1, 2, 5, 10,
 //! 20 and 50 ms (from their improvement lists:
-//! [`QualityProfile`](adfa_search_core::QualityProfile)). Then the map changes: the cells
-//! within [`BLOCK_RADIUS`] of the middle of the optimal path are blocked (start and goal
-//! kept free), and the three run again from the start: AD* *updates* the search it had
+//! [`QualityProfile`](adfa_search_core::QualityProfile)). Then the map changes, twice (each
+//! time from the original map): the cells within [`BLOCK_RADIUS`] of the optimal path's
+//! cell [`AHEAD`] cells from the start (where a robot's sensor sees changes), then of its
+//! middle cell, are blocked (start and goal kept free), and the three run again from the
+//! start: AD* *updates* the search it had
 //! converged on the old map (ε = 1, reached without a time limit: the robot had time
 //! before the change), ARA* and restarting weighted A* start over. `--algo ara` and
 //! `adstar` profile the plain grid, `adfa` the FA* obstacle level (F0/F1 rings around a
@@ -76,9 +78,34 @@ pub struct PlannerProfile {
     pub improvements: usize,
 }
 
-/// The map change and the profiles after it.
+/// Where the profile's map change blocks the optimal path.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Spot {
+    /// [`AHEAD`] path cells from the robot (or the middle, on a shorter path): where a
+    /// robot's sensor sees changes (the replay's default `--sensor`).
+    Ahead,
+    /// The middle of the path.
+    Middle,
+}
+
+/// Path cells between the robot and the change of [`Spot::Ahead`].
+pub const AHEAD: usize = 12;
+
+impl Spot {
+    /// `ahead` or `middle`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Spot::Ahead => "ahead",
+            Spot::Middle => "middle",
+        }
+    }
+}
+
+/// A map change and the profiles after it.
 #[derive(Serialize, Debug, Clone, PartialEq)]
 pub struct ChangeReport {
+    /// Where the path was blocked: `ahead` (12 path cells from the robot) or `middle`.
+    pub at: String,
     /// Cells blocked (free before).
     pub blocked: usize,
     /// Nodes handed to AD*'s update (the blocked cells and, on the FA* level, every cell
@@ -105,8 +132,9 @@ pub struct ProfileReport {
     pub optimal: Option<f64>,
     /// ARA*, restarting weighted A* and AD* on the query.
     pub planners: Vec<PlannerProfile>,
-    /// After the map change (absent when the path is too short to block its middle).
-    pub change: Option<ChangeReport>,
+    /// After each map change: blocked ahead of the robot, then at the path's middle (empty
+    /// when the path is too short to block).
+    pub changes: Vec<ChangeReport>,
 }
 
 /// Runs `adfa plan --profile`.
@@ -147,15 +175,19 @@ fn profile_grid(
     instants: &[Duration],
 ) -> Result<ProfileReport, CliError> {
     let space = GridSpace::new(grid, conn, MoveCosts::unit());
-    let (mut report, mut ad) =
-        before_change(grid, &space, "grid", start, goal, schedule, instants)?;
-    let Some((after, blocked)) = blocked_copy(grid, ad.current_path(), start, goal) else {
-        return Ok(report);
-    };
-    let space2 = GridSpace::new(&after, conn, MoveCosts::unit());
-    report.change = Some(after_change(
-        &space2, &mut ad, &blocked, &blocked, start, goal, schedule, instants,
-    )?);
+    let mut report = before_change(grid, &space, "grid", start, goal, schedule, instants)?;
+    for spot in [Spot::Ahead, Spot::Middle] {
+        let mut ad = converged(&space, start, goal, schedule)?;
+        let Some((after, blocked)) = blocked_copy(grid, ad.current_path(), spot, start, goal)
+        else {
+            break;
+        };
+        let space2 = GridSpace::new(&after, conn, MoveCosts::unit());
+        let query = (start, goal, schedule, instants);
+        report.changes.push(after_change(
+            &space2, &mut ad, spot, &blocked, &blocked, query,
+        )?);
+    }
     Ok(report)
 }
 
@@ -176,11 +208,32 @@ fn profile_level(
     };
     let level = ObstacleLevel::new(grid, params).map_err(|e| CliError::new(e.to_string()))?;
     let space = Layered::new(GridSpace::new(grid, conn, MoveCosts::unit()), &level);
-    let (mut report, mut ad) =
-        before_change(grid, &space, "fa-level", start, goal, schedule, instants)?;
-    let Some((after, blocked)) = blocked_copy(grid, ad.current_path(), start, goal) else {
-        return Ok(report);
-    };
+    let mut report = before_change(grid, &space, "fa-level", start, goal, schedule, instants)?;
+    for spot in [Spot::Ahead, Spot::Middle] {
+        let mut ad = converged(&space, start, goal, schedule)?;
+        let Some((after, blocked)) = blocked_copy(grid, ad.current_path(), spot, start, goal)
+        else {
+            break;
+        };
+        let level2 = updated_level(&level, &after, &blocked)?;
+        let mut changed = blocked.clone();
+        changed.extend(level2.1);
+        let space2 = Layered::new(GridSpace::new(&after, conn, MoveCosts::unit()), &level2.0);
+        let query = (start, goal, schedule, instants);
+        report.changes.push(after_change(
+            &space2, &mut ad, spot, &blocked, &changed, query,
+        )?);
+    }
+    Ok(report)
+}
+
+/// `level` updated incrementally for the cells `blocked` on `after`, and the cells whose
+/// entry cost changed.
+fn updated_level(
+    level: &ObstacleLevel<f64>,
+    after: &GridMap,
+    blocked: &[Cell],
+) -> Result<(ObstacleLevel<f64>, Vec<Cell>), CliError> {
     let mut level2 = level.clone();
     let changes: Vec<CellChange> = blocked
         .iter()
@@ -190,18 +243,12 @@ fn profile_level(
         })
         .collect();
     let update = level2
-        .update(&after, &changes)
+        .update(after, &changes)
         .map_err(|e| CliError::new(e.to_string()))?;
-    let mut changed = blocked.clone();
-    changed.extend(update.changed);
-    let space2 = Layered::new(GridSpace::new(&after, conn, MoveCosts::unit()), &level2);
-    report.change = Some(after_change(
-        &space2, &mut ad, &blocked, &changed, start, goal, schedule, instants,
-    )?);
-    Ok(report)
+    Ok((level2, update.changed))
 }
 
-/// The three profiles on the query, and AD* converged there (for the change).
+/// The three profiles on the query.
 fn before_change<S>(
     grid: &GridMap,
     space: &S,
@@ -210,7 +257,7 @@ fn before_change<S>(
     goal: Cell,
     schedule: &EpsList,
     instants: &[Duration],
-) -> Result<(ProfileReport, AdStar<Cell, f64, OctileTo>), CliError>
+) -> Result<ProfileReport, CliError>
 where
     S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
     OctileTo: HeuristicFactory<S>,
@@ -230,44 +277,50 @@ where
         "adstar",
         &QualityProfile::from_improvements(&run.improvements, instants),
     ));
-    // The previous search of the change case: AD* run to ε = 1 without a time limit.
-    let mut converged = adstar(schedule)?;
-    converged
-        .run_anytime(
-            space,
-            AdStarStart::Plan { start, goal },
-            &Budget::unlimited(),
-        )
-        .map_err(|e| CliError::new(e.to_string()))?;
     let xy = |c: Cell| {
         let (x, y) = grid.xy(c);
         [x, y]
     };
-    Ok((
-        ProfileReport {
-            space: name.to_string(),
-            start: xy(start),
-            goal: xy(goal),
-            instants_ms: instants.iter().map(|d| d.as_secs_f64() * 1e3).collect(),
-            optimal: optimal(space, start, goal)?,
-            planners,
-            change: None,
-        },
-        converged,
-    ))
+    Ok(ProfileReport {
+        space: name.to_string(),
+        start: xy(start),
+        goal: xy(goal),
+        instants_ms: instants.iter().map(|d| d.as_secs_f64() * 1e3).collect(),
+        optimal: optimal(space, start, goal)?,
+        planners,
+        changes: Vec::new(),
+    })
 }
 
-/// The profiles after the change: AD* updates `ad`, ARA* and restarting WA* start over.
-#[allow(clippy::too_many_arguments)]
-fn after_change<S>(
+/// The previous search of a change case: AD* run to ε = 1 without a time limit.
+fn converged<S>(
     space: &S,
-    ad: &mut AdStar<Cell, f64, OctileTo>,
-    blocked: &[Cell],
-    changed: &[Cell],
     start: Cell,
     goal: Cell,
     schedule: &EpsList,
-    instants: &[Duration],
+) -> Result<AdStar<Cell, f64, OctileTo>, CliError>
+where
+    S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
+    OctileTo: HeuristicFactory<S>,
+{
+    let mut ad = adstar(schedule)?;
+    ad.run_anytime(
+        space,
+        AdStarStart::Plan { start, goal },
+        &Budget::unlimited(),
+    )
+    .map_err(|e| CliError::new(e.to_string()))?;
+    Ok(ad)
+}
+
+/// The profiles after the change: AD* updates `ad`, ARA* and restarting WA* start over.
+fn after_change<S>(
+    space: &S,
+    ad: &mut AdStar<Cell, f64, OctileTo>,
+    spot: Spot,
+    blocked: &[Cell],
+    changed: &[Cell],
+    (start, goal, schedule, instants): (Cell, Cell, &EpsList, &[Duration]),
 ) -> Result<ChangeReport, CliError>
 where
     S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
@@ -289,6 +342,7 @@ where
     )];
     planners.extend(fresh_profiles(space, start, goal, schedule, instants)?);
     Ok(ChangeReport {
+        at: spot.name().to_string(),
         blocked: blocked.len(),
         changed: changed.len(),
         optimal: optimal(space, start, goal)?,
@@ -384,18 +438,24 @@ fn row(name: &str, p: &QualityProfile<f64>) -> PlannerProfile {
     }
 }
 
-/// A copy of `grid` with the free cells within [`BLOCK_RADIUS`] of the middle of `path`
-/// blocked (never `start` or `goal`), and those cells; `None` when the path is too short.
+/// A copy of `grid` with the free cells within [`BLOCK_RADIUS`] of the `spot` cell of
+/// `path` blocked (never `start` or `goal`), and those cells; `None` when the path is too
+/// short.
 fn blocked_copy(
     grid: &GridMap,
     path: &[Cell],
+    spot: Spot,
     start: Cell,
     goal: Cell,
 ) -> Option<(GridMap, Vec<Cell>)> {
     if path.len() < 2 * BLOCK_RADIUS as usize + 3 {
         return None;
     }
-    let (mx, my) = grid.xy(path[path.len() / 2]);
+    let at = match spot {
+        Spot::Ahead => AHEAD.min(path.len() / 2),
+        Spot::Middle => path.len() / 2,
+    };
+    let (mx, my) = grid.xy(path[at]);
     let mut after = grid.clone();
     let mut blocked = Vec::new();
     for dy in -BLOCK_RADIUS..=BLOCK_RADIUS {
@@ -496,9 +556,13 @@ fn print_text(r: &ProfileReport) -> Result<(), CliError> {
         opt(r.optimal)
     )?;
     print_table(&r.planners, &r.instants_ms)?;
-    if let Some(c) = &r.change {
+    for c in &r.changes {
+        let at = match c.at.as_str() {
+            "ahead" => format!("{AHEAD} cells ahead of the robot"),
+            _ => "at the path's middle".to_string(),
+        };
         outln!(
-            "after blocking {} cells around the path's middle ({} changed nodes), optimal {}; adstar updates its converged search, ara and restart start over:",
+            "after blocking {} cells {at} ({} changed nodes), optimal {}; adstar updates its converged search, ara and restart start over:",
             c.blocked,
             c.changed,
             opt(c.optimal)
@@ -539,7 +603,7 @@ mod tests {
 
     /// Every profile point is within its bound of Dijkstra, before and after the change, and
     /// the change blocks free cells only.
-    fn check(report: &ProfileReport, before: Option<f64>, after: Option<f64>) {
+    fn check(report: &ProfileReport, before: Option<f64>, after: [Option<f64>; 2]) {
         let within = |p: &PlannerProfile, opt: Option<f64>| {
             assert_eq!(p.points.len(), 6);
             for pt in &p.points {
@@ -563,14 +627,23 @@ mod tests {
         for p in &report.planners {
             within(p, before);
         }
-        let c = report.change.as_ref().expect("a long enough path");
-        assert!(c.blocked > 0 && c.changed >= c.blocked);
-        assert_eq!(c.optimal.is_some(), after.is_some());
-        if let (Some(a), Some(b)) = (c.optimal, after) {
-            assert!((a - b).abs() < 1e-9);
-        }
-        for p in &c.planners {
-            within(p, after);
+        assert_eq!(report.changes.len(), 2, "a long enough path");
+        for (c, (after, at)) in report
+            .changes
+            .iter()
+            .zip(after.into_iter().zip(["ahead", "middle"]))
+        {
+            assert_eq!(c.at, at);
+            assert!(c.blocked > 0 && c.changed >= c.blocked);
+            assert_eq!(c.optimal.is_some(), after.is_some());
+            if let (Some(a), Some(b)) = (c.optimal, after) {
+                assert!((a - b).abs() < 1e-9, "{at}: {a} vs Dijkstra {b}");
+            }
+            let names: Vec<&str> = c.planners.iter().map(|p| p.planner.as_str()).collect();
+            assert_eq!(names, ["adstar", "ara", "restart"]);
+            for p in &c.planners {
+                within(p, after);
+            }
         }
     }
 
@@ -584,7 +657,13 @@ mod tests {
 
     /// The map as the profile changes it: blocked around the middle of the optimal path
     /// AD* converges to on `space`.
-    fn changed_map<S>(grid: &GridMap, space: &S, start: Cell, goal: Cell) -> (GridMap, Vec<Cell>)
+    fn changed_map<S>(
+        grid: &GridMap,
+        space: &S,
+        spot: Spot,
+        start: Cell,
+        goal: Cell,
+    ) -> (GridMap, Vec<Cell>)
     where
         S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
         OctileTo: HeuristicFactory<S>,
@@ -592,7 +671,7 @@ mod tests {
         let mut ad = adstar(&EpsList::paper()).unwrap();
         let plan = AdStarStart::Plan { start, goal };
         ad.run_anytime(space, plan, &Budget::unlimited()).unwrap();
-        blocked_copy(grid, ad.current_path(), start, goal).unwrap()
+        blocked_copy(grid, ad.current_path(), spot, start, goal).unwrap()
     }
 
     #[test]
@@ -609,15 +688,19 @@ mod tests {
         .unwrap();
         let space = GridSpace::new(&grid, Connectivity::Eight, MoveCosts::unit());
         let before = dijkstra_cost(&space, start, goal);
-        let (after, blocked) = changed_map(&grid, &space, start, goal);
-        assert!(
-            blocked
-                .iter()
-                .all(|&c| grid.is_free(c) && !after.is_free(c))
-        );
-        assert_eq!(blocked.len(), r.change.as_ref().unwrap().blocked);
-        let space2 = GridSpace::new(&after, Connectivity::Eight, MoveCosts::unit());
-        check(&r, before, dijkstra_cost(&space2, start, goal));
+        let after = [Spot::Ahead, Spot::Middle].map(|spot| {
+            let (after, blocked) = changed_map(&grid, &space, spot, start, goal);
+            assert!(
+                blocked
+                    .iter()
+                    .all(|&c| grid.is_free(c) && !after.is_free(c))
+            );
+            let i = usize::from(spot == Spot::Middle);
+            assert_eq!(blocked.len(), r.changes[i].blocked);
+            let space2 = GridSpace::new(&after, Connectivity::Eight, MoveCosts::unit());
+            dijkstra_cost(&space2, start, goal)
+        });
+        check(&r, before, after);
     }
 
     #[test]
@@ -646,14 +729,17 @@ mod tests {
             &level,
         );
         let before = dijkstra_cost(&space, start, goal);
-        let (after, _) = changed_map(&grid, &space, start, goal);
-        // The level rebuilt from scratch on the changed map (the profile updates it).
-        let level2 = ObstacleLevel::new(&after, params).unwrap();
-        let space2 = Layered::new(
-            GridSpace::new(&after, Connectivity::Eight, MoveCosts::unit()),
-            &level2,
-        );
-        check(&r, before, dijkstra_cost(&space2, start, goal));
+        let after = [Spot::Ahead, Spot::Middle].map(|spot| {
+            let (after, _) = changed_map(&grid, &space, spot, start, goal);
+            // The level rebuilt from scratch on the changed map (the profile updates it).
+            let level2 = ObstacleLevel::new(&after, params).unwrap();
+            let space2 = Layered::new(
+                GridSpace::new(&after, Connectivity::Eight, MoveCosts::unit()),
+                &level2,
+            );
+            dijkstra_cost(&space2, start, goal)
+        });
+        check(&r, before, after);
     }
 
     #[test]
