@@ -454,3 +454,257 @@ fn expansions_against_dstar_lite() {
         );
     }
 }
+
+/// FNV-1a over a sequence of numbers: a fingerprint of every call's work.
+struct Fingerprint(u64);
+
+impl Fingerprint {
+    fn add(&mut self, x: u64) {
+        for b in x.to_le_bytes() {
+            self.0 = (self.0 ^ b as u64).wrapping_mul(0x100_0000_01b3);
+        }
+    }
+
+    fn outcome(&mut self, out: &ReplanOutcome<usize, f64>, path: &[usize]) {
+        self.add(out.stats.expanded);
+        self.add(out.stats.generated);
+        self.add(out.cost.map_or(u64::MAX, f64::to_bits));
+        self.add(out.bound.to_bits());
+        self.add(path.len() as u64);
+    }
+}
+
+/// One replanner over a seeded change sequence (walls toggled, entry costs changed on odd
+/// seeds, some calls with no change), into `fp`; returns the expansions.
+fn fingerprint_run<R: Replanner<Grid>>(seed: u64, r: &mut R, fp: &mut Fingerprint) -> u64 {
+    let mut rng = Rng::new(seed);
+    let (mut grid, start, goal) = random_grid(&mut rng, 30, 24, 0.2);
+    let weighted = seed % 2 == 1;
+    if weighted {
+        for e in &mut grid.extra {
+            if rng.chance(0.3) {
+                *e = 0.5 * rng.below(4) as f64;
+            }
+        }
+    }
+    let out = r.plan(&grid, start, goal).unwrap();
+    fp.outcome(&out, r.path());
+    let mut total = out.stats.expanded;
+    let mut robot = start;
+    for _ in 0..20 {
+        let path = r.path().to_vec();
+        if path.len() > 1 && rng.chance(0.7) {
+            robot = path[1];
+        }
+        if robot == goal {
+            break;
+        }
+        let mut changed = Vec::new();
+        for _ in 0..rng.below(4) {
+            let cell = if path.len() > 2 && rng.chance(0.6) {
+                path[rng.below(path.len())]
+            } else {
+                rng.below(grid.w * grid.h)
+            };
+            if cell != robot && !changed.contains(&cell) {
+                if weighted && rng.chance(0.5) {
+                    grid.extra[cell] = 0.75 * rng.below(3) as f64;
+                } else {
+                    grid.free[cell] = !grid.free[cell];
+                }
+                changed.push(cell);
+            }
+        }
+        let out = r.update(&grid, robot, &changed).unwrap();
+        fp.outcome(&out, r.path());
+        total += out.stats.expanded;
+    }
+    total
+}
+
+/// Not a timed test: prints a fingerprint of D* Lite's and AD*'s work (expansions,
+/// generated nodes, costs, bounds, path lengths of every call) over 200 seeded change
+/// sequences, so that a refactoring of their shared core can show it changed nothing
+/// (`cargo test -p adfa-search-core --test replan_adstar -- --nocapture fingerprint`).
+#[test]
+fn expansion_fingerprint() {
+    let (mut fp_ds, mut fp_ad, mut fp_cut) = (Fingerprint(0), Fingerprint(0), Fingerprint(0));
+    let (mut ex_ds, mut ex_ad, mut ex_cut) = (0, 0, 0);
+    for seed in 0..200u64 {
+        ex_ds += fingerprint_run(seed, &mut DStarLite::new(octile_to), &mut fp_ds);
+        ex_ad += fingerprint_run(seed, &mut AdStar::new(octile_to), &mut fp_ad);
+        let limit = Budget::unlimited().with_max_expansions(40 + seed % 50);
+        ex_cut += fingerprint_run(
+            seed,
+            &mut DStarLite::new(octile_to).with_budget(limit.clone()),
+            &mut fp_cut,
+        );
+        ex_cut += fingerprint_run(
+            seed,
+            &mut AdStar::new(octile_to).with_budget(limit),
+            &mut fp_cut,
+        );
+    }
+    assert!(ex_ad > 0 && ex_ds > 0 && ex_cut > 0);
+    println!(
+        "fingerprint: D* Lite {ex_ds} expansions {:016x}; AD* {ex_ad} expansions {:016x}; \
+         expansion-limited both {ex_cut} expansions {:016x}",
+        fp_ds.0, fp_ad.0, fp_cut.0
+    );
+}
+
+/// AD* run as an anytime search: one improvement per ε on a still map, each within its
+/// bound of Dijkstra, the last optimal; the same after a map change (an update run).
+#[test]
+fn run_anytime_records_every_iteration() {
+    use adfa_search_core::AdStarStart;
+    for seed in 0..20u64 {
+        let mut rng = Rng::new(seed);
+        let (mut grid, start, goal) = random_grid(&mut rng, 30, 24, 0.2);
+        let mut d = AdStar::new(octile_to);
+        let run = d
+            .run_anytime(
+                &grid,
+                AdStarStart::Plan { start, goal },
+                &Budget::unlimited(),
+            )
+            .unwrap();
+        let Some(opt) = optimum(&grid, start, goal) else {
+            assert!(run.improvements.is_empty() && run.last.cost.is_none());
+            continue;
+        };
+        let bounds: Vec<f64> = run.improvements.iter().map(|i| i.bound).collect();
+        assert_eq!(bounds, [2.5, 1.5, 1.0], "seed {seed}");
+        assert_eq!(run.calls, 3);
+        for w in run.improvements.windows(2) {
+            assert!(w[1].cost <= w[0].cost && w[1].expansions >= w[0].expansions);
+            assert!(w[1].seconds >= w[0].seconds);
+        }
+        for i in &run.improvements {
+            assert!(
+                i.cost <= i.bound * opt + 1e-9,
+                "seed {seed}: {i:?} vs {opt}"
+            );
+        }
+        assert!(costs_agree(run.improvements[2].cost, opt, 1e-9));
+        assert_eq!(run.stats.expanded, run.improvements[2].expansions);
+        // Block the middle of the path: the update run starts at ε = 1 (the change is not
+        // significant) and is optimal at once.
+        let path = d.path().to_vec();
+        if path.len() < 5 {
+            continue;
+        }
+        let changed = vec![path[path.len() / 2]];
+        grid.free[changed[0]] = false;
+        let robot = path[1];
+        let again = d
+            .run_anytime(
+                &grid,
+                AdStarStart::Update {
+                    robot,
+                    changed: &changed,
+                },
+                &Budget::unlimited(),
+            )
+            .unwrap();
+        match optimum(&grid, robot, goal) {
+            Some(o) => {
+                assert_eq!(again.improvements.len(), 1);
+                assert_eq!(again.improvements[0].bound, 1.0);
+                assert!(costs_agree(again.improvements[0].cost, o, 1e-9));
+            }
+            None => assert!(again.improvements.is_empty()),
+        }
+    }
+}
+
+/// An expansion limit covers the whole run, and the budget AD* had is restored.
+#[test]
+fn run_anytime_shares_one_budget() {
+    use adfa_search_core::AdStarStart;
+    let mut rng = Rng::new(3);
+    let (grid, start, goal) = random_grid(&mut rng, 60, 40, 0.2);
+    let opt = optimum(&grid, start, goal).unwrap();
+    for limit in [0u64, 5, 50, 300, 1000] {
+        let mut d = AdStar::new(octile_to).with_budget(Budget::unlimited().with_max_expansions(7));
+        let run = d
+            .run_anytime(
+                &grid,
+                AdStarStart::Plan { start, goal },
+                &Budget::unlimited().with_max_expansions(limit),
+            )
+            .unwrap();
+        assert!(
+            run.stats.expanded <= limit,
+            "{} > {limit}",
+            run.stats.expanded
+        );
+        assert_eq!(d.budget.max_expansions, Some(7));
+        for i in &run.improvements {
+            assert!(i.expansions <= limit && i.cost <= i.bound * opt + 1e-9);
+        }
+        if run.improvements.len() < 3 {
+            assert!(matches!(run.last.status, SearchStatus::BudgetExhausted(_)));
+        }
+    }
+}
+
+/// The profiles of ARA* and restarting weighted A*: at every instant the best-so-far cost
+/// is within the proven bound of Dijkstra, and neither cost nor bound ever rises.
+#[test]
+fn quality_profiles_hold_their_bounds() {
+    use adfa_search_core::{AraStar, QualityProfile, RestartingWeighted, Target, profile_anytime};
+    let mut rng = Rng::new(9);
+    let (grid, start, goal) = random_grid(&mut rng, 80, 60, 0.25);
+    let Some(opt) = optimum(&grid, start, goal) else {
+        return;
+    };
+    let instants: Vec<Duration> = [0u64, 1, 2, 5, 10, 20, 50, 2000]
+        .iter()
+        .map(|&ms| Duration::from_millis(ms))
+        .collect();
+    let h = octile_to(&grid, goal);
+    let check = |p: &QualityProfile<f64>| {
+        assert_eq!(p.points.len(), instants.len());
+        for (pt, &at) in p.points.iter().zip(&instants) {
+            assert_eq!(pt.at, at);
+            match pt.cost {
+                Some(c) => assert!(c <= pt.bound * opt + 1e-9 && pt.bound >= 1.0),
+                None => assert_eq!(pt.bound, f64::INFINITY),
+            }
+        }
+        for w in p.points.windows(2) {
+            assert!(w[1].bound <= w[0].bound);
+            if let (Some(a), Some(b)) = (w[0].cost, w[1].cost) {
+                assert!(b <= a);
+            } else {
+                assert!(w[0].cost.is_none());
+            }
+        }
+    };
+    let profile = |search: &mut dyn FnMut(&Budget) -> QualityProfile<f64>| {
+        check(&search(&Budget::unlimited()));
+    };
+    let target = Target(goal);
+    let mut ara = AraStar::default();
+    profile(&mut |b: &Budget| {
+        profile_anytime(&mut ara, &grid, start, &target, &h, b, &instants).unwrap()
+    });
+    let mut restart = RestartingWeighted::default();
+    profile(&mut |b: &Budget| {
+        profile_anytime(&mut restart, &grid, start, &target, &h, b, &instants).unwrap()
+    });
+    // AD*'s improvements sample the same way.
+    let mut d = AdStar::new(octile_to);
+    let run = d
+        .run_anytime(
+            &grid,
+            adfa_search_core::AdStarStart::Plan { start, goal },
+            &Budget::unlimited().with_time_limit(Duration::from_secs(2)),
+        )
+        .unwrap();
+    check(&QualityProfile::from_improvements(
+        &run.improvements,
+        &instants,
+    ));
+}

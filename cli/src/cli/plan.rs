@@ -27,14 +27,16 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 /// The registry's algorithms `adfa plan` runs: one search each (the replanners'
-/// differences show only when the map changes: `adfa replay`).
-pub const PLAN_ALGOS: [Algorithm; 6] = [
+/// differences show only when the map changes: `adfa replay`). `adstar` plans on a map with a
+/// point robot: on a still map it behaves like ARA*, ε falling along --eps-schedule.
+pub const PLAN_ALGOS: [Algorithm; 7] = [
     Algorithm::Astar,
     Algorithm::Dijkstra,
     Algorithm::Wastar,
     Algorithm::Fa,
     Algorithm::Ara,
     Algorithm::Adfa,
+    Algorithm::Adstar,
 ];
 
 /// Parses `--algo`: one of [`PLAN_ALGOS`].
@@ -150,6 +152,12 @@ pub struct PlanArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+    /// Instead of one plan, print the anytime quality profile of the query: ARA*,
+    /// restarting weighted A* and AD* at 1, 2, 5, 10, 20 and 50 ms, then after blocking
+    /// the optimal path 12 cells ahead and at its middle (AD* updates its search, the others
+    /// start over). `ara`/`adstar` profile the grid, `adfa` the FA* level (point robot).
+    #[arg(long, conflicts_with_all = ["graph", "footprint", "time_limit", "at_least_one", "svg"])]
+    profile: bool,
 }
 
 impl PlanArgs {
@@ -158,6 +166,17 @@ impl PlanArgs {
     pub fn validate(&self, given: &super::Given) -> Result<(), CliError> {
         use super::inert;
         let anytime = self.algo.is_anytime();
+        if self.algo == Algorithm::Adstar && (self.graph.is_some() || self.footprint.is_some()) {
+            return Err(CliError::new(
+                "--algo adstar plans on a map with a point robot (no --graph, no --footprint)",
+            ));
+        }
+        if self.profile && !anytime {
+            return Err(inert(
+                "--profile",
+                "it profiles the anytime planners: use --algo ara, adfa or adstar",
+            ));
+        }
         if given.has("eps") && self.algo != Algorithm::Wastar {
             return Err(inert(
                 "--eps",
@@ -175,7 +194,7 @@ impl PlanArgs {
             ));
         }
         if given.has("at_least_one") {
-            if !anytime {
+            if !matches!(self.algo, Algorithm::Ara | Algorithm::Adfa) {
                 return Err(inert(
                     "--at-least-one",
                     "it applies to --algo ara or adfa with --time-limit",
@@ -294,6 +313,24 @@ impl PlanArgs {
             _ => {}
         }
         Ok(())
+    }
+}
+
+impl PlanArgs {
+    /// What `--profile` reads (see `profile.rs`).
+    fn profile_query(&self) -> super::profile::ProfileQuery<'_> {
+        super::profile::ProfileQuery {
+            map: self.map.as_deref().unwrap_or(std::path::Path::new("")),
+            start: self.start,
+            goal: self.goal,
+            start_m: self.start_m,
+            goal_m: self.goal_m,
+            unknown: self.unknown,
+            connectivity: self.connectivity,
+            fa_level: (self.algo == Algorithm::Adfa).then_some((self.f0, self.f1, self.rings)),
+            schedule: &self.eps_schedule,
+            json: self.json,
+        }
     }
 }
 
@@ -459,6 +496,11 @@ where
                 &mut (),
             )?
         }
+        Algorithm::Adstar => {
+            return Err(CliError::new(
+                "--algo adstar plans on a map with a point robot",
+            ));
+        }
         _ => {
             let cfg =
                 AnytimeConfig::new(m.schedule.clone()).with_at_least_one_solution(m.at_least_one);
@@ -597,6 +639,9 @@ fn method(args: &PlanArgs, started: Instant) -> Method<'_> {
 
 pub fn run(args: PlanArgs, limits: &Limits) -> CliResult {
     let started = Instant::now();
+    if args.profile {
+        return super::profile::run(&args.profile_query(), limits);
+    }
     let report = match &args.graph {
         Some(file) => plan_graph(file, &args, limits, started)?,
         None => plan_grid(&args, limits, started)?,
@@ -666,7 +711,24 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             Connectivity::Eight
         };
         let space = GridSpace::new(&grid, conn, MoveCosts::unit());
-        let p = if args.algo.uses_layer() {
+        let p = if args.algo == Algorithm::Adstar {
+            let mut path = Vec::new();
+            let setup_seconds = started.elapsed().as_secs_f64();
+            let (outcome, list) = super::profile::adstar_plan(
+                &space,
+                start,
+                goal,
+                &args.eps_schedule,
+                &method.budget,
+                &mut path,
+            )?;
+            Planned {
+                outcome,
+                path,
+                improvements: Some(list),
+                setup_seconds,
+            }
+        } else if args.algo.uses_layer() {
             // FA*/ADFA* around a point robot: the paper's F0/F1 rings without dilation.
             let level = ObstacleLevel::new(
                 &grid,
