@@ -331,7 +331,7 @@ const ACCEPTED: &[Case] = &[
     ok!("plan: eps at its maximum", "found: cost", "plan", "--map", "@good.map", "--start", "0,0", "--goal", "7,7", "--algo", "wastar", "--eps", "1e9"),
     ok!("plan: start = goal", "found: cost 0", "plan", "--map", "@good.map", "--start", "2,2", "--goal", "2,2"),
     ok!("plan: f0 and f1 at their maximum", "found: cost", "plan", "--map", "@room.map", "--start", "4,4", "--goal", "15,15", "--footprint", "0.3x0.2", "--resolution", "0.1", "--f0", "1e12", "--f1", "1e12", "--lattice"),
-    ok!("plan: zero levels", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--footprint", "0.3x0.2", "--resolution", "0.1", "--f0", "0", "--f1", "0", "--rings", "0"),
+    ok!("plan: zero levels", "found: cost", "plan", "--map", "@room.map", "--start", "2,2", "--goal", "17,17", "--footprint", "0.3x0.2", "--resolution", "0.1", "--f0", "0", "--f1", "0", "--rings", "0"),
     ok!("footprint: tiny", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--footprint", "1e-300x1e-300", "--resolution", "1", "--lattice"),
     ok!("footprint: huge resolution", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--footprint", "0.3x0.2", "--resolution", "1e300"),
     ok!("graph: good", "found: cost 1", "plan", "--graph", "@good.json", "--start-node", "1", "--goal-node", "2"),

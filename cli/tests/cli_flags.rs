@@ -102,7 +102,7 @@ const MEANINGFUL: &[Case] = &[
     case!("plan: --at-least-one with ara and a deadline", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--algo", "ara", "--time-limit", "0", "--at-least-one"),
     case!("plan: --time-limit with astar", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--time-limit", "1000s"),
     case!("plan: --f0/--f1/--rings with point-robot adfa", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--algo", "adfa", "--f0", "20", "--f1", "2", "--rings", "1"),
-    case!("plan: --f0/--rings with --layer inflation", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--footprint", "0.3x0.2", "--resolution", "0.1", "--layer", "inflation", "--f0", "20", "--rings", "3"),
+    case!("plan: --f0/--rings with --layer inflation", "found: cost", "plan", "--map", "@room.map", "--start", "2,2", "--goal", "17,17", "--footprint", "0.3x0.2", "--resolution", "0.1", "--layer", "inflation", "--f0", "20", "--rings", "3"),
     case!("plan: --body with --footprint", "found: cost", "plan", "--map", "@room.map", "--start", "4,4", "--goal", "15,15", "--footprint", "0.3x0.2", "--resolution", "0.1", "--body", "dilated"),
     case!("plan: --connectivity 4 on a point robot", "found: cost", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--connectivity", "4"),
     case!("plan: --resolution without --footprint (length in metres)", "length", "plan", "--map", "@room.map", "--start", "1,1", "--goal", "18,18", "--resolution", "0.1"),

@@ -378,8 +378,12 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
         let h0 = node.heading as usize % HEADINGS;
         let mut best: Option<C> = None;
         for (t, &(dx, dy)) in PRIMITIVES.iter().enumerate() {
-            let k = (t + HEADINGS - h0) % HEADINGS;
-            let k = k.min(HEADINGS - k) as u32;
+            let k = if node.is_unheaded() {
+                0 // an unheaded start leaves along any heading without turning
+            } else {
+                let k = (t + HEADINGS - h0) % HEADINGS;
+                k.min(HEADINGS - k) as u32
+            };
             let turns = match (k, turn_step) {
                 (0, _) => C::zero(),
                 (_, Some(step)) => step.times(k),

@@ -10,8 +10,29 @@ use adfa_search_core::{Cost, DenseSpace, Goal, Heuristic, NodeCost, Predecessors
 pub struct LatticePose {
     /// The cell.
     pub cell: Cell,
-    /// Heading index 0..16 (see [`PRIMITIVES`]).
+    /// Heading index 0..16 (see [`PRIMITIVES`]), or [`LatticePose::UNHEADED`].
     pub heading: u8,
+}
+
+impl LatticePose {
+    /// The heading value of an unheaded pose (see [`LatticePose::unheaded`]).
+    pub const UNHEADED: u8 = HEADINGS as u8;
+
+    /// A robot standing at `cell` whose heading is not fixed yet: a start state of a
+    /// [`LatticeSpace::with_unheaded_starts`] space. Its successors are the forward moves of
+    /// every heading of the space whose pose is free at `cell` (the path begins with the body
+    /// at the heading of its first move; no turn in place is needed or charged at the start).
+    pub fn unheaded(cell: Cell) -> Self {
+        LatticePose {
+            cell,
+            heading: Self::UNHEADED,
+        }
+    }
+
+    /// Whether this is an unheaded pose.
+    pub fn is_unheaded(&self) -> bool {
+        self.heading == Self::UNHEADED
+    }
 }
 
 /// Costs of lattice actions.
@@ -74,6 +95,7 @@ pub struct LatticeSpace<'a, C = f64> {
     costs: LatticeCosts<C>,
     deltas: [isize; HEADINGS],
     step: usize,
+    unheaded: bool,
 }
 
 /// The goal "reach this cell at any heading".
@@ -156,6 +178,7 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
             costs,
             deltas,
             step: 1,
+            unheaded: false,
         })
     }
 
@@ -175,6 +198,43 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
         let mut s = Self::new(grid, checker, costs)?;
         s.step = 2;
         Ok(s)
+    }
+
+    /// The same space with unheaded poses ([`LatticePose::unheaded`]) as extra states: a
+    /// search may start at a cell without choosing a heading, as a robot whose heading is
+    /// unknown or free to choose (the exact 8-connected footprint model of the CLI plans this
+    /// way). Nothing enters an unheaded pose, so it only ever is a start; it is listed among
+    /// the predecessors of the poses its forward moves reach (backward searches see the same
+    /// edges), and it adds one search state per padded cell ([`DenseSpace::node_bound`]).
+    /// [`LatticeChanges`](crate::LatticeChanges) lists headed poses only.
+    ///
+    /// ```
+    /// use adfa_footprint::{CellGoal, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker};
+    /// use adfa_grid_maps::GridMap;
+    /// use adfa_search_core::{Engine, SearchParams};
+    /// let grid = GridMap::new(24, 24).unwrap();
+    /// let fp = Footprint::new(0.5, 0.3, 0.1).unwrap();
+    /// let checker = PoseChecker::new(&grid, &fp).unwrap();
+    /// let space = LatticeSpace::eight_headings(&grid, &checker, LatticeCosts::unit(0.25))
+    ///     .unwrap()
+    ///     .with_unheaded_starts();
+    /// let (s, g) = (grid.cell(5, 12).unwrap(), grid.cell(5, 20).unwrap());
+    /// let r = Engine::new()
+    ///     .search(&space, LatticePose::unheaded(s), &CellGoal(g), &space.euclidean(g), &SearchParams::astar())
+    ///     .unwrap();
+    /// let path = r.path.unwrap();
+    /// assert_eq!(path.cost, 8.0); // straight south (heading 4): no turn charged at the start
+    /// assert_eq!(path.nodes[1].heading, 4);
+    /// ```
+    pub fn with_unheaded_starts(mut self) -> Self {
+        self.unheaded = true;
+        self
+    }
+
+    /// Whether the space has unheaded start states
+    /// ([`LatticeSpace::with_unheaded_starts`]).
+    pub fn has_unheaded_starts(&self) -> bool {
+        self.unheaded
     }
 
     /// Headings between neighbouring states: 1 (16 headings) or 2 (8 headings, see
@@ -270,8 +330,29 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
 
     #[inline]
     fn successors(&self, node: LatticePose, out: &mut Vec<(LatticePose, C)>) {
-        let h = node.heading as usize % HEADINGS;
         let c = node.cell;
+        if node.is_unheaded() {
+            if self.unheaded && self.in_map(c) && self.grid.is_free(c) {
+                for h in (0..HEADINGS).step_by(self.step) {
+                    if !self.checker.pose_free(c, h) {
+                        continue;
+                    }
+                    if let Some(to) = self.forward_target(c, h) {
+                        if self.forward_ok(c, to, h) {
+                            out.push((
+                                LatticePose {
+                                    cell: to,
+                                    heading: h as u8,
+                                },
+                                self.costs.forward[h],
+                            ));
+                        }
+                    }
+                }
+            }
+            return;
+        }
+        let h = node.heading as usize % HEADINGS;
         if !self.checker.pose_free(c, h) {
             return;
         }
@@ -319,6 +400,14 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
     }
 
     fn is_valid_node(&self, node: LatticePose) -> bool {
+        if node.is_unheaded() {
+            return self.unheaded
+                && self.in_map(node.cell)
+                && self.grid.is_free(node.cell)
+                && (0..HEADINGS)
+                    .step_by(self.step)
+                    .any(|h| self.checker.pose_free(node.cell, h));
+        }
         (node.heading as usize) < HEADINGS
             && (node.heading as usize) % self.step == 0
             && self.in_map(node.cell)
@@ -330,14 +419,23 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
 impl<C: Cost> DenseSpace for LatticeSpace<'_, C> {
     #[inline(always)]
     fn node_bound(&self) -> usize {
-        self.grid.padded_len() * HEADINGS
+        self.grid.padded_len() * (HEADINGS + usize::from(self.unheaded))
     }
     #[inline(always)]
     fn index(&self, node: LatticePose) -> usize {
-        node.cell.index() * HEADINGS + node.heading as usize
+        if node.is_unheaded() {
+            // After every headed pose (only states of a space with unheaded starts).
+            self.grid.padded_len() * HEADINGS + node.cell.index()
+        } else {
+            node.cell.index() * HEADINGS + node.heading as usize
+        }
     }
     #[inline(always)]
     fn node(&self, index: usize) -> LatticePose {
+        let headed = self.grid.padded_len() * HEADINGS;
+        if index >= headed {
+            return LatticePose::unheaded(Cell::from_index(index - headed));
+        }
         LatticePose {
             cell: Cell::from_index(index / HEADINGS),
             heading: (index % HEADINGS) as u8,
@@ -347,6 +445,9 @@ impl<C: Cost> DenseSpace for LatticeSpace<'_, C> {
 
 impl<C: Cost> Predecessors for LatticeSpace<'_, C> {
     fn predecessors(&self, node: LatticePose, out: &mut Vec<(LatticePose, C)>) {
+        if node.is_unheaded() {
+            return; // nothing enters an unheaded pose
+        }
         let h = node.heading as usize % HEADINGS;
         let c = node.cell;
         if !self.checker.pose_free(c, h) {
@@ -363,6 +464,9 @@ impl<C: Cost> Predecessors for LatticeSpace<'_, C> {
                     },
                     self.costs.forward[h],
                 ));
+                if self.unheaded && h % self.step == 0 && self.grid.is_free(from) {
+                    out.push((LatticePose::unheaded(from), self.costs.forward[h]));
+                }
             }
         }
         // Turns are symmetric: the same sweep in either direction.

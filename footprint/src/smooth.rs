@@ -11,12 +11,14 @@ pub enum SmoothError {
     /// The path given is itself not executable: the body collides on the segment ending at
     /// vertex `to`, or turning in place at vertex `at` (vertex numbers along the polyline of
     /// direction changes).
-    #[error("the raw path is not collision-free at vertex {vertex} ({what})")]
+    #[error("the raw path is not collision-free at vertex {vertex} ({what} at cell ({}, {}))", at.0, at.1)]
     RawPathCollides {
         /// Index of the vertex in [`SmoothedPath::raw_vertices`] order.
         vertex: usize,
         /// `"turn"` or `"segment"`.
         what: &'static str,
+        /// The vertex's cell `(x, y)` (for a segment, the cell where it ends).
+        at: (u32, u32),
     },
     /// A cell of the path is not on the grid the checker was built for.
     #[error("path cell {0} is not on the map")]
@@ -88,6 +90,13 @@ pub struct PathSmoother<'a> {
     grid: &'a GridMap,
     checker: &'a PoseChecker,
     min_clearance: f64,
+}
+
+/// Vertices of a polyline, cells.
+type Polyline = Vec<(f64, f64)>;
+
+fn heading(p: (f64, f64), q: (f64, f64)) -> f64 {
+    (q.1 - p.1).atan2(q.0 - p.0)
 }
 
 fn angle_diff(a: f64, b: f64) -> f64 {
@@ -173,15 +182,9 @@ impl<'a> PathSmoother<'a> {
         })
     }
 
-    /// Smooths `path` (consecutive cells, repeated cells allowed: turns in place of a lattice
-    /// path collapse). The robot starts with the heading of the first segment.
-    ///
-    /// # Errors
-    /// [`SmoothError::OffMap`] for a cell outside the map; [`SmoothError::RawPathCollides`]
-    /// when the raw path's own motion (segments with the body along them, turns in place at
-    /// its direction changes) is not free, e.g. an 8-connected footprint path that turns
-    /// where the body cannot.
-    pub fn smooth(&self, path: &[Cell]) -> Result<SmoothedPath, SmoothError> {
+    /// The raw polyline of `path`: start, each direction change, end (repeated cells
+    /// collapsed).
+    fn vertices(&self, path: &[Cell]) -> Result<(Vec<Cell>, Polyline), SmoothError> {
         for (i, &c) in path.iter().enumerate() {
             if !self.grid.contains(c) {
                 return Err(SmoothError::OffMap(i));
@@ -189,7 +192,6 @@ impl<'a> PathSmoother<'a> {
         }
         let mut cells: Vec<Cell> = path.to_vec();
         cells.dedup();
-        // The raw polyline: start, direction changes, end.
         let mut verts: Vec<(f64, f64)> = Vec::new();
         for (i, &c) in cells.iter().enumerate() {
             let p = self.point(c);
@@ -204,7 +206,73 @@ impl<'a> PathSmoother<'a> {
                 verts.push(p);
             }
         }
-        let heading = |p: (f64, f64), q: (f64, f64)| (q.1 - p.1).atan2(q.0 - p.0);
+        Ok((cells, verts))
+    }
+
+    /// The raw motion of the polyline `verts`: each segment driven with the body along it,
+    /// each direction change a turn in place (the shorter way).
+    fn check_vertices(&self, verts: &[(f64, f64)]) -> Result<(), SmoothError> {
+        let at = |p: (f64, f64)| (p.0 as u32, p.1 as u32);
+        for (k, w) in verts.windows(2).enumerate() {
+            if self.segment(w[0], w[1], false).is_none() {
+                return Err(SmoothError::RawPathCollides {
+                    vertex: k + 1,
+                    what: "segment",
+                    at: at(w[1]),
+                });
+            }
+            if k > 0 && !self.turn(w[0], heading(verts[k - 1], w[0]), heading(w[0], w[1])) {
+                return Err(SmoothError::RawPathCollides {
+                    vertex: k,
+                    what: "turn",
+                    at: at(w[0]),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that the body can execute `path` as it stands: each straight run of cells
+    /// driven with the body along it, each direction change a turn in place the shorter way
+    /// (the motion [`PathSmoother::smooth`] starts from). Use it on paths of models that do
+    /// not check the body themselves, such as a point path on a dilated map.
+    ///
+    /// ```
+    /// use adfa_footprint::{Footprint, PathSmoother, PoseChecker, SmoothError};
+    /// use adfa_grid_maps::GridMap;
+    /// let mut grid = GridMap::new(20, 20).unwrap();
+    /// grid.set_free(14, 12, false).unwrap();
+    /// let fp = Footprint::new(0.6, 0.2, 0.1).unwrap(); // 6 × 2 cells
+    /// let checker = PoseChecker::new(&grid, &fp).unwrap();
+    /// let sm = PathSmoother::new(&grid, &checker);
+    /// let g = &grid;
+    /// let row = |y, x0, x1| (x0..=x1).map(move |x| g.cell(x, y).unwrap());
+    /// assert!(sm.check(&row(10, 3, 16).collect::<Vec<_>>()).is_ok());
+    /// // Turning south at (12, 10): the front of the body sweeps over the obstacle.
+    /// let turn: Vec<_> = row(10, 3, 12).chain((11..=16).map(|y| g.cell(12, y).unwrap())).collect();
+    /// assert!(matches!(
+    ///     sm.check(&turn),
+    ///     Err(SmoothError::RawPathCollides { what: "turn", at: (12, 10), .. })
+    /// ));
+    /// ```
+    ///
+    /// # Errors
+    /// As [`PathSmoother::smooth`]: [`SmoothError::OffMap`], [`SmoothError::RawPathCollides`].
+    pub fn check(&self, path: &[Cell]) -> Result<(), SmoothError> {
+        let (_, verts) = self.vertices(path)?;
+        self.check_vertices(&verts)
+    }
+
+    /// Smooths `path` (consecutive cells, repeated cells allowed: turns in place of a lattice
+    /// path collapse). The robot starts with the heading of the first segment.
+    ///
+    /// # Errors
+    /// [`SmoothError::OffMap`] for a cell outside the map; [`SmoothError::RawPathCollides`]
+    /// when the raw path's own motion (segments with the body along them, turns in place at
+    /// its direction changes) is not free, e.g. an 8-connected footprint path that turns
+    /// where the body cannot.
+    pub fn smooth(&self, path: &[Cell]) -> Result<SmoothedPath, SmoothError> {
+        let (cells, verts) = self.vertices(path)?;
         let dist = |p: (f64, f64), q: (f64, f64)| (q.0 - p.0).hypot(q.1 - p.1);
         let raw_length: f64 = verts.windows(2).map(|w| dist(w[0], w[1])).sum();
         let raw_turns = verts.len().saturating_sub(2);
@@ -228,20 +296,7 @@ impl<'a> PathSmoother<'a> {
             });
         }
         // The raw motion must be executable (else nothing built on it is).
-        for (k, w) in verts.windows(2).enumerate() {
-            if self.segment(w[0], w[1], false).is_none() {
-                return Err(SmoothError::RawPathCollides {
-                    vertex: k + 1,
-                    what: "segment",
-                });
-            }
-            if k > 0 && !self.turn(w[0], heading(verts[k - 1], w[0]), heading(w[0], w[1])) {
-                return Err(SmoothError::RawPathCollides {
-                    vertex: k,
-                    what: "turn",
-                });
-            }
-        }
+        self.check_vertices(&verts)?;
         // Greedy shortcuts: from each anchor, the farthest vertex reachable by one free
         // segment whose turn at the anchor (from the heading the robot arrived with) is free;
         // the raw next vertex always qualifies.
@@ -273,6 +328,7 @@ impl<'a> PathSmoother<'a> {
                         return Err(SmoothError::RawPathCollides {
                             vertex: i,
                             what: "turn",
+                            at: (verts[i].0 as u32, verts[i].1 as u32),
                         });
                     }
                 }

@@ -386,3 +386,80 @@ fn cost_layers_stack_on_footprint_spaces() {
         .unwrap();
     assert_eq!(r.path.map(|p| p.cost), d.path.map(|p| p.cost));
 }
+
+#[test]
+fn unheaded_starts_cost_the_best_start_heading() {
+    // Brute force: from an unheaded start, the optimal cost is the minimum over the free
+    // start headings of the optimal cost from that heading (Dijkstra each); the unheaded
+    // pose only leaves (no edge enters it), its edges are listed among the predecessors, and
+    // its dense index maps back.
+    let mut rng = Rng(23);
+    let (mut found, mut cheaper) = (0, 0);
+    for fp in [
+        Footprint::new(0.6, 0.3, 0.1).unwrap(),
+        Footprint::new(0.5, 0.2, 0.1)
+            .unwrap()
+            .with_offset(0.1, 0.05)
+            .unwrap(),
+    ] {
+        for eight in [true, false] {
+            let grid = random_grid(&mut rng, 30, 24, 3);
+            let pc = PoseChecker::new(&grid, &fp).unwrap();
+            let base = if eight {
+                LatticeSpace::eight_headings(&grid, &pc, LatticeCosts::unit(0.25)).unwrap()
+            } else {
+                LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap()
+            };
+            let space = base.with_unheaded_starts();
+            assert!(space.has_unheaded_starts() && !base.has_unheaded_starts());
+            assert_eq!(
+                space.node_bound(),
+                base.node_bound() + grid.padded_len(),
+                "one extra state per padded cell"
+            );
+            let cells = free_cells(&grid, |c| base.poses_at(c).next().is_some());
+            if cells.len() < 2 {
+                continue;
+            }
+            let unheaded: Vec<LatticePose> =
+                cells.iter().map(|&c| LatticePose::unheaded(c)).collect();
+            assert!(unheaded.iter().all(|&u| space.is_valid_node(u)));
+            assert!(!base.is_valid_node(unheaded[0]));
+            for &u in unheaded.iter().take(40) {
+                assert_eq!(space.node(space.index(u)), u);
+                let mut pred = Vec::new();
+                space.predecessors(u, &mut pred);
+                assert!(pred.is_empty());
+            }
+            check_predecessors(&space, &unheaded);
+            for _ in 0..6 {
+                let s = cells[rng.below(cells.len() as u64) as usize];
+                let g = cells[rng.below(cells.len() as u64) as usize];
+                let search = |sp: &LatticeSpace<'_, f64>, start: LatticePose| {
+                    Engine::new()
+                        .search(
+                            sp,
+                            start,
+                            &CellGoal(g),
+                            &ZeroHeuristic,
+                            &SearchParams::astar(),
+                        )
+                        .unwrap()
+                        .path
+                        .map(|p| p.cost)
+                };
+                let got = search(&space, LatticePose::unheaded(s));
+                let fixed: Vec<f64> = base.poses_at(s).filter_map(|p| search(&base, p)).collect();
+                let best = fixed.iter().copied().reduce(f64::min);
+                assert_eq!(got.is_some(), best.is_some(), "{s:?} -> {g:?}");
+                if let (Some(a), Some(b)) = (got, best) {
+                    found += 1;
+                    assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+                    // No turn is charged at the start: never dearer than any fixed heading.
+                    cheaper += usize::from(fixed.iter().any(|&f| f > a + 1e-9));
+                }
+            }
+        }
+    }
+    assert!(found >= 10 && cheaper > 0, "{found} {cheaper}");
+}

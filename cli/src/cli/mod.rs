@@ -12,6 +12,7 @@ mod plan;
 mod replay;
 mod replay_lattice;
 mod scen;
+mod smooth;
 
 use clap::parser::ValueSource;
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};

@@ -7,8 +7,7 @@ use super::output::outln;
 use super::{CliError, CliResult};
 use crate::graph_file;
 use adfa_footprint::{
-    CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, OnCell,
-    PoseChecker,
+    CellGoal, Footprint, LatticeCosts, LatticePose, LatticeSpace, OnCell, PoseChecker,
 };
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
@@ -54,9 +53,13 @@ pub enum LayerChoice {
 /// How the body is checked against obstacles.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
 pub enum BodyCheck {
-    /// Exact rectangle at the move's heading at both ends of every move.
+    /// The exact rectangle on the 8-connected grid: the body faces each move (free along
+    /// it), and turns in place of 45° where the heading changes, its sweep checked (each
+    /// costing 0.5 like two lattice turn steps). The start heading is free (the heading of the
+    /// first move) unless --start-m gives THETA.
     Exact,
-    /// The paper's FA*: a point robot on the map dilated by the inscribed radius.
+    /// The paper's FA*: a point robot on the map dilated by the inscribed radius; the path
+    /// found is then checked for the whole body (`collision_free`).
     Dilated,
 }
 
@@ -342,11 +345,14 @@ pub struct PlanReport {
     /// The path as node ids (graphs).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub path_ids: Option<Vec<u64>>,
-    /// Lattice headings (0..16) along the path.
+    /// Headings (0..16, see `adfa_footprint::PRIMITIVES`) of the poses along the path, with
+    /// --lattice and --body exact (even headings only): a pose per move, so a turn in place
+    /// repeats its cell of `path`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub headings: Option<Vec<u8>>,
     /// The path in the map frame (ROS maps): cell centres `[x, y]` in metres, one per `path`
-    /// cell; with --lattice `[x, y, θ]` (θ in radians), one per pose like `headings`.
+    /// cell; with --lattice and --body exact `[x, y, θ]` (θ in radians), one per pose like
+    /// `headings`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub path_m: Option<Vec<Vec<f64>>>,
     /// Geometric length of the path in metres (with --resolution or a ROS map).
@@ -355,6 +361,19 @@ pub struct PlanReport {
     /// Smallest distance in metres from a path cell centre to an obstacle cell.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub min_clearance: Option<f64>,
+    /// The footprint model (`exact`, `dilated`, `lattice`), with --footprint.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    /// With --footprint and a path: whether the body is free along the whole motion (driving
+    /// each move with its heading along it, turning in place where the heading changes).
+    /// Always true for the exact models, which check every move and turn; checked after the
+    /// search for `dilated`, whose search only keeps a point clear of the dilated map.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub collision_free: Option<bool>,
+    /// A footprint plan's note: with no path, the model that found none and the others to
+    /// try; with a `dilated` path that collides, where.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hint: Option<String>,
     /// Every improved solution of `ara` / `adfa`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub improvements: Option<Vec<ImprovementReport>>,
@@ -720,51 +739,70 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
     fp.check_fits(&grid)
         .map_err(|e| CliError::new(e.to_string()))?;
     let layer = build_layer(&grid, &fp, args)?;
+    let model = FootprintModel::of(args);
     let mut pose_path_m = None;
-    let (p_cells, mut report, headings) = if args.lattice {
-        let poses = grid.padded_len() as u64 * adfa_footprint::HEADINGS as u64;
+    let mut dilated_fault = None;
+    let (p_cells, mut report, headings) = if model != FootprintModel::Dilated {
+        // Both exact models plan over (cell, heading) poses with every turn in place checked:
+        // the lattice with 16 headings, the 8-connected grid with the 8 grid directions (and
+        // a free start heading).
+        let lattice = model == FootprintModel::Lattice;
+        let step = if lattice { 1 } else { 2 };
+        let per_cell = adfa_footprint::HEADINGS + usize::from(!lattice);
+        let poses = grid.padded_len() as u64 * per_cell as u64;
         if poses > limits.max_cells {
             return Err(CliError::new(format!(
-                "a lattice plan on this {}x{} map needs {poses} poses (16 per cell), over the limit of {} (--max-cells)",
+                "{} on this {}x{} map needs {poses} poses ({per_cell} per cell), over the limit of {} (--max-cells)",
+                if lattice {
+                    "a lattice plan"
+                } else {
+                    "an exact footprint plan"
+                },
                 grid.width(),
                 grid.height(),
                 limits.max_cells
             )));
         }
-        // Refuse a start in collision before building the checker (distance field, R-tree).
-        if PoseChecker::free_headings(&grid, &fp, start).is_empty() {
+        let of_headings = if lattice {
+            "of 16"
+        } else {
+            "of the 8 grid directions"
+        };
+        // Refuse a start or goal in collision before building the checker (distance field,
+        // caches): each costs a few exact tests here.
+        let free_at = |cell: Cell| -> Vec<usize> {
+            PoseChecker::free_headings(&grid, &fp, cell)
+                .into_iter()
+                .filter(|h| h % step == 0)
+                .collect()
+        };
+        let start_free = free_at(start);
+        if start_free.is_empty() {
             return Err(CliError::new(format!(
-                "start ({},{}) is in collision at every heading",
+                "start ({},{}) is in collision at every heading ({of_headings})",
                 start_xy.0, start_xy.1
             )));
         }
-        let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
-        let lattice = LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
-            .map_err(|e| CliError::new(e.to_string()))?;
-        let space = Layered::new(lattice, OnCell(&layer));
         let heading = match start_pt.grid_theta {
             Some(t) => {
-                let h = nearest_heading(t);
-                if !checker.pose_free(start, h) {
+                let h = nearest_heading(t, step);
+                if !start_free.contains(&h) {
                     return Err(CliError::new(format!(
-                        "start ({},{}) is in collision at heading {h} (of 16) nearest the given THETA",
+                        "start ({},{}) is in collision at heading {h} ({of_headings}) nearest the given THETA",
                         start_xy.0, start_xy.1
                     )));
                 }
                 h as u8
             }
-            None => start_heading(&grid, &checker, start, goal).ok_or_else(|| {
-                CliError::new(format!(
-                    "start ({},{}) is in collision at every heading",
-                    start_xy.0, start_xy.1
-                ))
-            })?,
+            None if lattice => start_heading(&grid, &start_free, start, goal),
+            None => LatticePose::UNHEADED,
         };
-        let goal_free = match goal_pt.grid_theta {
-            Some(t) => checker.pose_free(goal, nearest_heading(t)),
-            None => (0..adfa_footprint::HEADINGS).any(|h| checker.pose_free(goal, h)),
+        let goal_free = free_at(goal);
+        let goal_ok = match goal_pt.grid_theta {
+            Some(t) => goal_free.contains(&nearest_heading(t, step)),
+            None => !goal_free.is_empty(),
         };
-        if !goal_free {
+        if !goal_ok {
             return Err(CliError::new(format!(
                 "goal ({},{}) is not a valid position: the body collides there{}",
                 goal_xy.0,
@@ -776,6 +814,15 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
                 }
             )));
         }
+        let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
+        let base = if lattice {
+            LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
+        } else {
+            LatticeSpace::eight_headings(&grid, &checker, LatticeCosts::unit(0.25))
+                .map(LatticeSpace::with_unheaded_starts)
+        }
+        .map_err(|e| CliError::new(e.to_string()))?;
+        let space = Layered::new(base, OnCell(&layer));
         let s = LatticePose {
             cell: start,
             heading,
@@ -783,12 +830,24 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         // The obstacle-aware lattice heuristic (same optimal costs as Euclidean, fewer
         // expansions): a lazy 2D cost-to-go from the goal with the same layer.
         let ctg = adfa_footprint::LatticeCostToGo::new(&grid);
-        let h = ctg.heuristic(&lattice, &layer, goal, start);
+        let h = ctg.heuristic(&base, &layer, goal, start);
         let p = search(&space, (s, &label), &CellGoal(goal), &h, &method)?;
         let report = base_report(&p, args.algo);
         let mut cells: Vec<Cell> = p.path.iter().map(|q| q.cell).collect();
         cells.dedup();
-        let headings = p.path.iter().map(|q| q.heading).collect::<Vec<_>>();
+        // An unheaded start stands at the heading of its first move.
+        let headings: Vec<u8> = p
+            .path
+            .iter()
+            .enumerate()
+            .map(|(i, q)| {
+                if q.is_unheaded() {
+                    p.path.get(i + 1).map_or(start_free[0] as u8, |n| n.heading)
+                } else {
+                    q.heading
+                }
+            })
+            .collect();
         if let Some(r) = robot {
             let pose_cells = cells_xy(&grid, &p.path.iter().map(|q| q.cell).collect::<Vec<_>>());
             let angles: Vec<f64> = headings
@@ -798,7 +857,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             pose_path_m = Some(super::map::path_m(r, &pose_cells, Some(&angles)));
         }
         (cells, report, Some(headings))
-    } else if args.body == BodyCheck::Dilated {
+    } else {
         let dilated = match &layer {
             CliLayer::Paper(l) => l.dilated_map(&grid),
             CliLayer::Inflation(l) => l.dilated_map(&grid),
@@ -823,29 +882,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             &Octile::new(&inner, goal),
             &method,
         )?;
-        (p.path.clone(), base_report(&p, args.algo), None)
-    } else {
-        let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
-        let fgrid = FootprintGrid::new(&grid, &checker, MoveCosts::unit())
-            .map_err(|e| CliError::new(e.to_string()))?;
-        let space = Layered::new(fgrid, &layer);
-        for (cell, xy, what) in [(start, start_xy, "start"), (goal, goal_xy, "goal")] {
-            if !adfa_search_core::SearchSpace::is_valid_node(&space, cell) {
-                return Err(CliError::new(format!(
-                    "{what} ({},{}) is not a valid position: the body collides there, or the cost layer makes it impassable",
-                    xy.0, xy.1
-                )));
-            }
+        if p.outcome.status.is_found() {
+            // FA* plans a point: check the whole body along the path, and say so when it
+            // collides.
+            dilated_fault = super::smooth::motion_fault(&grid, &fp, &p.path)?;
         }
-        let p = search(
-            &space,
-            (start, &label),
-            &Target(goal),
-            &fgrid.octile(goal),
-            &method,
-        )?;
         (p.path.clone(), base_report(&p, args.algo), None)
     };
+    report.model = Some(model.name().to_string());
     if report.found {
         report.path = cells_xy(&grid, &p_cells);
         report.path_m =
@@ -853,6 +897,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         report.length_m = Some(grid.path_length(&p_cells) * res);
         report.min_clearance = Some(min_clearance(&grid, &p_cells, res));
         report.headings = headings;
+        if model == FootprintModel::Dilated {
+            report.collision_free = Some(dilated_fault.is_none());
+            report.hint = dilated_fault;
+        } else {
+            report.collision_free = Some(true);
+        }
+    } else if report.status == "no_path" {
+        report.hint = Some(model.no_path_hint().to_string());
     }
     let level = match &layer {
         CliLayer::Paper(l) => Some(l),
@@ -862,30 +914,77 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
     Ok(report)
 }
 
-/// The heading at `start` pointing most directly at the goal among those where the body is
-/// free (lattice plans start from a standing robot of unknown heading).
-fn start_heading(grid: &GridMap, checker: &PoseChecker, start: Cell, goal: Cell) -> Option<u8> {
+/// The heading among `free` (headings at which the body stands free at `start`, not empty)
+/// pointing most directly at the goal (lattice plans start from a standing robot of unknown
+/// heading).
+fn start_heading(grid: &GridMap, free: &[usize], start: Cell, goal: Cell) -> u8 {
     let (sx, sy) = grid.xy(start);
     let (gx, gy) = grid.xy(goal);
     let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
-    (0..adfa_footprint::HEADINGS)
-        .filter(|&h| checker.pose_free(start, h))
+    free.iter()
+        .copied()
         .min_by(|&a, &b| {
             let da = angle_gap(adfa_footprint::heading_angle(a), want);
             let db = angle_gap(adfa_footprint::heading_angle(b), want);
             da.total_cmp(&db)
         })
-        .map(|h| h as u8)
+        .unwrap_or(0) as u8
 }
 
-/// The lattice heading (0..16) nearest grid angle `theta`.
-fn nearest_heading(theta: f64) -> usize {
+/// The heading (0..16, a multiple of `step`) nearest grid angle `theta`.
+fn nearest_heading(theta: f64, step: usize) -> usize {
     (0..adfa_footprint::HEADINGS)
+        .step_by(step)
         .min_by(|&a, &b| {
             angle_gap(adfa_footprint::heading_angle(a), theta)
                 .total_cmp(&angle_gap(adfa_footprint::heading_angle(b), theta))
         })
         .unwrap_or(0)
+}
+
+/// The footprint model of a plan (`--lattice`, `--body`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+enum FootprintModel {
+    /// The exact body on the 8-connected grid, turns in place checked.
+    Exact,
+    /// The paper's FA*: a point on the map dilated by the inscribed radius.
+    Dilated,
+    /// The (x, y, θ) lattice with 16 headings.
+    Lattice,
+}
+
+impl FootprintModel {
+    fn of(args: &PlanArgs) -> Self {
+        match (args.lattice, args.body) {
+            (true, _) => FootprintModel::Lattice,
+            (false, BodyCheck::Exact) => FootprintModel::Exact,
+            (false, BodyCheck::Dilated) => FootprintModel::Dilated,
+        }
+    }
+
+    /// The name in the JSON report (`model`).
+    fn name(self) -> &'static str {
+        match self {
+            FootprintModel::Exact => "exact",
+            FootprintModel::Dilated => "dilated",
+            FootprintModel::Lattice => "lattice",
+        }
+    }
+
+    /// What to say when the model finds no path: its name and the other models.
+    fn no_path_hint(self) -> &'static str {
+        match self {
+            FootprintModel::Exact => {
+                "no path for the exact body on the 8-connected grid (--body exact: 8 headings, turns in place checked); the other models may find one: --lattice (16 headings, also exact) or --body dilated (the paper's FA*: a point on the map dilated by the inscribed radius, whose path is then checked for the whole body)"
+            }
+            FootprintModel::Lattice => {
+                "no path on the (x, y, θ) lattice (--lattice: 16 headings, turns in place checked); --body dilated (the paper's FA*: a point on the map dilated by the inscribed radius) may find one, whose path is then checked for the whole body; --body exact (8 headings) is stricter but starts at any heading"
+            }
+            FootprintModel::Dilated => {
+                "no path for a point on the map dilated by the body's inscribed radius (--body dilated, the paper's FA*); the exact models (--body exact, --lattice) keep at least that clearance too, so they are unlikely to find one"
+            }
+        }
+    }
 }
 
 fn angle_gap(a: f64, b: f64) -> f64 {
@@ -950,19 +1049,33 @@ fn print_text(r: &PlanReport) -> Result<(), CliError> {
             if let Some(ids) = &r.path_ids {
                 outln!("path: {ids:?}")?;
             }
+            if r.collision_free == Some(false) {
+                outln!(
+                    "warning: {}",
+                    r.hint
+                        .as_deref()
+                        .unwrap_or("the body collides along the path")
+                )?;
+            }
             Ok(())
         }
-        None => outln!(
-            "{}: {} expansions, {:.3} ms search + {:.3} ms setup ({})",
-            // Out of budget is not "no path": a path may exist.
-            match r.status.as_str() {
-                "no_path" => "no path",
-                other => other,
-            },
-            r.expansions,
-            r.seconds * 1e3,
-            r.setup_seconds * 1e3,
-            r.algo
-        ),
+        None => {
+            outln!(
+                "{}: {} expansions, {:.3} ms search + {:.3} ms setup ({})",
+                // Out of budget is not "no path": a path may exist.
+                match r.status.as_str() {
+                    "no_path" => "no path",
+                    other => other,
+                },
+                r.expansions,
+                r.seconds * 1e3,
+                r.setup_seconds * 1e3,
+                r.algo
+            )?;
+            match &r.hint {
+                Some(h) => outln!("{h}"),
+                None => Ok(()),
+            }
+        }
     }
 }
