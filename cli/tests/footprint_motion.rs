@@ -185,32 +185,19 @@ fn assert_poses_free(grid: &GridMap, b: &Body, v: &serde_json::Value, step: i64)
     turns
 }
 
-/// The oracle on a point path's motion: every straight run with the body along it, every
-/// direction change turned the shorter way, with the body shrunk by `shrink` cells (grown when
-/// negative).
-fn polyline_free(grid: &GridMap, b: &Body, cells: &[(i64, i64)], shrink: f64) -> bool {
-    let mut verts = vec![cells[0]];
-    for i in 1..cells.len().saturating_sub(1) {
-        let (a, p, c) = (cells[i - 1], cells[i], cells[i + 1]);
-        if (p.0 - a.0, p.1 - a.1) != (c.0 - p.0, c.1 - p.1) {
-            verts.push(p);
-        }
-    }
-    if cells.len() > 1 {
-        verts.push(*cells.last().unwrap());
-    }
-    let dir = |p: (i64, i64), q: (i64, i64)| ((q.1 - p.1) as f64).atan2((q.0 - p.0) as f64);
+/// The oracle on a polyline's motion: every segment driven with the body along it, every
+/// direction change turned the shorter way, with the body shrunk by `shrink` cells (grown
+/// when negative). Cells of a point path are its vertices (a straight run turns by zero).
+fn motion_free(grid: &GridMap, b: &Body, verts: &[(f64, f64)], shrink: f64) -> bool {
+    let dir = |p: (f64, f64), q: (f64, f64)| (q.1 - p.1).atan2(q.0 - p.0);
     for (i, w) in verts.windows(2).enumerate() {
         let (p, q) = (w[0], w[1]);
         let th = dir(p, q);
-        let len = ((q.0 - p.0) as f64).hypot((q.1 - p.1) as f64);
+        let len = (q.0 - p.0).hypot(q.1 - p.1);
         let n = (len * 50.0).ceil().max(1.0) as usize;
         for j in 0..=n {
             let t = j as f64 / n as f64;
-            let (x, y) = (
-                p.0 as f64 + t * (q.0 - p.0) as f64,
-                p.1 as f64 + t * (q.1 - p.1) as f64,
-            );
+            let (x, y) = (p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1));
             if collides(grid, b, x, y, th, shrink) {
                 return false;
             }
@@ -223,13 +210,18 @@ fn polyline_free(grid: &GridMap, b: &Body, cells: &[(i64, i64)], shrink: f64) ->
             }
             for j in 0..=200 {
                 let t = a + d * f64::from(j) / 200.0;
-                if collides(grid, b, p.0 as f64, p.1 as f64, t, shrink) {
+                if collides(grid, b, p.0, p.1, t, shrink) {
                     return false;
                 }
             }
         }
     }
     true
+}
+
+fn polyline_free(grid: &GridMap, b: &Body, cells: &[(i64, i64)], shrink: f64) -> bool {
+    let verts: Vec<(f64, f64)> = cells.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
+    motion_free(grid, b, &verts, shrink)
 }
 
 #[test]
@@ -435,4 +427,181 @@ fn arena2_exact_finds_none_where_dilated_and_lattice_do() {
     // The "dilated finds one" path: the body collides on it (the oracle agrees).
     assert_eq!(d["collision_free"], false, "{d}");
     assert!(!polyline_free(&grid, &b, &cells_of(&d), 0.5 * TOL), "{d}");
+}
+
+/// Checks a `--smooth` report: the smoothed motion is free by the oracle, never longer than
+/// the raw path, keeps the body's inscribed radius (`r_m`, metres), starts and ends where the
+/// raw path does. Returns (length_m, turns, min_clearance) raw and smoothed.
+fn assert_smoothed(grid: &GridMap, b: &Body, v: &serde_json::Value, r_m: f64) -> [f64; 6] {
+    let s = &v["smoothed"];
+    assert!(s.is_object(), "{v}");
+    let verts: Vec<(f64, f64)> = s["path"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    let with_theta = v["model"] != "dilated";
+    for p in s["path"].as_array().unwrap() {
+        assert_eq!(p.as_array().unwrap().len(), if with_theta { 3 } else { 2 });
+    }
+    assert!(motion_free(grid, b, &verts, 2.0 * TOL), "{v}");
+    let cells = cells_of(v);
+    let (first, last) = (cells[0], *cells.last().unwrap());
+    assert_eq!(verts[0], (first.0 as f64, first.1 as f64));
+    assert_eq!(*verts.last().unwrap(), (last.0 as f64, last.1 as f64));
+    let len: f64 = verts
+        .windows(2)
+        .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
+        .sum();
+    let res = v["length_m"].as_f64().unwrap() / {
+        // The raw length in cells, from the printed path.
+        let raw: f64 = cells
+            .windows(2)
+            .map(|w| ((w[1].0 - w[0].0) as f64).hypot((w[1].1 - w[0].1) as f64))
+            .sum();
+        raw.max(1e-12)
+    };
+    let sm = s["length_m"].as_f64().unwrap();
+    assert!((sm - len * res).abs() < 1e-6, "{sm} vs {}", len * res);
+    let raw = v["length_m"].as_f64().unwrap();
+    assert!(sm <= raw + 1e-9, "{sm} > {raw}");
+    let clear = s["min_clearance"].as_f64().unwrap();
+    assert!(clear >= r_m - 1e-9, "{clear} < {r_m}");
+    [
+        raw,
+        v["turns"].as_f64().unwrap(),
+        v["min_clearance"].as_f64().unwrap(),
+        sm,
+        s["turns"].as_f64().unwrap(),
+        clear,
+    ]
+}
+
+#[test]
+fn smoothed_paths_never_collide_are_never_longer_and_keep_the_inscribed_radius() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("footprint_motion_smooth");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut rng = Rng(4049);
+    let (mut smoothed, mut shorter, mut fewer, mut refused) = (0, 0, 0, 0);
+    for (m, (l, w)) in [(0.5, 0.2), (0.6, 0.3)].into_iter().enumerate() {
+        let grid = random_map(&mut rng, 48, 36);
+        let file = write_map(&dir, &format!("random{m}.map"), &grid);
+        let map = file.to_str().unwrap();
+        let b = body(l, w, 0.1);
+        let fp = format!("{l}x{w}");
+        for _ in 0..8 {
+            let pick = |rng: &mut Rng| loop {
+                let (x, y) = (rng.below(48), rng.below(36));
+                if grid.is_free_xy(x as i64, y as i64) {
+                    break format!("{x},{y}");
+                }
+            };
+            let (s, g) = (pick(&mut rng), pick(&mut rng));
+            for extra in [&[][..], &["--lattice"], &["--body", "dilated"]] {
+                let mut a = vec![
+                    "--map",
+                    map,
+                    "--start",
+                    &s,
+                    "--goal",
+                    &g,
+                    "--footprint",
+                    &fp,
+                    "--resolution",
+                    "0.1",
+                    "--smooth",
+                ];
+                a.extend_from_slice(extra);
+                let Some(v) = plan_json(&a) else { continue };
+                if v["found"] != true {
+                    continue;
+                }
+                if v["smoothed"].is_null() {
+                    // Only a path whose raw motion the smoother cannot drive: a dilated path
+                    // that collides, or a lattice path turning the long way round.
+                    assert!(v["hint"].as_str().unwrap().contains("not smoothed"), "{v}");
+                    assert_ne!(v["model"], "exact", "{v}");
+                    refused += 1;
+                    continue;
+                }
+                let [raw, raw_turns, _, sm, turns, _] = assert_smoothed(&grid, &b, &v, w / 2.0);
+                smoothed += 1;
+                shorter += usize::from(sm < raw - 1e-9);
+                fewer += usize::from(turns < raw_turns);
+            }
+        }
+    }
+    eprintln!("{smoothed} smoothed ({shorter} shorter, {fewer} fewer turns), {refused} refused");
+    assert!(smoothed >= 12 && shorter > 0 && fewer > 0, "{smoothed}");
+}
+
+#[test]
+fn smoothing_shortens_and_straightens_the_demo_and_arena2_paths() {
+    // The embedded demo map (0.7 x 0.3 m body at 0.05 m): shorter and fewer turns for both
+    // exact models. Arena2: the query (0.7 x 0.3 m, lattice only: the exact grid finds
+    // none) and long queries with a 0.4 x 0.2 m body (0.7 x 0.3 m fits few of its corridors):
+    // never longer, fewer turns in all. Clearance at least the inscribed radius throughout.
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("footprint_motion_demo");
+    std::fs::create_dir_all(&dir).unwrap();
+    let demo = write_map(&dir, "demo.map", &adfa_cli::demo_map::grid());
+    let mut cases = vec![(
+        demo,
+        adfa_cli::demo_map::START,
+        adfa_cli::demo_map::GOAL,
+        (0.7, 0.3),
+    )];
+    if let Some(data) = common::bench_data() {
+        let arena2 = data.join("arena2.map");
+        cases.push((arena2.clone(), (259, 43), (268, 198), (0.7, 0.3)));
+        for (s, g) in [
+            ((266, 69), (121, 105)),
+            ((255, 53), (120, 71)),
+            ((240, 191), (138, 102)),
+        ] {
+            cases.push((arena2.clone(), s, g, (0.4, 0.2)));
+        }
+    }
+    let mut checked = 0;
+    let (mut raw_turns_all, mut turns_all) = (0.0, 0.0);
+    for (k, (file, s, g, (l, w))) in cases.iter().enumerate() {
+        let grid = adfa_grid_maps::movingai::read_map(file).unwrap();
+        let b = body(*l, *w, 0.05);
+        let (s, g) = (format!("{},{}", s.0, s.1), format!("{},{}", g.0, g.1));
+        let fp = format!("{l}x{w}");
+        for extra in [&[][..], &["--lattice"]] {
+            let mut a = vec![
+                "--map",
+                file.to_str().unwrap(),
+                "--start",
+                &s,
+                "--goal",
+                &g,
+                "--footprint",
+                &fp,
+                "--resolution",
+                "0.05",
+                "--smooth",
+            ];
+            a.extend_from_slice(extra);
+            let v = plan_json(&a).expect("a valid query");
+            if v["found"] != true {
+                continue; // the exact grid finds none on the arena2 query
+            }
+            let [raw, raw_turns, raw_clear, sm, turns, clear] =
+                assert_smoothed(&grid, &b, &v, w / 2.0);
+            eprintln!(
+                "{} {s} -> {g} {fp} {}: length {raw:.3} -> {sm:.3} m, turns {raw_turns} -> {turns}, clearance {raw_clear:.3} -> {clear:.3} m",
+                file.file_name().unwrap().to_string_lossy(),
+                v["model"]
+            );
+            if k == 0 {
+                assert!(sm < raw && turns < raw_turns, "{v}");
+            }
+            raw_turns_all += raw_turns;
+            turns_all += turns;
+            checked += 1;
+        }
+    }
+    assert!(checked >= 2 && turns_all < raw_turns_all, "{checked}");
 }

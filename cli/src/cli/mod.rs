@@ -51,6 +51,7 @@ pub use plan::{
     ImprovementReport, MAX_LEVEL, PlanReport, parse_connectivity, parse_non_negative,
     parse_positive,
 };
+pub use smooth::SmoothedReport;
 
 from_error!(
     adfa_search_core::SearchError,

@@ -140,6 +140,15 @@ pub struct PlanArgs {
     /// Body check of footprint plans.
     #[arg(long, value_enum, default_value_t = BodyCheck::Exact)]
     body: BodyCheck,
+    /// Also report the path smoothed (with --footprint): shortcuts wherever the body's whole
+    /// motion stays free (footprint-checked, not point line of sight) and the reference point
+    /// keeps --smooth-clearance from obstacles.
+    #[arg(long, requires = "footprint")]
+    smooth: bool,
+    /// Clearance in metres that --smooth's shortcuts keep between the reference point and the
+    /// obstacles (default: the body's inscribed radius, which the raw path keeps too).
+    #[arg(long, allow_hyphen_values = true, requires = "smooth", value_parser = parse_non_negative)]
+    smooth_clearance: Option<f64>,
     /// Write an SVG of the map, the layer and the path (grid plans).
     #[arg(long)]
     svg: Option<PathBuf>,
@@ -370,6 +379,13 @@ pub struct PlanReport {
     /// search for `dilated`, whose search only keeps a point clear of the dilated map.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub collision_free: Option<bool>,
+    /// Direction changes of the path (footprint plans; turns in place of the lattice that do
+    /// not change the direction of travel do not count).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub turns: Option<usize>,
+    /// The smoothed path (`--smooth`): `{length_m, turns, min_clearance, path}`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smoothed: Option<super::smooth::SmoothedReport>,
     /// A footprint plan's note: with no path, the model that found none and the others to
     /// try; with a `dilated` path that collides, where.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -742,6 +758,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
     let model = FootprintModel::of(args);
     let mut pose_path_m = None;
     let mut dilated_fault = None;
+    let mut body_checker: Option<PoseChecker> = None;
     let (p_cells, mut report, headings) = if model != FootprintModel::Dilated {
         // Both exact models plan over (cell, heading) poses with every turn in place checked:
         // the lattice with 16 headings, the 8-connected grid with the 8 grid directions (and
@@ -856,6 +873,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
                 .collect();
             pose_path_m = Some(super::map::path_m(r, &pose_cells, Some(&angles)));
         }
+        body_checker = Some(checker);
         (cells, report, Some(headings))
     } else {
         let dilated = match &layer {
@@ -885,7 +903,9 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         if p.outcome.status.is_found() {
             // FA* plans a point: check the whole body along the path, and say so when it
             // collides.
-            dilated_fault = super::smooth::motion_fault(&grid, &fp, &p.path)?;
+            let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
+            dilated_fault = super::smooth::motion_fault(&grid, &checker, &p.path)?;
+            body_checker = Some(checker);
         }
         (p.path.clone(), base_report(&p, args.algo), None)
     };
@@ -902,6 +922,26 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             report.hint = dilated_fault;
         } else {
             report.collision_free = Some(true);
+        }
+        report.turns = Some(super::smooth::turns(&grid, &p_cells));
+        if let (true, Some(checker)) = (args.smooth, &body_checker) {
+            match super::smooth::smooth(
+                &grid,
+                checker,
+                &p_cells,
+                args.smooth_clearance,
+                model != FootprintModel::Dilated,
+                robot,
+            )? {
+                Ok(s) => report.smoothed = Some(s),
+                // A dilated path that collides says so already.
+                Err(why) => {
+                    report.hint = Some(match report.hint.take() {
+                        Some(h) => format!("{h}; not smoothed"),
+                        None => why,
+                    })
+                }
+            }
         }
     } else if report.status == "no_path" {
         report.hint = Some(model.no_path_hint().to_string());
@@ -1045,7 +1085,20 @@ fn print_text(r: &PlanReport) -> Result<(), CliError> {
             if let Some(c) = r.min_clearance {
                 line.push_str(&format!(", min clearance {c:.3} m"));
             }
+            if let Some(t) = r.turns {
+                line.push_str(&format!(", {t} turns"));
+            }
             outln!("{line}")?;
+            if let Some(s) = &r.smoothed {
+                outln!(
+                    "{}",
+                    super::smooth::text_line(s, r.length_m.unwrap_or(0.0), r.turns.unwrap_or(0))
+                )?;
+            } else if r.collision_free == Some(true) {
+                if let Some(h) = &r.hint {
+                    outln!("{h}")?;
+                }
+            }
             if let Some(ids) = &r.path_ids {
                 outln!("path: {ids:?}")?;
             }
