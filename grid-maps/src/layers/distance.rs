@@ -235,36 +235,11 @@ impl DistanceField {
                 !free[i]
             }
         };
-        // Column pass: h(dy)² to the nearest obstacle of the column (inside the window).
+        // Column pass: h(dy)² to the nearest obstacle of the column (inside the window), row
+        // by row so that memory is read and written in order (a column at a time strides
+        // through the whole map, and was most of the build).
         let mut col = vec![INF; ww * wh];
-        for x in 0..ww {
-            let mut last: Option<usize> = None;
-            for y in 0..wh {
-                if is_obstacle(wx0 + x, wy0 + y) {
-                    last = Some(y);
-                }
-                if let Some(l) = last {
-                    col[y * ww + x] = (y - l) as f64;
-                }
-            }
-            let mut next: Option<usize> = None;
-            for y in (0..wh).rev() {
-                if is_obstacle(wx0 + x, wy0 + y) {
-                    next = Some(y);
-                }
-                let v = &mut col[y * ww + x];
-                if let Some(n) = next {
-                    let t = (n - y) as f64;
-                    if t < *v {
-                        *v = t;
-                    }
-                }
-                if v.is_finite() {
-                    let h = if *v == 0.0 { 0.0 } else { *v - 0.5 };
-                    *v = h * h;
-                }
-            }
-        }
+        column_pass(&mut col, ww, wh, |x, y| is_obstacle(wx0 + x, wy0 + y));
         // Row pass.
         let mut env = Envelope::with_capacity(ww);
         let mut half = vec![INF; ww + 1];
@@ -280,6 +255,47 @@ impl DistanceField {
                 let d2 = f[wx].min(half[wx]).min(half[wx + 1]);
                 let d = d2.sqrt() as f32;
                 self.dist[y * stride + x] = d.min(self.cap);
+            }
+        }
+    }
+}
+
+/// The column pass of [`DistanceField::compute`] over a `ww × wh` window: `col[y·ww + x]`
+/// becomes `h(t)²` for `t` the distance (cells) from `(x, y)` to the nearest obstacle of
+/// column `x`, `INF` when the column has none. Row by row: a downward sweep keeps the last
+/// obstacle row of every column, an upward sweep the next one.
+fn column_pass(col: &mut [f64], ww: usize, wh: usize, is_obstacle: impl Fn(usize, usize) -> bool) {
+    // Downward: rows since the last obstacle above (or at) each cell.
+    let mut last: Vec<Option<usize>> = vec![None; ww];
+    for y in 0..wh {
+        let row = &mut col[y * ww..(y + 1) * ww];
+        for (x, (v, l)) in row.iter_mut().zip(last.iter_mut()).enumerate() {
+            if is_obstacle(x, y) {
+                *l = Some(y);
+            }
+            if let Some(l) = *l {
+                *v = (y - l) as f64;
+            }
+        }
+    }
+    // Upward: the next obstacle below, then h(t)² = (t − ½)² (0 on obstacles).
+    let next = &mut last;
+    next.fill(None);
+    for y in (0..wh).rev() {
+        let row = &mut col[y * ww..(y + 1) * ww];
+        for (x, (v, n)) in row.iter_mut().zip(next.iter_mut()).enumerate() {
+            if is_obstacle(x, y) {
+                *n = Some(y);
+            }
+            if let Some(n) = *n {
+                let t = (n - y) as f64;
+                if t < *v {
+                    *v = t;
+                }
+            }
+            if v.is_finite() {
+                let h = if *v == 0.0 { 0.0 } else { *v - 0.5 };
+                *v = h * h;
             }
         }
     }
@@ -389,6 +405,71 @@ pub fn min_clearance(grid: &GridMap, path: &[Cell], resolution: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The column pass as it was first written (a column at a time), the reference for
+    /// [`column_pass`].
+    fn column_pass_by_columns(
+        col: &mut [f64],
+        ww: usize,
+        wh: usize,
+        is_obstacle: impl Fn(usize, usize) -> bool,
+    ) {
+        for x in 0..ww {
+            let mut last: Option<usize> = None;
+            for y in 0..wh {
+                if is_obstacle(x, y) {
+                    last = Some(y);
+                }
+                if let Some(l) = last {
+                    col[y * ww + x] = (y - l) as f64;
+                }
+            }
+            let mut next: Option<usize> = None;
+            for y in (0..wh).rev() {
+                if is_obstacle(x, y) {
+                    next = Some(y);
+                }
+                let v = &mut col[y * ww + x];
+                if let Some(n) = next {
+                    let t = (n - y) as f64;
+                    if t < *v {
+                        *v = t;
+                    }
+                }
+                if v.is_finite() {
+                    let h = if *v == 0.0 { 0.0 } else { *v - 0.5 };
+                    *v = h * h;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn row_order_column_pass_is_bit_identical_to_the_column_order_one() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for (ww, wh, percent) in [
+            (1, 1, 50),
+            (7, 3, 0),
+            (40, 25, 5),
+            (33, 60, 30),
+            (64, 64, 100),
+        ] {
+            let blocked: Vec<bool> = (0..ww * wh)
+                .map(|_| {
+                    state ^= state << 13;
+                    state ^= state >> 7;
+                    state ^= state << 17;
+                    state % 100 < percent
+                })
+                .collect();
+            let obstacle = |x: usize, y: usize| blocked[y * ww + x];
+            let (mut a, mut b) = (vec![INF; ww * wh], vec![INF; ww * wh]);
+            column_pass(&mut a, ww, wh, obstacle);
+            column_pass_by_columns(&mut b, ww, wh, obstacle);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&a), bits(&b), "{ww}x{wh} at {percent}%");
+        }
+    }
 
     /// Brute force: distance from each cell centre to every obstacle square.
     fn brute(grid: &GridMap, boundary: Boundary) -> Vec<f32> {
