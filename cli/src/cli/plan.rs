@@ -754,7 +754,9 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
     let fp = Footprint::parse(fp_text, res).map_err(|e| CliError::new(e.to_string()))?;
     fp.check_fits(&grid)
         .map_err(|e| CliError::new(e.to_string()))?;
-    let layer = build_layer(&grid, &fp, args)?;
+    // Built once the start and goal are known to be valid (the exact models check them
+    // with a few exact tests first): a refused query pays for no layer or cache.
+    let layer: CliLayer;
     let model = FootprintModel::of(args);
     let mut pose_path_m = None;
     let mut dilated_fault = None;
@@ -831,6 +833,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
                 }
             )));
         }
+        layer = build_layer(&grid, &fp, args)?;
         let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
         let base = if lattice {
             LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
@@ -876,6 +879,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         body_checker = Some(checker);
         (cells, report, Some(headings))
     } else {
+        layer = build_layer(&grid, &fp, args)?;
         let dilated = match &layer {
             CliLayer::Paper(l) => l.dilated_map(&grid),
             CliLayer::Inflation(l) => l.dilated_map(&grid),
