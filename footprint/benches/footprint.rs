@@ -456,6 +456,11 @@ fn scen_benches(c: &mut Criterion) {
         let lattice = LatticeSpace::new(grid, &pc, LatticeCosts::unit(0.25)).unwrap();
         let fgrid = FootprintGrid::new(grid, &pc, MoveCosts::<f64>::unit()).unwrap();
         let mut ctg = LatticeCostToGo::<f64>::new(grid);
+        // The CLI's exact model: the 8 grid headings with checked turns, any start heading.
+        let exact8 = LatticeSpace::eight_headings(grid, &pc, LatticeCosts::unit(0.25))
+            .unwrap()
+            .with_unheaded_starts();
+        let mut ctg8 = LatticeCostToGo::<f64>::new(grid);
         eprintln!(
             "{}: {}x{}, body {}x{} m at {} m; PoseChecker::new {:.1} ms, dilated map {:.1} ms",
             case.name,
@@ -558,10 +563,26 @@ fn scen_benches(c: &mut Criterion) {
                 )
                 .unwrap();
             let (f_cost, f_exp, f_ms) = (o.cost, n.0, ms(t));
+            ctg8.reset();
+            let mut n = Count::default();
+            let t = Instant::now();
+            let h = ctg8.heuristic(&exact8, NoLayer, g, s);
+            let o = le
+                .search_into(
+                    &exact8,
+                    LatticePose::unheaded(s),
+                    &CellGoal(g),
+                    &h,
+                    &SearchParams::astar(),
+                    &mut lpath,
+                    &mut n,
+                )
+                .unwrap();
+            let (x_cost, x_exp, x_ms) = (o.cost, n.0, ms(t));
             let fsmooth = f_cost.map(|_| PathSmoother::new(grid, &pc).smooth(&cpath));
             eprintln!(
                 "  {:?} -> {:?}: point/dilated {p_cost:?} {p_exp} exp {p_ms:.1} ms | lattice euclid {e_cost:?} {e_exp} exp {e_ms:.1} ms | \
-                 lattice cost-to-go {c_cost:?} {c_exp} exp (+{back} backward) {c_ms:.1} ms | heading-aware {k_cost:?} {k_exp} exp {k_ms:.1} ms | exact grid {f_cost:?} {f_exp} exp {f_ms:.1} ms",
+                 lattice cost-to-go {c_cost:?} {c_exp} exp (+{back} backward) {c_ms:.1} ms | heading-aware {k_cost:?} {k_exp} exp {k_ms:.1} ms | exact grid {f_cost:?} {f_exp} exp {f_ms:.1} ms | exact grid, checked turns {x_cost:?} {x_exp} exp {x_ms:.1} ms",
                 grid.xy(s),
                 grid.xy(g),
             );
@@ -669,6 +690,22 @@ fn scen_benches(c: &mut Criterion) {
                         )
                         .unwrap();
                     black_box(o.cost);
+                }
+            })
+        });
+        gr.bench_function("exact_grid_checked_turns", |b| {
+            b.iter(|| {
+                for &(s, g) in &qs {
+                    ctg8.reset();
+                    let h = ctg8.heuristic(&exact8, NoLayer, g, s.cell);
+                    black_box(lattice_cost(
+                        &mut le,
+                        &exact8,
+                        LatticePose::unheaded(s.cell),
+                        g,
+                        &h,
+                        &mut lpath,
+                    ));
                 }
             })
         });
