@@ -338,10 +338,9 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
                 if st != 2 * b.generation || ng < b.g[u] {
                     b.g[u] = ng;
                     b.stamp[u] = 2 * b.generation;
-                    let k = ng.add_saturating(back.estimate(LatticePose {
-                        cell: uc,
-                        heading: 0,
-                    }));
+                    // Padded coordinates of `u` are (ux + 1, uy + 1): no division.
+                    let k =
+                        ng.add_saturating(back.estimate_padded(ux as f64 + 1.0, uy as f64 + 1.0));
                     b.heap.push(Reverse((k.key(), u as u32)));
                 }
             }

@@ -121,6 +121,21 @@ pub struct LatticeEuclidean<C> {
     _c: core::marker::PhantomData<C>,
 }
 
+impl<C: Cost> LatticeEuclidean<C> {
+    /// The estimate at padded coordinates `(x, y)` (the cell's index is `x + y·stride`), for
+    /// callers that already know them (no division by the stride).
+    #[inline(always)]
+    pub(crate) fn estimate_padded(&self, x: f64, y: f64) -> C {
+        // Integral coordinates: the sum of squares is exact, so `sqrt` is correctly rounded
+        // (as accurate as `hypot`, which costs ~5% of a long cost-to-go query in libm).
+        let (dx, dy) = (x - self.gx, y - self.gy);
+        let d = (dx * dx + dy * dy).sqrt() * self.scale;
+        // Integer costs round to nearest in `from_f64`: floor first to stay admissible.
+        let d = if self.integral { d.floor() } else { d };
+        C::from_f64(d).unwrap_or_else(C::zero)
+    }
+}
+
 impl<C: Cost> Heuristic<LatticePose, C> for LatticeEuclidean<C> {
     #[inline]
     fn estimate(&self, node: LatticePose) -> C {
