@@ -798,7 +798,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         let start_free = free_at(start);
         if start_free.is_empty() {
             return Err(CliError::new(format!(
-                "start ({},{}) is in collision at every heading ({of_headings})",
+                "start ({},{}) is not a valid position: the body collides there at every heading ({of_headings})",
                 start_xy.0, start_xy.1
             )));
         }
@@ -807,7 +807,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
                 let h = nearest_heading(t, step);
                 if !start_free.contains(&h) {
                     return Err(CliError::new(format!(
-                        "start ({},{}) is in collision at heading {h} ({of_headings}) nearest the given THETA",
+                        "start ({},{}) is not a valid position: the body collides there at heading {h} ({of_headings}) nearest the given THETA",
                         start_xy.0, start_xy.1
                     )));
                 }
