@@ -338,10 +338,9 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
                 if st != 2 * b.generation || ng < b.g[u] {
                     b.g[u] = ng;
                     b.stamp[u] = 2 * b.generation;
-                    let k = ng.add_saturating(back.estimate(LatticePose {
-                        cell: uc,
-                        heading: 0,
-                    }));
+                    // Padded coordinates of `u` are (ux + 1, uy + 1): no division.
+                    let k =
+                        ng.add_saturating(back.estimate_padded(ux as f64 + 1.0, uy as f64 + 1.0));
                     b.heap.push(Reverse((k.key(), u as u32)));
                 }
             }
@@ -378,8 +377,12 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
         let h0 = node.heading as usize % HEADINGS;
         let mut best: Option<C> = None;
         for (t, &(dx, dy)) in PRIMITIVES.iter().enumerate() {
-            let k = (t + HEADINGS - h0) % HEADINGS;
-            let k = k.min(HEADINGS - k) as u32;
+            let k = if node.is_unheaded() {
+                0 // an unheaded start leaves along any heading without turning
+            } else {
+                let k = (t + HEADINGS - h0) % HEADINGS;
+                k.min(HEADINGS - k) as u32
+            };
             let turns = match (k, turn_step) {
                 (0, _) => C::zero(),
                 (_, Some(step)) => step.times(k),

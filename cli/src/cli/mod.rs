@@ -13,6 +13,7 @@ mod profile;
 mod replay;
 mod replay_lattice;
 mod scen;
+mod smooth;
 
 use clap::parser::ValueSource;
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
@@ -51,6 +52,7 @@ pub use plan::{
     ImprovementReport, MAX_LEVEL, PlanReport, parse_connectivity, parse_non_negative,
     parse_positive,
 };
+pub use smooth::SmoothedReport;
 
 from_error!(
     adfa_search_core::SearchError,
