@@ -172,19 +172,27 @@ impl<C, S: OnGrid<C>, L> OnGrid<C> for Layered<S, L> {
 #[derive(Copy, Clone, Debug, Default)]
 pub struct OctileTo;
 
-impl<C: Cost, S> HeuristicFactory<S> for OctileTo
-where
-    S: SearchSpace<Node = Cell, Cost = C> + OnGrid<C>,
-{
-    type Heuristic<'s>
-        = Octile<C>
-    where
-        S: 's;
-    #[inline]
-    fn toward(&self, space: &S, target: Cell) -> Octile<C> {
-        Octile::new(space.grid_space(), target)
-    }
+/// `HeuristicFactory` for a grid-heuristic factory: `$factory` builds `$heuristic::new` on
+/// the grid space under any stack of layers.
+macro_rules! grid_factory {
+    ($factory:ident, $heuristic:ident) => {
+        impl<C: Cost, S> HeuristicFactory<S> for $factory
+        where
+            S: SearchSpace<Node = Cell, Cost = C> + OnGrid<C>,
+        {
+            type Heuristic<'s>
+                = $heuristic<C>
+            where
+                S: 's;
+            #[inline]
+            fn toward(&self, space: &S, target: Cell) -> $heuristic<C> {
+                $heuristic::new(space.grid_space(), target)
+            }
+        }
+    };
 }
+
+grid_factory!(OctileTo, Octile);
 
 /// The tightest admissible grid distance for the space's connectivity: [`Octile`] on
 /// 8-connected grids, [`Manhattan`] on 4-connected ones.
@@ -231,19 +239,7 @@ impl<C: Cost> Heuristic<Cell, C> for GridDistance<C> {
 #[derive(Copy, Clone, Debug, Default)]
 pub struct GridDistanceTo;
 
-impl<C: Cost, S> HeuristicFactory<S> for GridDistanceTo
-where
-    S: SearchSpace<Node = Cell, Cost = C> + OnGrid<C>,
-{
-    type Heuristic<'s>
-        = GridDistance<C>
-    where
-        S: 's;
-    #[inline]
-    fn toward(&self, space: &S, target: Cell) -> GridDistance<C> {
-        GridDistance::new(space.grid_space(), target)
-    }
-}
+grid_factory!(GridDistanceTo, GridDistance);
 
 #[cfg(test)]
 mod tests {

@@ -20,8 +20,8 @@ use adfa_footprint::{
 use adfa_grid_maps::{Cell, CellChange, CellLayer, GridMap, ObstacleLevel};
 use adfa_search_core::{
     AnytimeConfig, AraStar, BestFirst, DStarLite, Engine, FromScratch, Layered, NodeCost,
-    ReplanAction, ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace,
-    SearchStatus, Splicing, Target, TimeLimited, costs_agree, path_cost,
+    ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace, SearchStatus,
+    Splicing, Target, TimeLimited, costs_agree, path_cost,
 };
 use std::time::Instant;
 
@@ -592,6 +592,7 @@ impl LatRun<'_> {
         let first = agent.plan(&world, self.start, self.goal).map_err(err)?;
         let (opt0, fresh0) = agent.fresh(&world, self.start, self.goal).map_err(serr)?;
         t.plan_expansions += first.stats.expanded;
+        t.record_bound(&first);
         if !self.path_ok(&world, agent, &first, self.start)
             || first.cost.is_some() != opt0.is_some()
         {
@@ -675,51 +676,11 @@ impl LatRun<'_> {
             let changed_poses = world.changes.poses_for(&world.w.grid).to_vec();
             let t0 = Instant::now();
             let out = agent.update(&world, robot, &changed_poses).map_err(err)?;
-            t.seconds += t0.elapsed().as_secs_f64();
-            t.replans += 1;
-            t.expansions += out.stats.expanded;
-            row.expansions += out.stats.expanded;
-            match out.action {
-                _ if out.solution().is_none() => t.no_path += 1,
-                ReplanAction::Kept | ReplanAction::KeptPrefix { .. } => t.kept += 1,
-                ReplanAction::Spliced { target } => {
-                    t.spliced += 1;
-                    if target == adfa_search_core::SpliceTarget::Rejoin {
-                        t.rejoined += 1;
-                    }
-                }
-                ReplanAction::Full => t.full += 1,
-                ReplanAction::Repaired => t.repaired += 1,
-            }
-            t.fresh_expansions += fresh;
-            row.fresh_expansions += fresh;
-            let mut valid = self.path_ok(&world, agent, &out, robot);
-            match (out.solution(), opt) {
-                (Some(c), Some(o)) => {
-                    let r = if costs_agree(c, o, 1e-9) {
-                        1.0
-                    } else if o > 0.0 {
-                        c / o
-                    } else {
-                        f64::INFINITY
-                    };
-                    t.ratio_sum += r;
-                    t.ratio_count += 1;
-                    t.ratio_max = t.ratio_max.max(r);
-                }
-                (None, None) => {}
-                _ => valid = false,
-            }
-            if !valid {
-                t.invalid_paths += 1;
-            }
+            let seconds = t0.elapsed().as_secs_f64();
+            let valid = self.path_ok(&world, agent, &out, robot);
+            t.record_update(&mut row, &out, seconds, fresh, opt, valid);
         }
-        row.reached = robot == self.goal;
-        t.queries += 1;
-        t.travelled += row.travelled;
-        if row.reached {
-            t.reached_goal += 1;
-        }
+        t.finish_query(&mut row, robot == self.goal);
         Ok(row)
     }
 }

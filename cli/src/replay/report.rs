@@ -1,7 +1,7 @@
 //! What a replay reports: per-algorithm totals (the `--json` keys), per-query rows for the
 //! paper's Tables 1–2, and a text table.
 
-use adfa_search_core::ReplanOutcome;
+use adfa_search_core::{ReplanAction, ReplanOutcome, SpliceTarget, costs_agree};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt;
@@ -99,6 +99,72 @@ impl AlgoTotals {
         }
         self.bound_sum += out.bound;
         self.bound_max = self.bound_max.max(out.bound);
+    }
+
+    /// Records one timed update of the tick loop (point or lattice): its expansions, its
+    /// bound, what it did, the fresh search's expansions, its cost ratio to the fresh optimum
+    /// `opt`, and whether its path was valid (`path_ok`: from the robot to the goal,
+    /// correctly costed, collision-free); a path where none exists, or none where one does,
+    /// is invalid too.
+    pub(crate) fn record_update<N>(
+        &mut self,
+        row: &mut QueryRow,
+        out: &ReplanOutcome<N, f64>,
+        seconds: f64,
+        fresh: u64,
+        opt: Option<f64>,
+        path_ok: bool,
+    ) {
+        self.seconds += seconds;
+        self.replans += 1;
+        self.expansions += out.stats.expanded;
+        self.record_bound(out);
+        row.expansions += out.stats.expanded;
+        match out.action {
+            _ if out.solution().is_none() => self.no_path += 1,
+            // Out of budget with the whole old path still valid: it was kept.
+            ReplanAction::Kept | ReplanAction::KeptPrefix { .. } => self.kept += 1,
+            ReplanAction::Spliced { target } => {
+                self.spliced += 1;
+                if target == SpliceTarget::Rejoin {
+                    self.rejoined += 1;
+                }
+            }
+            ReplanAction::Full => self.full += 1,
+            ReplanAction::Repaired => self.repaired += 1,
+        }
+        self.fresh_expansions += fresh;
+        row.fresh_expansions += fresh;
+        let mut valid = path_ok;
+        match (out.solution(), opt) {
+            (Some(c), Some(o)) => {
+                let r = if costs_agree(c, o, 1e-9) {
+                    1.0
+                } else if o > 0.0 {
+                    c / o
+                } else {
+                    f64::INFINITY
+                };
+                self.ratio_sum += r;
+                self.ratio_count += 1;
+                self.ratio_max = self.ratio_max.max(r);
+            }
+            (None, None) => {}
+            _ => valid = false,
+        }
+        if !valid {
+            self.invalid_paths += 1;
+        }
+    }
+
+    /// Closes one mission: its row's `reached` and the totals' counts.
+    pub(crate) fn finish_query(&mut self, row: &mut QueryRow, reached: bool) {
+        row.reached = reached;
+        self.queries += 1;
+        self.travelled += row.travelled;
+        if reached {
+            self.reached_goal += 1;
+        }
     }
 
     /// Mean proven bound of the paths the robot followed: `None` without any, ∞ when one

@@ -9,8 +9,7 @@ use super::{ReplayConfig, ReplayError};
 use adfa::planner::{Algorithm, Body, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_grid_maps::{Cell, GridDistance, GridMap, OnGrid};
 use adfa_search_core::{
-    Engine, ReplanAction, ReplanOutcome, SearchError, SearchParams, SearchStatus, Target,
-    costs_agree,
+    Engine, ReplanOutcome, SearchError, SearchParams, SearchStatus, Target, costs_agree,
 };
 use std::time::Instant;
 
@@ -213,54 +212,11 @@ impl Run<'_> {
             // Replan, timed.
             let t0 = Instant::now();
             let out = agent.update_at(robot).map_err(err)?;
-            t.seconds += t0.elapsed().as_secs_f64();
-            t.replans += 1;
-            t.expansions += out.stats.expanded;
-            t.record_bound(&out);
-            row.expansions += out.stats.expanded;
-            match out.action {
-                _ if out.solution().is_none() => t.no_path += 1,
-                // Out of budget with the whole old path still valid: it was kept.
-                ReplanAction::Kept | ReplanAction::KeptPrefix { .. } => t.kept += 1,
-                ReplanAction::Spliced { target } => {
-                    t.spliced += 1;
-                    if target == adfa_search_core::SpliceTarget::Rejoin {
-                        t.rejoined += 1;
-                    }
-                }
-                ReplanAction::Full => t.full += 1,
-                ReplanAction::Repaired => t.repaired += 1,
-            }
-            // Check it.
-            t.fresh_expansions += fresh_x;
-            row.fresh_expansions += fresh_x;
-            let mut valid = self.path_ok(&agent, &out, robot);
-            match (out.solution(), opt) {
-                (Some(c), Some(o)) => {
-                    let r = if costs_agree(c, o, 1e-9) {
-                        1.0
-                    } else if o > 0.0 {
-                        c / o
-                    } else {
-                        f64::INFINITY
-                    };
-                    t.ratio_sum += r;
-                    t.ratio_count += 1;
-                    t.ratio_max = t.ratio_max.max(r);
-                }
-                (None, None) => {}
-                _ => valid = false,
-            }
-            if !valid {
-                t.invalid_paths += 1;
-            }
+            let seconds = t0.elapsed().as_secs_f64();
+            let valid = self.path_ok(&agent, &out, robot);
+            t.record_update(&mut row, &out, seconds, fresh_x, opt, valid);
         }
-        row.reached = robot == self.goal;
-        t.queries += 1;
-        t.travelled += row.travelled;
-        if row.reached {
-            t.reached_goal += 1;
-        }
+        t.finish_query(&mut row, robot == self.goal);
         Ok(row)
     }
 }
