@@ -298,9 +298,18 @@ where
         H: Heuristic<N, C>,
     {
         let (core, rules) = (&mut self.core, &mut self.rules);
-        rules.closed.clear(core.bound);
         let eps = rules.eps;
-        let rekey = self.keyed_eps != Some(eps) || !rules.incons.is_empty();
+        // An interrupted iteration at the same ε resumes where it stopped: its CLOSED set
+        // and INCONS list stay (only the robot's move re-bases the keys through `km`).
+        // Starting a new iteration instead would reopen everything it had closed: on a
+        // 400 × 400 grid under a 0.5 ms limit that cost 4.3× the expansions of one
+        // uninterrupted iteration, and on den602d under 1–3 ms per call no robot ever got
+        // its first path. Every new iteration starts with CLOSED empty, as in the paper.
+        let resuming = core.pending && self.keyed_eps == Some(eps);
+        if !resuming {
+            rules.closed.clear(core.bound);
+        }
+        let rekey = !resuming && (self.keyed_eps != Some(eps) || !rules.incons.is_empty());
         if !rekey {
             let last = core.last.unwrap_or(robot);
             core.km = core.km.add_saturating(h.estimate(last).weighted(eps));

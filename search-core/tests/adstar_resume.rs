@@ -1,0 +1,62 @@
+//! AD* under a budget too small for one iteration: an interrupted iteration resumes on the
+//! next call, so repeated calls on a still map reach the path one uninterrupted call finds,
+//! with the same total work.
+
+use adfa_grid_maps::{GridMap, GridSpace, OctileTo};
+use adfa_search_core::{AdStar, Budget, Replanner};
+
+#[test]
+fn interrupted_iterations_resume_until_a_path_is_found() {
+    let mut grid = GridMap::new(60, 40).unwrap();
+    for y in 0..35 {
+        grid.set_free(30, y, false).unwrap();
+    }
+    let space = GridSpace::eight(&grid);
+    let (s, g) = (grid.cell(2, 2).unwrap(), grid.cell(57, 2).unwrap());
+    let mut ad = AdStar::new(OctileTo).with_budget(Budget::unlimited().with_max_expansions(40));
+    let first = ad.plan(&space, s, g).unwrap();
+    assert!(first.cost.is_none(), "40 expansions cannot reach the goal");
+    let mut calls = 1;
+    while ad.path().last() != Some(&g) {
+        let out = ad.update(&space, s, &[]).unwrap();
+        calls += 1;
+        assert!(calls < 200, "no path after {calls} calls: {out:?}");
+    }
+}
+
+#[test]
+fn interrupted_iterations_resume_under_a_time_limit() {
+    let mut grid = GridMap::new(400, 400).unwrap();
+    for y in 0..390 {
+        grid.set_free(200, y, false).unwrap();
+    }
+    let space = GridSpace::eight(&grid);
+    let (s, g) = (grid.cell(2, 2).unwrap(), grid.cell(397, 2).unwrap());
+    let limit = std::time::Duration::from_micros(500);
+    let mut ad = AdStar::new(OctileTo).with_budget(Budget::unlimited().with_time_limit(limit));
+    let first = ad.plan(&space, s, g).unwrap();
+    let mut calls = 1;
+    let mut expanded = first.stats.expanded;
+    while ad.path().last() != Some(&g) {
+        let out = ad.update(&space, s, &[]).unwrap();
+        expanded += out.stats.expanded;
+        calls += 1;
+        assert!(
+            calls < 2000,
+            "no path after {calls} calls, {expanded} expansions: {out:?}"
+        );
+    }
+    let mut whole = AdStar::new(OctileTo);
+    let one = whole.plan(&space, s, g).unwrap();
+    eprintln!(
+        "{calls} calls, {expanded} expansions; one call: {}",
+        one.stats.expanded
+    );
+    // Resuming continues the same iteration: the calls together do exactly its work.
+    assert!(
+        calls > 2,
+        "the limit must interrupt the iteration for this test to mean anything"
+    );
+    assert_eq!(expanded, one.stats.expanded);
+    assert_eq!(ad.path(), whole.path());
+}
