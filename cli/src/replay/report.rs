@@ -6,6 +6,18 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt;
 
+/// Nodes of a robot's initial plan, for the tick limit and the progress pace: its own path's,
+/// or, when its first plan ran out of time and holds none (AD* under a tight limit), the
+/// fresh optimum's cost rounded up plus one, which is at least the optimal path's node count
+/// (every move costs at least 1). Without it such a robot got 50 ticks in all and no blobs.
+pub(crate) fn initial_nodes(path_len: usize, opt0: Option<f64>) -> usize {
+    if path_len > 0 {
+        path_len
+    } else {
+        opt0.map_or(0, |o| o.ceil() as usize + 1)
+    }
+}
+
 /// Totals of one algorithm over a replay (all queries).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct AlgoTotals {
