@@ -457,9 +457,7 @@ pub fn run_lattice(
     };
     let splicing =
         || Splicing::new(BestFirst::astar(), config.relay, EuclideanTo).with_target(config.splice);
-    let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
-    let mut rows = Vec::new();
-    let mut parts = Vec::new();
+    let mut parts: Vec<super::Part> = Vec::new();
     for &algo in &config.algos {
         for &(qi, (start, goal)) in &picked {
             let run = LatRun {
@@ -512,32 +510,9 @@ pub fn run_lattice(
             parts.push((algo, qi, t, row));
         }
     }
-    let finished_by_all: Vec<bool> = picked
-        .iter()
-        .map(|&(q, _)| parts.iter().filter(|p| p.1 == q).all(|p| p.3.reached))
-        .collect();
-    let mut finished: Vec<(String, AlgoTotals)> = Vec::new();
-    for (algo, qi, t, row) in parts {
-        let all = picked
-            .iter()
-            .position(|p| p.0 == qi)
-            .is_some_and(|i| finished_by_all[i]);
-        for (list, take) in [(&mut totals, true), (&mut finished, all)] {
-            let t = if take {
-                t.clone()
-            } else {
-                AlgoTotals::default()
-            };
-            match list.last_mut() {
-                Some((name, acc)) if name == algo.as_str() => acc.merge(&t),
-                _ => list.push((algo.as_str().to_string(), t)),
-            }
-        }
-        rows.push(row);
-    }
-    let common = finished_by_all.iter().filter(|&&f| f).count() as u64;
+    let queries: Vec<usize> = picked.iter().map(|&(q, _)| q).collect();
     Ok(LatticeReplay {
-        report: ReplayReport::with_finished(totals, finished, common, rows),
+        report: super::merge_parts(parts, &queries),
         skipped,
     })
 }

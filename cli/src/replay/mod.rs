@@ -384,16 +384,29 @@ pub fn run(
         let (t, row) = r?;
         parts.push((algo, qi, t, row));
     }
-    // Ratios are compared over the missions every algorithm finished (a mission one robot
-    // never finished weighs differently on each algorithm's totals).
-    let finished_by_all: Vec<bool> = (0..cells.len())
-        .map(|q| parts.iter().filter(|p| p.1 == q).all(|p| p.3.reached))
+    let queries: Vec<usize> = (0..cells.len()).collect();
+    Ok(merge_parts(parts, &queries))
+}
+
+/// One simulated mission: the algorithm, the query's index, its totals and its row.
+pub(crate) type Part = (Algorithm, usize, AlgoTotals, QueryRow);
+
+/// Merges the missions (in (algorithm, query) order) into the report: totals over all
+/// missions, and over the `queries` every algorithm finished (a mission one robot never
+/// finished weighs differently on each algorithm's totals, so ratios are compared there).
+pub(crate) fn merge_parts(parts: Vec<Part>, queries: &[usize]) -> ReplayReport {
+    let finished_by_all = |q: usize| parts.iter().filter(|p| p.1 == q).all(|p| p.3.reached);
+    let finished_queries: Vec<usize> = queries
+        .iter()
+        .copied()
+        .filter(|&q| finished_by_all(q))
         .collect();
     let mut totals: Vec<(String, AlgoTotals)> = Vec::new();
     let mut finished: Vec<(String, AlgoTotals)> = Vec::new();
     let mut rows = Vec::new();
     for (algo, qi, t, row) in parts {
-        for (list, take) in [(&mut totals, true), (&mut finished, finished_by_all[qi])] {
+        let all = finished_queries.contains(&qi);
+        for (list, take) in [(&mut totals, true), (&mut finished, all)] {
             let t = if take {
                 t.clone()
             } else {
@@ -406,8 +419,8 @@ pub fn run(
         }
         rows.push(row);
     }
-    let common = finished_by_all.iter().filter(|&&f| f).count() as u64;
-    Ok(ReplayReport::with_finished(totals, finished, common, rows))
+    let common = finished_queries.len() as u64;
+    ReplayReport::with_finished(totals, finished, common, rows)
 }
 
 #[cfg(test)]
