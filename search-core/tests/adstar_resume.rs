@@ -60,3 +60,31 @@ fn interrupted_iterations_resume_under_a_time_limit() {
     assert_eq!(expanded, one.stats.expanded);
     assert_eq!(ad.path(), whole.path());
 }
+
+#[test]
+fn at_least_one_solution_outlasts_the_deadline_only_until_a_path_is_held() {
+    let mut grid = GridMap::new(120, 80).unwrap();
+    for y in 0..70 {
+        grid.set_free(60, y, false).unwrap();
+    }
+    let space = GridSpace::eight(&grid);
+    let (s, g) = (grid.cell(2, 2).unwrap(), grid.cell(117, 2).unwrap());
+    let tiny = Budget::unlimited().with_time_limit(std::time::Duration::from_nanos(1));
+    // Without the option a 1 ns limit leaves the first plan empty.
+    let mut plain = AdStar::new(OctileTo).with_budget(tiny.clone());
+    assert!(plain.plan(&space, s, g).unwrap().cost.is_none());
+    // With it, the first plan completes its iteration (at ε = 2.5) and holds a path...
+    let mut ad = AdStar::new(OctileTo)
+        .with_budget(tiny)
+        .with_at_least_one_solution(true);
+    let first = ad.plan(&space, s, g).unwrap();
+    assert_eq!(first.bound, 2.5);
+    assert_eq!(ad.path().last(), Some(&g));
+    // ...and once a path is held, the deadline holds again: the next improve step runs out.
+    let next = ad.update(&space, s, &[]).unwrap();
+    assert!(
+        !next.status.is_found(),
+        "a 1 ns limit ends the improve step: {next:?}"
+    );
+    assert_eq!(ad.path().last(), Some(&g), "the held path is kept");
+}

@@ -97,10 +97,11 @@ pub struct PlannerOptions {
     /// The ε schedule of the anytime algorithms (default: the paper's 2.5 down to 1).
     pub schedule: EpsList,
     /// Time limit of each `plan`/`update` call (`None`: none), resolved when the call starts.
-    /// When it runs out, an update keeps the longest still-valid part of the path. ARA* and
-    /// ADFA* always return a first solution and improve it until the limit; every other
-    /// algorithm (AD* included) holds no path after a first `plan` that runs out: give the
-    /// first plan the time it needs. AD* runs one ε iteration per call: calling
+    /// When it runs out, an update keeps the longest still-valid part of the path. The
+    /// anytime algorithms (ARA*, ADFA*, AD*) always return a first solution: they outlast
+    /// the limit only while they hold no complete path. Every other algorithm holds no path
+    /// after a first `plan` that runs out: give the first plan the time it needs. AD* runs
+    /// one ε iteration per call: calling
     /// [`GridPlanner::update`] again on a still map lowers ε one step.
     pub time_limit: Option<Duration>,
 }
@@ -459,7 +460,8 @@ fn build_replanner(
         Ok(Box::new(
             AdStar::new(h)
                 .with_schedule(&o.schedule)?
-                .with_budget(budget.clone()),
+                .with_budget(budget.clone())
+                .with_at_least_one_solution(true),
         ))
     };
     Ok(match algorithm {

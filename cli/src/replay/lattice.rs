@@ -20,8 +20,8 @@ use adfa_footprint::{
 use adfa_grid_maps::{Cell, CellChange, CellLayer, GridMap, ObstacleLevel};
 use adfa_search_core::{
     AnytimeConfig, AraStar, BestFirst, DStarLite, Engine, FromScratch, Layered, NodeCost,
-    ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace, SearchStatus,
-    Splicing, Target, TimeLimited, costs_agree, path_cost,
+    ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace, Splicing,
+    Target, TimeLimited, costs_agree, path_cost,
 };
 use std::time::Instant;
 
@@ -537,7 +537,7 @@ impl LatRun<'_> {
             return agent.path().is_empty();
         };
         let p = agent.path();
-        out.status == SearchStatus::Found
+        out.solution().is_some()
             && p.first() == Some(&robot)
             && p.last() == Some(&self.goal)
             && agent

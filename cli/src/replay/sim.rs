@@ -8,9 +8,7 @@ use super::world::{BlobParams, World};
 use super::{ReplayConfig, ReplayError};
 use adfa::planner::{Algorithm, Body, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_grid_maps::{Cell, GridDistance, GridMap, OnGrid};
-use adfa_search_core::{
-    Engine, ReplanOutcome, SearchError, SearchParams, SearchStatus, Target, costs_agree,
-};
+use adfa_search_core::{Engine, ReplanOutcome, SearchError, SearchParams, Target, costs_agree};
 use std::time::Instant;
 
 /// The planner options of `algo` in a replay with `config`: the paper's obstacle level
@@ -107,13 +105,14 @@ fn fresh(
 
 impl Run<'_> {
     /// Whether the planner's reported outcome is a valid path from `robot` to the goal on
-    /// the current map.
+    /// the current map: a found path, or (out of time) a kept old path that still reaches
+    /// the goal. A kept prefix short of the goal is not.
     fn path_ok(&self, p: &GridPlanner, out: &ReplanOutcome<Cell, f64>, robot: Cell) -> bool {
         let Some(cost) = out.cost else {
             return p.path().is_empty();
         };
         let path = p.path();
-        out.status == SearchStatus::Found
+        out.solution().is_some()
             && path.first() == Some(&robot)
             && path.last() == Some(&self.goal)
             && p.path_cost().is_some_and(|c| costs_agree(c, cost, 1e-9))

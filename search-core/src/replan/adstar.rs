@@ -122,6 +122,12 @@ pub struct AdStar<N, C: Cost, F> {
     /// of the schedule ([`DEFAULT_SIGNIFICANT_CHANGE`] by default; `usize::MAX` never
     /// raises it).
     pub significant_change: usize,
+    /// When set, a call that starts without a complete, still-valid path to the goal (the
+    /// first plan, or an update whose changes broke the path) ignores the budget's time
+    /// limit and cancel flag until its iteration finds one (as ARA*'s
+    /// `with_at_least_one_solution`), so a deadline never leaves the robot without a path to
+    /// the goal; the expansion limit still holds. Off by default.
+    pub at_least_one_solution: bool,
     /// The ε values, strictly decreasing, all ≥ 1.
     schedule: Vec<f64>,
     /// Index of the current ε in `schedule`.
@@ -192,6 +198,7 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
             heuristics,
             budget: Budget::unlimited(),
             significant_change: DEFAULT_SIGNIFICANT_CHANGE,
+            at_least_one_solution: false,
             schedule: vec![2.5, 1.5, 1.0],
             step: 0,
             keyed_eps: None,
@@ -227,6 +234,12 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
     /// Replaces the budget of each `plan`/`update` call.
     pub fn with_budget(mut self, budget: Budget) -> Self {
         self.budget = budget;
+        self
+    }
+
+    /// Sets [`AdStar::at_least_one_solution`].
+    pub fn with_at_least_one_solution(mut self, on: bool) -> Self {
+        self.at_least_one_solution = on;
         self
     }
 
@@ -381,6 +394,28 @@ where
     }
 }
 
+impl<N: PartialEq, C: Cost, F> AdStar<N, C, F> {
+    /// The budget of a call: `resolved`, without its clock when
+    /// [`AdStar::at_least_one_solution`] is set and the call starts without a complete,
+    /// still-valid path to the goal (`valid`: the length of the held path's valid prefix).
+    fn call_budget(&self, resolved: Budget, valid: usize) -> Budget {
+        let complete = valid > 0
+            && valid == self.core.path.len()
+            && self.core.goal.is_some()
+            && self.core.path.last() == self.core.goal.as_ref();
+        if self.at_least_one_solution && !complete {
+            Budget {
+                time_limit: None,
+                deadline_at: None,
+                cancel: None,
+                ..resolved
+            }
+        } else {
+            resolved
+        }
+    }
+}
+
 impl<S, F> Replanner<S> for AdStar<S::Node, S::Cost, F>
 where
     S: DenseSpace + Predecessors,
@@ -396,6 +431,7 @@ where
         let budget = self.budget.resolve_at(t0);
         self.proven = f64::INFINITY;
         self.core.reset(space, start, goal)?;
+        let budget = self.call_budget(budget, 0);
         let bound = self.core.bound;
         self.rules.in_incons.clear();
         self.rules.in_incons.resize(bound, false);
@@ -428,6 +464,7 @@ where
         let t0 = Instant::now();
         let budget = self.budget.resolve_at(t0);
         let (_, keep) = self.core.begin_update(space, robot, changed)?;
+        let budget = self.call_budget(budget, keep);
         let h = self.heuristics.toward(space, robot);
         let mut stats = SearchStats::default();
         // ε for this iteration (the paper's Fig. 4).
