@@ -6,16 +6,33 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt;
 
-/// Nodes of a robot's initial plan, for the tick limit and the progress pace: its own path's,
-/// or, when its first plan ran out of time and holds none (AD* under a tight limit), the
-/// fresh optimum's cost rounded up plus one, which is at least the optimal path's node count
-/// (every move costs at least 1). Without it such a robot got 50 ticks in all and no blobs.
-pub(crate) fn initial_nodes(path_len: usize, opt0: Option<f64>) -> usize {
-    if path_len > 0 {
+/// A mission's tick limit and guaranteed progress per tick, from the robot's initial plan
+/// (`path_len` nodes) and the fresh optimum `opt0`: the limit is `config.max_ticks` or
+/// `4 × nodes / step + 50`; the progress is the initial plan's pace (cost per tick walking
+/// it) times `min_progress`.
+///
+/// A robot whose first plan ran out of time and holds no path (AD* under a tight limit)
+/// counts the fresh optimum's cost rounded up plus one as its nodes, at least the optimal
+/// path's node count (every move costs at least 1): without it such a robot got 50 ticks in
+/// all and no blobs.
+pub(crate) fn mission_pace(
+    config: &super::ReplayConfig,
+    path_len: usize,
+    opt0: Option<f64>,
+) -> (u32, f64) {
+    let n0 = if path_len > 0 {
         path_len
     } else {
         opt0.map_or(0, |o| o.ceil() as usize + 1)
-    }
+    };
+    let max_ticks = config.max_ticks.unwrap_or_else(|| {
+        (4 * n0 as u64 / u64::from(config.step) + 50).min(u64::from(u32::MAX)) as u32
+    });
+    let nodes0 = n0.saturating_sub(1).max(1) as f64;
+    let progress = opt0.map_or(0.0, |o0| {
+        o0 / nodes0 * f64::from(config.step) * config.min_progress.clamp(0.0, 1.0)
+    });
+    (max_ticks, progress)
 }
 
 /// Totals of one algorithm over a replay (all queries).

@@ -143,11 +143,7 @@ impl Run<'_> {
         if !self.path_ok(&agent, &first, self.start) || first.cost.is_some() != opt0.is_some() {
             t.invalid_paths += 1;
         }
-        let n0 = super::report::initial_nodes(agent.path().len(), opt0);
-        let max_ticks = cfg.max_ticks.unwrap_or_else(|| {
-            let n = n0 as u64;
-            (4 * n / u64::from(cfg.step) + 50).min(u64::from(u32::MAX)) as u32
-        });
+        let (max_ticks, progress) = super::report::mission_pace(cfg, agent.path().len(), opt0);
         let mut row = QueryRow {
             query: self.qi,
             algo: self.algo.as_str().to_string(),
@@ -158,11 +154,6 @@ impl Run<'_> {
             expansions: first.stats.expanded,
             fresh_expansions: fresh0,
         };
-        // The pace of the initial plan (cost per tick walking it) times `min_progress`.
-        let nodes0 = n0.saturating_sub(1).max(1) as f64;
-        let progress = opt0.map_or(0.0, |o0| {
-            o0 / nodes0 * f64::from(cfg.step) * cfg.min_progress.clamp(0.0, 1.0)
-        });
         let mut robot = self.start;
         for tick in 0..max_ticks {
             if robot == self.goal {
