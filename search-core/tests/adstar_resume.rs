@@ -78,7 +78,8 @@ fn at_least_one_solution_outlasts_the_deadline_only_until_a_path_is_held() {
         .with_budget(tiny)
         .with_at_least_one_solution(true);
     let first = ad.plan(&space, s, g).unwrap();
-    assert_eq!(first.bound, 2.5);
+    assert!(first.status.is_found() && first.bound <= 2.5, "{first:?}");
+    assert_eq!(ad.epsilon(), 2.5);
     assert_eq!(ad.path().last(), Some(&g));
     // ...and once a path is held, the deadline holds again: the next improve step runs out.
     let next = ad.update(&space, s, &[]).unwrap();

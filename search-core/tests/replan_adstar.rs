@@ -107,7 +107,8 @@ fn plain_case(seed: u64) -> Result<(), TestCaseError> {
     let mut d = AdStar::new(octile_to)
         .with_schedule(&schedule)
         .unwrap()
-        .with_significant_change(4);
+        .with_significant_change(4)
+        .with_fresh_fallback(false);
     let out = d.plan(&grid, start, goal).unwrap();
     prop_assert_eq!(d.epsilon(), 3.0);
     check(&grid, &d, &out, start, goal)?;
@@ -153,8 +154,9 @@ fn plain_case(seed: u64) -> Result<(), TestCaseError> {
         prop_assert_eq!(d.epsilon(), expected);
         eps = expected;
         if out.cost.is_some() {
-            prop_assert_eq!(out.bound, expected);
-            prop_assert_eq!(d.proven_bound(), expected);
+            // ε, or tighter when `cost / h(goal)` proves more (`check` holds it to Dijkstra).
+            prop_assert!(out.bound <= expected);
+            prop_assert_eq!(d.proven_bound(), out.bound);
         }
         check(&grid, &d, &out, robot, goal)?;
     }
@@ -162,6 +164,13 @@ fn plain_case(seed: u64) -> Result<(), TestCaseError> {
 }
 
 fn layer_case(seed: u64) -> Result<(), TestCaseError> {
+    layer_case_with(seed, false)?;
+    layer_case_with(seed, true)
+}
+
+/// Random cost-layer changes; with `fallback` the repair of a broken path may give way to a
+/// fresh plan ([`AdStar::fresh_fallback`]), which restarts ε.
+fn layer_case_with(seed: u64, fallback: bool) -> Result<(), TestCaseError> {
     let mut rng = Rng::new(seed);
     let (grid, start, goal) = random_grid(&mut rng, 12, 10, 0.1);
     let n = grid.w * grid.h;
@@ -176,7 +185,9 @@ fn layer_case(seed: u64) -> Result<(), TestCaseError> {
         .collect();
     let factory =
         |s: &Layered<&Grid, &dyn Fn(usize) -> Option<f64>>, t: usize| octile_to(s.inner, t);
-    let mut d = AdStar::new(factory).with_significant_change(usize::MAX);
+    let mut d = AdStar::new(factory)
+        .with_significant_change(usize::MAX)
+        .with_fresh_fallback(fallback);
     {
         let l = |i: usize| layer[i];
         let space = Layered::new(&grid, &l as &dyn Fn(usize) -> Option<f64>);
@@ -216,7 +227,7 @@ fn layer_case(seed: u64) -> Result<(), TestCaseError> {
         check(&space, &d, &out, robot, goal)?;
     }
     // Never raised: ε reached 1 after two updates and stayed.
-    if updates >= 2 {
+    if updates >= 2 && !fallback {
         prop_assert_eq!(d.epsilon(), 1.0);
     }
     Ok(())
@@ -264,8 +275,14 @@ fn budget_case(seed: u64) -> Result<(), TestCaseError> {
                 };
                 let p = d.path();
                 prop_assert_eq!(p.len(), nodes);
-                prop_assert_eq!(out.bound, f64::INFINITY);
-                prop_assert_eq!(d.proven_bound(), f64::INFINITY);
+                prop_assert_eq!(d.proven_bound(), out.bound);
+                if complete {
+                    // A kept path to the goal: `cost / h(goal)` still proves a bound.
+                    let o = optimum(&grid, robot, goal).expect("a path exists");
+                    prop_assert!(out.cost.unwrap() <= out.bound * o * (1.0 + 1e-9) + 1e-9);
+                } else {
+                    prop_assert_eq!(out.bound, f64::INFINITY);
+                }
                 if let Some(r) = old.iter().position(|&n| n == robot) {
                     // A prefix of the old path from the robot, valid on the new map.
                     prop_assert_eq!(p, &old[r..r + nodes]);
@@ -276,8 +293,9 @@ fn budget_case(seed: u64) -> Result<(), TestCaseError> {
                 } else {
                     prop_assert!(p.is_empty());
                 }
-                // An interrupted iteration keeps its ε (unless raised by many changes).
-                prop_assert!(d.epsilon() <= eps_before || changed.len() >= 64);
+                // An interrupted iteration keeps its ε, unless changes came while it was
+                // unfinished below the first ε (`EpsRaise::OnOverrun`): then ε restarts.
+                prop_assert!(d.epsilon() <= eps_before || d.epsilon() == 2.5);
             }
             _ => check(&grid, &d, &out, robot, goal)?,
         }
@@ -309,15 +327,18 @@ fn anytime_steps_on_a_still_map_reach_the_optimum() {
     let mut d = AdStar::new(octile_to);
     let mut out = d.plan(&grid, start, goal).unwrap();
     let mut bounds = vec![out.bound];
+    let mut eps = vec![d.epsilon()];
     let mut costs = vec![out.cost];
     while d.epsilon() > 1.0 {
         out = d.improve(&grid).unwrap();
         bounds.push(out.bound);
+        eps.push(d.epsilon());
         costs.push(out.cost);
     }
     assert_eq!(out.cost.is_some(), opt.is_some());
     if let Some(o) = opt {
-        assert_eq!(bounds, [2.5, 1.5, 1.0]);
+        assert_eq!(eps, [2.5, 1.5, 1.0]);
+        assert!(bounds.iter().zip(&eps).all(|(b, e)| b <= e) && bounds[2] == 1.0);
         for (c, b) in costs.iter().zip(&bounds) {
             assert!(c.unwrap() <= b * o + 1e-9, "{c:?} > {b} x {o}");
         }
@@ -351,7 +372,8 @@ fn zero_time_first_plan_then_resume() {
     // Resumed with time: the interrupted first iteration completes at its ε.
     d.budget = Budget::unlimited();
     let out = d.update(&grid, start, &[]).unwrap();
-    assert_eq!(out.bound, 2.5);
+    assert_eq!(d.epsilon(), 2.5);
+    assert!(out.bound <= 2.5);
     let opt = optimum(&grid, start, goal);
     assert_eq!(out.cost.is_some(), opt.is_some());
     if let (Some(c), Some(o)) = (out.cost, opt) {
@@ -573,8 +595,9 @@ fn run_anytime_records_every_iteration() {
             assert!(run.improvements.is_empty() && run.last.cost.is_none());
             continue;
         };
-        let bounds: Vec<f64> = run.improvements.iter().map(|i| i.bound).collect();
-        assert_eq!(bounds, [2.5, 1.5, 1.0], "seed {seed}");
+        let eps: Vec<f64> = run.improvements.iter().map(|i| i.eps).collect();
+        assert_eq!(eps, [2.5, 1.5, 1.0], "seed {seed}");
+        assert!(run.improvements.iter().all(|i| i.bound <= i.eps));
         assert_eq!(run.calls, 3);
         for w in run.improvements.windows(2) {
             assert!(w[1].cost <= w[0].cost && w[1].expansions >= w[0].expansions);
@@ -609,13 +632,72 @@ fn run_anytime_records_every_iteration() {
             .unwrap();
         match optimum(&grid, robot, goal) {
             Some(o) => {
-                assert_eq!(again.improvements.len(), 1);
-                assert_eq!(again.improvements[0].bound, 1.0);
-                assert!(costs_agree(again.improvements[0].cost, o, 1e-9));
+                // Repaired at ε = 1, or (the repair outgrew a fresh plan) planned afresh
+                // from the first ε; either way the run ends optimal.
+                let eps: Vec<f64> = again.improvements.iter().map(|i| i.eps).collect();
+                assert!(
+                    eps == [1.0] || eps == [2.5, 1.5, 1.0],
+                    "seed {seed}: {eps:?}"
+                );
+                let last = again.improvements.last().unwrap();
+                assert_eq!(last.bound, 1.0);
+                assert!(costs_agree(last.cost, o, 1e-9));
             }
             None => assert!(again.improvements.is_empty()),
         }
     }
+}
+
+/// [`AdStar::fresh_fallback`]: an update whose changes break the path costs at most the last
+/// fresh plan's first iteration (the repair's cap) plus a fresh plan from the robot, and its
+/// path is within its bound of Dijkstra; without the fallback the same update is repaired.
+#[test]
+fn fresh_fallback_caps_a_broken_paths_repair() {
+    let mut fell_back = 0;
+    for seed in 0..40u64 {
+        let mut rng = Rng::new(seed);
+        let (mut grid, start, goal) = random_grid(&mut rng, 40, 30, 0.15);
+        let mut on = AdStar::new(octile_to);
+        let mut off = AdStar::new(octile_to).with_fresh_fallback(false);
+        let first = on.plan(&grid, start, goal).unwrap();
+        off.plan(&grid, start, goal).unwrap();
+        while on.epsilon() > 1.0 {
+            on.improve(&grid).unwrap();
+            off.improve(&grid).unwrap();
+        }
+        let path = on.path().to_vec();
+        if path.len() < 9 {
+            continue;
+        }
+        // Block a 3-cell wall across the middle of the path.
+        let mid = path[path.len() / 2];
+        let changed: Vec<usize> = [mid.wrapping_sub(1), mid, mid + 1]
+            .into_iter()
+            .filter(|&c| c < grid.w * grid.h && c != path[1] && c != goal)
+            .collect();
+        for &c in &changed {
+            grid.free[c] = false;
+        }
+        let robot = path[1];
+        let a = on.update(&grid, robot, &changed).unwrap();
+        let b = off.update(&grid, robot, &changed).unwrap();
+        assert_eq!(b.action, ReplanAction::Repaired);
+        check(&grid, &on, &a, robot, goal).unwrap();
+        check(&grid, &off, &b, robot, goal).unwrap();
+        if a.action == ReplanAction::Full {
+            fell_back += 1;
+            let fresh = AdStar::new(octile_to).plan(&grid, robot, goal).unwrap();
+            assert!(
+                a.stats.expanded <= first.stats.expanded + fresh.stats.expanded,
+                "seed {seed}: {} > {} + {}",
+                a.stats.expanded,
+                first.stats.expanded,
+                fresh.stats.expanded
+            );
+            assert!(b.stats.expanded >= first.stats.expanded);
+        }
+    }
+    assert!(fell_back > 0, "no case exercised the fallback");
 }
 
 /// An expansion limit covers the whole run, and the budget AD* had is restored.

@@ -256,7 +256,7 @@ pub struct QueryRow {
 /// The result of [`run`](super::run).
 ///
 /// Serialises to the keys `missions`, `finished`, `reached_goal` (the same as `finished`,
-/// kept for older readers), `replans`, `invalid_paths`, `expansions`,
+/// kept for older readers), `replans`, `invalid_paths`, `expansions`, `plan_expansions`,
 /// `expansion_ratio_vs_astar`, `expansion_ratio_reference`, `cost_ratio_mean`,
 /// `cost_ratio_max`, `bound_mean`, `bound_max`, `bound_unproven`, `seconds`, each a map from
 /// algorithm name to value (each algorithm
@@ -283,6 +283,11 @@ pub struct ReplayReport {
     pub invalid_paths: BTreeMap<String, u64>,
     /// Expansions over all updates per algorithm (all missions).
     pub expansions: BTreeMap<String, u64>,
+    /// Expansions of the initial plans per algorithm (all missions), not in `expansions`.
+    /// An anytime algorithm improves its first plan during the ticks that follow, so that
+    /// work is in `expansions`: compare `plan_expansions + expansions` across algorithms for
+    /// the whole work of a mission.
+    pub plan_expansions: BTreeMap<String, u64>,
     /// `from-scratch expansions / algorithm expansions` at the same states, over the
     /// missions every algorithm finished. The reference is A\* from scratch on the grid for
     /// the point algorithms and FA\* from scratch (A\* on the cost layer) for `dfa` and
@@ -372,6 +377,7 @@ impl ReplayReport {
             reached_goal: map(&|t| t.reached_goal),
             invalid_paths: map(&|t| t.invalid_paths),
             expansions: map(&|t| t.expansions),
+            plan_expansions: map(&|t| t.plan_expansions),
             expansion_ratio_vs_astar: fmap(&|t| t.expansion_ratio_vs_astar()),
             expansion_ratio_reference: totals
                 .iter()

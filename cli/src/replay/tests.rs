@@ -200,6 +200,7 @@ fn json_has_exactly_the_documented_keys() {
         "reached_goal",
         "invalid_paths",
         "expansions",
+        "plan_expansions",
         "expansion_ratio_vs_astar",
         "expansion_ratio_reference",
         "cost_ratio_mean",

@@ -6,8 +6,8 @@ use super::{HeuristicFactory, ReplanAction, ReplanError, ReplanOutcome, Replanne
 
 use crate::anytime::MAX_SCHEDULE_STEPS;
 use crate::{
-    Budget, Cost, DenseSpace, EpsList, EpsSchedule, Heuristic, Predecessors, SearchError,
-    SearchStats,
+    Budget, BudgetLimit, Cost, DenseSpace, EpsList, EpsSchedule, Heuristic, Predecessors,
+    SearchError, SearchStats, SearchStatus,
 };
 use std::time::Instant;
 
@@ -16,9 +16,48 @@ const CLOSED: u32 = 1;
 /// Mark of a closed node that became under-consistent: it may be expanded again.
 const REOPENED: u32 = 0;
 
-/// Default number of changed nodes in one update from which AD* raises ε back to the first
-/// step of its schedule (the paper's "significant changes").
+/// The paper's count of changed nodes in one update from which AD* raises ε back to the
+/// first step of its schedule, for [`EpsRaise::ChangedNodes`] (the default was this count
+/// before [`EpsRaise::OnOverrun`]).
 pub const DEFAULT_SIGNIFICANT_CHANGE: usize = 64;
+
+/// When AD* raises ε back to the first step of its schedule: the paper's "if significant
+/// changes were observed" (Fig. 4), made precise. Otherwise ε falls one step per completed
+/// iteration and stays at the last.
+///
+/// A higher ε buys a path sooner at a looser bound, so it pays only when the repairs at the
+/// current ε do not fit the time limit. Measured on den602d (`adfa replay --queries 10
+/// --seed 7 --time-limit 20ms`): a change lists 14 nodes at the median and 84 at most on
+/// the grid, but 43 (median) to 197 on the FA\* obstacle level, which spreads each changed
+/// cell to its neighbours' levels. With [`EpsRaise::ChangedNodes`]`(64)` a quarter of the
+/// level's updates went back to ε = 2.5 (mean cost ratio 1.0035, against 1.0007 with
+/// [`EpsRaise::OnOverrun`]), while every ε = 1 repair fitted in the limit.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum EpsRaise {
+    /// When the map changed while an iteration below the first ε was unfinished (the previous
+    /// call ran out of its budget): repairs at that ε do not keep up with the limit, so the
+    /// next path comes from the first ε. On a still map an unfinished iteration resumes, and
+    /// at the first ε it always resumes (so a tight limit still converges). The default.
+    #[default]
+    OnOverrun,
+    /// When one update lists at least this many changed nodes (the paper's count rule; see
+    /// [`DEFAULT_SIGNIFICANT_CHANGE`]).
+    ChangedNodes(usize),
+    /// Never: ε only falls.
+    Never,
+}
+
+impl EpsRaise {
+    /// Whether an update listing `changed` nodes goes back to the first ε, given whether
+    /// the previous iteration is `pending` (ran out of budget) at schedule step `step`.
+    pub fn raises(self, changed: usize, pending: bool, step: usize) -> bool {
+        match self {
+            EpsRaise::OnOverrun => pending && step > 0 && changed > 0,
+            EpsRaise::ChangedNodes(n) => changed >= n,
+            EpsRaise::Never => false,
+        }
+    }
+}
 
 /// AD*: anytime and incremental at once. A backward search from the goal like
 /// [`DStarLite`](super::DStarLite) (`g`/`rhs` values repaired after changes, the `km` key
@@ -29,8 +68,9 @@ pub const DEFAULT_SIGNIFICANT_CHANGE: usize = 64;
 /// Each [`plan`](Replanner::plan) or [`update`](Replanner::update) call runs one iteration
 /// of the paper's main loop (Fig. 4):
 /// 1. the changed nodes are repaired (as in D* Lite, see [`Replanner::update`]);
-/// 2. when the call lists at least [`significant_change`](AdStar::significant_change)
-///    changed nodes, ε goes back to the first step of the schedule; otherwise, when the
+/// 2. when [`AdStar::raise`] says the changes are significant (by default: the map changed
+///    while an iteration below the first ε was unfinished, see [`EpsRaise`]), ε goes back
+///    to the first step of the schedule; otherwise, when the
 ///    previous iteration completed, ε falls one step (it stays at the last step);
 /// 3. the INCONS list moves into OPEN, OPEN is re-keyed for the robot's node and ε, CLOSED is
 ///    emptied, and `ComputeOrImprovePath` runs. When ε and the robot's keys allow it (ε
@@ -67,7 +107,7 @@ pub const DEFAULT_SIGNIFICANT_CHANGE: usize = 64;
 /// (status `BudgetExhausted`, action [`ReplanAction::KeptPrefix`], bound ∞).
 ///
 /// ```
-/// use adfa_search_core::replan::{AdStar, Replanner};
+/// use adfa_search_core::replan::{AdStar, ReplanAction, Replanner};
 /// use adfa_search_core::{DenseSpace, Predecessors, SearchSpace};
 /// /// An open 4-connected 20 × 20 grid; nodes in `walls` are blocked.
 /// struct Grid { walls: Vec<usize> }
@@ -106,11 +146,20 @@ pub const DEFAULT_SIGNIFICANT_CHANGE: usize = 64;
 /// assert_eq!(ad.improve(&space).unwrap().bound, 1.5);
 /// let best = ad.improve(&space).unwrap();
 /// assert_eq!((best.bound, best.cost), (1.0, Some(49)));
-/// // The robot moves and the wall grows: repaired at ε = 1, the path stays optimal.
+/// // The robot moves and a far change is repaired at ε = 1: the path stays optimal.
+/// space.walls.push(19 * 20);
+/// let out = ad.update(&space, 1, &[19 * 20]).unwrap();
+/// assert_eq!((out.action, out.bound, out.cost), (ReplanAction::Repaired, 1.0, Some(48)));
+/// assert_eq!(ad.path().first(), Some(&1));
+/// // The wall grows across the path: repairing would cost more than the first plan did, so
+/// // AD* plans afresh from the robot at ε = 2.5 (`fresh_fallback`), then improves.
 /// space.walls.push(15 * 20 + 10);
 /// let out = ad.update(&space, 1, &[15 * 20 + 10]).unwrap();
-/// assert_eq!((out.bound, out.cost), (1.0, Some(50)));
-/// assert_eq!(ad.path().first(), Some(&1));
+/// assert_eq!((out.action, ad.epsilon()), (ReplanAction::Full, 2.5));
+/// while ad.epsilon() > 1.0 {
+///     ad.improve(&space).unwrap();
+/// }
+/// assert_eq!(ad.improve(&space).unwrap().cost, Some(50));
 /// ```
 #[derive(Debug)]
 pub struct AdStar<N, C: Cost, F> {
@@ -118,16 +167,27 @@ pub struct AdStar<N, C: Cost, F> {
     pub heuristics: F,
     /// Budget of each `plan`/`update` call.
     pub budget: Budget,
-    /// Number of changed nodes in one update from which ε is raised back to the first step
-    /// of the schedule ([`DEFAULT_SIGNIFICANT_CHANGE`] by default; `usize::MAX` never
-    /// raises it).
-    pub significant_change: usize,
+    /// When ε goes back to the first step of the schedule ([`EpsRaise::OnOverrun`] by
+    /// default).
+    pub raise: EpsRaise,
     /// When set, a call that starts without a complete, still-valid path to the goal (the
     /// first plan, or an update whose changes broke the path) ignores the budget's time
     /// limit and cancel flag until its iteration finds one (as ARA*'s
     /// `with_at_least_one_solution`), so a deadline never leaves the robot without a path to
     /// the goal; the expansion limit still holds. Off by default.
     pub at_least_one_solution: bool,
+    /// When set (the default), an update that starts without a complete, still-valid path
+    /// (its changes broke the path) gives up repairing once the repair has expanded as many
+    /// nodes as the last fresh plan's first iteration did, and plans afresh from the robot
+    /// at the first ε (the paper's "or replan from scratch"): such an update then costs at
+    /// most about twice a fresh first iteration. A blockage deep in the search tree raises
+    /// every `g` behind it with un-inflated keys, so its repair can cost more than starting
+    /// over: on den602d, 25 cells blocked at the middle of a 1079-long optimal path took
+    /// 24,336 expansions to repair at ε = 1, where a fresh ε = 2.5 search needs 9,214.
+    /// The outcome's action is then [`ReplanAction::Full`].
+    pub fresh_fallback: bool,
+    /// Expansions of the last fresh plan's first iteration (`None`: none completed yet).
+    fresh_expansions: Option<u64>,
     /// The ε values, strictly decreasing, all ≥ 1.
     schedule: Vec<f64>,
     /// Index of the current ε in `schedule`.
@@ -197,8 +257,10 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
         AdStar {
             heuristics,
             budget: Budget::unlimited(),
-            significant_change: DEFAULT_SIGNIFICANT_CHANGE,
+            raise: EpsRaise::OnOverrun,
             at_least_one_solution: false,
+            fresh_fallback: true,
+            fresh_expansions: None,
             schedule: vec![2.5, 1.5, 1.0],
             step: 0,
             keyed_eps: None,
@@ -243,9 +305,22 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
         self
     }
 
-    /// Sets [`AdStar::significant_change`].
+    /// Sets [`AdStar::fresh_fallback`].
+    pub fn with_fresh_fallback(mut self, on: bool) -> Self {
+        self.fresh_fallback = on;
+        self
+    }
+
+    /// Sets [`AdStar::raise`].
+    pub fn with_raise(mut self, raise: EpsRaise) -> Self {
+        self.raise = raise;
+        self
+    }
+
+    /// Raises ε when one update lists at least `nodes` changed nodes
+    /// ([`EpsRaise::ChangedNodes`]; `usize::MAX` never raises it).
     pub fn with_significant_change(mut self, nodes: usize) -> Self {
-        self.significant_change = nodes;
+        self.raise = EpsRaise::ChangedNodes(nodes);
         self
     }
 
@@ -370,10 +445,20 @@ where
             .core
             .repair(space, h, &mut self.rules, budget, &mut stats)?;
         self.core.pending = interrupted.is_some();
-        let out = match interrupted {
+        let mut out = match interrupted {
             Some(limit) => self.core.keep_prefix(space, keep, limit, stats),
             None => self.core.finish(space, action, stats, self.epsilon()),
         };
+        // The heuristic is admissible toward the robot, so `h(goal)` is a lower bound on the
+        // optimum: `cost / h(goal)` is proven too (it is often tighter than ε at the first
+        // steps, as ARA*'s `cost / min (g + h)`).
+        if let (Some(cost), Some(goal)) = (out.solution(), self.core.goal) {
+            let lb = h.estimate(goal);
+            out.bound = out
+                .bound
+                .min(crate::anytime::lower_bound_ratio(cost, Some(lb)))
+                .max(1.0);
+        }
         self.proven = out.bound;
         Ok(out)
     }
@@ -395,15 +480,20 @@ where
 }
 
 impl<N: PartialEq, C: Cost, F> AdStar<N, C, F> {
+    /// Whether the held path, of which the first `valid` nodes are still valid, is complete
+    /// and valid to the goal.
+    fn holds_complete_path(&self, valid: usize) -> bool {
+        valid > 0
+            && valid == self.core.path.len()
+            && self.core.goal.is_some()
+            && self.core.path.last() == self.core.goal.as_ref()
+    }
+
     /// The budget of a call: `resolved`, without its clock when
     /// [`AdStar::at_least_one_solution`] is set and the call starts without a complete,
     /// still-valid path to the goal (`valid`: the length of the held path's valid prefix).
     fn call_budget(&self, resolved: Budget, valid: usize) -> Budget {
-        let complete = valid > 0
-            && valid == self.core.path.len()
-            && self.core.goal.is_some()
-            && self.core.path.last() == self.core.goal.as_ref();
-        if self.at_least_one_solution && !complete {
+        if self.at_least_one_solution && !self.holds_complete_path(valid) {
             Budget {
                 time_limit: None,
                 deadline_at: None,
@@ -429,7 +519,98 @@ where
     ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
         let t0 = Instant::now();
         let budget = self.budget.resolve_at(t0);
+        let mut out = self.fresh_plan(space, start, goal, budget)?;
+        out.stats.elapsed = t0.elapsed();
+        Ok(out)
+    }
+
+    /// The robot is at `robot` and the nodes in `changed` changed: repairs them (the `rhs`
+    /// of each changed node, of its predecessors and of its successors is recomputed, as in
+    /// D* Lite), sets ε (raised to the first step when [`AdStar::raise`] says so, else one
+    /// step lower when the last iteration completed) and runs one iteration; see
+    /// [`AdStar::fresh_fallback`] for when it plans afresh instead.
+    fn update(
+        &mut self,
+        space: &S,
+        robot: S::Node,
+        changed: &[S::Node],
+    ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
+        let t0 = Instant::now();
+        let budget = self.budget.resolve_at(t0);
+        let (goal, keep) = self.core.begin_update(space, robot, changed)?;
+        let broken = !self.holds_complete_path(keep);
+        let budget = self.call_budget(budget, keep);
+        let h = self.heuristics.toward(space, robot);
+        let mut stats = SearchStats::default();
+        // ε for this iteration (the paper's Fig. 4).
+        if self
+            .raise
+            .raises(changed.len(), self.core.pending, self.step)
+        {
+            self.set_step(0);
+        } else if !self.core.pending {
+            self.set_step((self.step + 1).min(self.schedule.len() - 1));
+        }
+        // Repair the changed edges: `UpdateState` of every affected node. The previous
+        // iteration's CLOSED still holds, so a closed node goes to INCONS, as in the paper.
+        self.core
+            .repair_affected(space, &h, &mut self.rules, &mut stats)?;
+        // A broken path whose repair outgrows a fresh plan's first iteration plans afresh.
+        let cap = self
+            .fresh_expansions
+            .filter(|_| self.fresh_fallback && broken)
+            .filter(|&c| budget.max_expansions.is_none_or(|m| c < m));
+        let repair_budget = match cap {
+            Some(c) => Budget {
+                max_expansions: Some(c),
+                ..budget.clone()
+            },
+            None => budget.clone(),
+        };
+        let mut out = self.iterate(
+            space,
+            &h,
+            &repair_budget,
+            keep,
+            ReplanAction::Repaired,
+            stats,
+        )?;
+        if cap.is_some() && out.status == SearchStatus::BudgetExhausted(BudgetLimit::Expansions) {
+            out = self.fall_back(space, robot, goal, budget, out)?;
+        }
+        out.stats.elapsed = t0.elapsed();
+        Ok(out)
+    }
+
+    fn path(&self) -> &[S::Node] {
+        &self.core.path
+    }
+
+    fn goal(&self) -> Option<S::Node> {
+        self.core.goal
+    }
+}
+
+impl<N, C, F> AdStar<N, C, F>
+where
+    N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
+    C: Cost,
+{
+    /// A fresh plan within the resolved `budget`: forgets the search, queues the goal and
+    /// runs the first iteration at the first ε.
+    fn fresh_plan<S>(
+        &mut self,
+        space: &S,
+        start: N,
+        goal: N,
+        budget: Budget,
+    ) -> Result<ReplanOutcome<N, C>, ReplanError>
+    where
+        S: DenseSpace<Node = N, Cost = C> + Predecessors,
+        F: HeuristicFactory<S>,
+    {
         self.proven = f64::INFINITY;
+        self.fresh_expansions = None;
         self.core.reset(space, start, goal)?;
         let budget = self.call_budget(budget, 0);
         let bound = self.core.bound;
@@ -446,48 +627,48 @@ where
             self.core
                 .update_state(gi, goal, &h, &mut self.rules, &mut stats);
         }
-        let mut out = self.iterate(space, &h, &budget, 0, ReplanAction::Full, stats)?;
-        out.stats.elapsed = t0.elapsed();
+        let out = self.iterate(space, &h, &budget, 0, ReplanAction::Full, stats)?;
+        if !self.core.pending {
+            self.fresh_expansions = Some(out.stats.expanded);
+        }
         Ok(out)
     }
 
-    /// The robot is at `robot` and the nodes in `changed` changed: repairs them (the `rhs`
-    /// of each changed node, of its predecessors and of its successors is recomputed, as in
-    /// D* Lite), sets ε (raised to the first step on a significant change, else one step
-    /// lower when the last iteration completed) and runs one iteration.
-    fn update(
+    /// [`AdStar::fresh_fallback`]: the repair of a broken path (outcome `repaired`) ran
+    /// into its cap, so the robot plans afresh with what is left of `budget`; the repair's
+    /// expansions are counted in the outcome. When that plan runs out of budget too, the
+    /// old path's still-valid prefix (which `repaired` kept) is kept.
+    fn fall_back<S>(
         &mut self,
         space: &S,
-        robot: S::Node,
-        changed: &[S::Node],
-    ) -> Result<ReplanOutcome<S::Node, S::Cost>, ReplanError> {
-        let t0 = Instant::now();
-        let budget = self.budget.resolve_at(t0);
-        let (_, keep) = self.core.begin_update(space, robot, changed)?;
-        let budget = self.call_budget(budget, keep);
-        let h = self.heuristics.toward(space, robot);
-        let mut stats = SearchStats::default();
-        // ε for this iteration (the paper's Fig. 4).
-        if changed.len() >= self.significant_change {
-            self.set_step(0);
-        } else if !self.core.pending {
-            self.set_step((self.step + 1).min(self.schedule.len() - 1));
+        robot: N,
+        goal: N,
+        mut budget: Budget,
+        repaired: ReplanOutcome<N, C>,
+    ) -> Result<ReplanOutcome<N, C>, ReplanError>
+    where
+        S: DenseSpace<Node = N, Cost = C> + Predecessors,
+        F: HeuristicFactory<S>,
+    {
+        let used = repaired.stats;
+        budget.max_expansions = budget
+            .max_expansions
+            .map(|m| m.saturating_sub(used.expanded));
+        let prefix = core::mem::take(&mut self.core.path);
+        let mut out = self.fresh_plan(space, robot, goal, budget)?;
+        if self.core.path.is_empty() && out.status != SearchStatus::NoPath {
+            let limit = match out.status {
+                SearchStatus::BudgetExhausted(limit) => limit,
+                _ => BudgetLimit::Expansions,
+            };
+            self.core.path = prefix;
+            let keep = self.core.path.len();
+            let stats = out.stats;
+            out = self.core.keep_prefix(space, keep, limit, stats);
         }
-        // Repair the changed edges: `UpdateState` of every affected node. The previous
-        // iteration's CLOSED still holds, so a closed node goes to INCONS, as in the paper.
-        self.core
-            .repair_affected(space, &h, &mut self.rules, &mut stats)?;
-        let mut out = self.iterate(space, &h, &budget, keep, ReplanAction::Repaired, stats)?;
-        out.stats.elapsed = t0.elapsed();
+        out.stats.expanded += used.expanded;
+        out.stats.generated += used.generated;
         Ok(out)
-    }
-
-    fn path(&self) -> &[S::Node] {
-        &self.core.path
-    }
-
-    fn goal(&self) -> Option<S::Node> {
-        self.core.goal
     }
 }
 

@@ -78,8 +78,10 @@ where
     /// let run = ad
     ///     .run_anytime(&Line, AdStarStart::Plan { start: 0, goal: 49 }, &Budget::unlimited())
     ///     .unwrap();
-    /// let bounds: Vec<f64> = run.improvements.iter().map(|i| i.bound).collect();
-    /// assert_eq!(bounds, [2.5, 1.5, 1.0]); // one per ε of the schedule
+    /// let eps: Vec<f64> = run.improvements.iter().map(|i| i.eps).collect();
+    /// assert_eq!(eps, [2.5, 1.5, 1.0]); // one iteration per ε of the schedule
+    /// // The corridor's first path is already optimal, and `cost / h` proves it.
+    /// assert!(run.improvements.iter().all(|i| i.bound == 1.0));
     /// assert_eq!((run.last.cost, run.calls), (Some(49), 3));
     /// ```
     ///
@@ -131,7 +133,7 @@ where
                     .last()
                     .map_or(cost, |i| if i.cost < cost { i.cost } else { cost });
                 improvements.push(Improvement {
-                    eps: out.bound,
+                    eps: self.epsilon(),
                     cost: best,
                     bound: out.bound,
                     seconds: t0.elapsed().as_secs_f64(),

@@ -94,7 +94,7 @@ mod relay;
 mod scratch;
 mod splice;
 
-pub use adstar::{AdStar, DEFAULT_SIGNIFICANT_CHANGE};
+pub use adstar::{AdStar, DEFAULT_SIGNIFICANT_CHANGE, EpsRaise};
 pub use adstar_run::{AdStarRun, AdStarStart};
 pub use dstar_lite::DStarLite;
 pub use relay::{
