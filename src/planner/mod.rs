@@ -33,6 +33,7 @@
 //! can enter.
 
 mod algorithm;
+mod anytime;
 mod frame;
 mod layer;
 
@@ -47,9 +48,9 @@ use adfa_grid_maps::{
 };
 use adfa_search_core::replan::RelayRule;
 use adfa_search_core::{
-    AdStar, AnytimeConfig, AraStar, BestFirst, Budget, DStarLite, EpsList, FromScratch, Layered,
-    ReplanError, ReplanOutcome, Replanner, SearchError, SpliceTarget, Splicing, ZeroHeuristic,
-    path_cost,
+    AdStar, AnytimeConfig, AraStar, BestFirst, Budget, DStarLite, EpsList, FromScratch,
+    Improvement, Layered, ReplanError, ReplanOutcome, Replanner, SearchError, SpliceTarget,
+    Splicing, ZeroHeuristic, path_cost,
 };
 use layer::Layer;
 use std::time::Duration;
@@ -104,6 +105,15 @@ pub struct PlannerOptions {
     /// one ε iteration per call: calling
     /// [`GridPlanner::update`] again on a still map lowers ε one step.
     pub time_limit: Option<Duration>,
+    /// Whether the anytime algorithms (ARA*, ADFA*, AD*) outlast the time limit while they
+    /// hold no complete path (default `true`: a first solution is always returned). With
+    /// `false` a call that runs out of time first returns without one.
+    pub at_least_one: bool,
+    /// Whether every algorithm searches over the cost layer, not only the "F" ones (default
+    /// `false`). With `true`, A*, Dijkstra, weighted A* and ARA* charge the layer's costs
+    /// as FA* does (e.g. a footprint plan that keeps clear of obstacles whatever the
+    /// search).
+    pub layer_costs_always: bool,
 }
 
 impl Default for PlannerOptions {
@@ -118,6 +128,8 @@ impl Default for PlannerOptions {
             weight: 2.5,
             schedule: EpsList::paper(),
             time_limit: None,
+            at_least_one: true,
+            layer_costs_always: false,
         }
     }
 }
@@ -182,6 +194,8 @@ pub struct GridPlanner {
     /// Cells changed since the last `plan`/`update`, for the replanner.
     pending: Vec<Cell>,
     goal: Option<Cell>,
+    /// The anytime algorithms' improvements of the last call.
+    log: anytime::Log,
 }
 
 impl core::fmt::Debug for GridPlanner {
@@ -215,8 +229,10 @@ impl GridPlanner {
                 reason: format!("{} (must be a finite number >= 1)", options.weight),
             });
         }
-        let layer = Layer::build(&grid, options.layer, radius, algorithm.uses_layer())?;
-        let replanner = build_replanner(algorithm, &options)?;
+        let costs = algorithm.uses_layer() || options.layer_costs_always;
+        let layer = Layer::build(&grid, options.layer, radius, costs)?;
+        let log = anytime::Log::default();
+        let replanner = build_replanner(algorithm, &options, &log)?;
         Ok(GridPlanner {
             algorithm,
             connectivity: options.connectivity,
@@ -227,6 +243,7 @@ impl GridPlanner {
             replanner,
             pending: Vec::new(),
             goal: None,
+            log,
         })
     }
 
@@ -276,7 +293,49 @@ impl GridPlanner {
         self.pending.clear();
         self.goal = Some(g);
         let space = Self::space_of(&self.grid, &self.layer, self.connectivity);
+        self.log.clear();
         Ok(self.replanner.plan(&space, s, g)?)
+    }
+
+    /// As [`GridPlanner::plan`], for a robot that wants the best path the time limit allows
+    /// from this one plan: AD* then lowers ε along the whole schedule within the time limit
+    /// (its `plan` runs one ε iteration, leaving the next to each
+    /// [`GridPlanner::update`]), as ARA* and ADFA* do in every call. The other algorithms
+    /// plan as [`GridPlanner::plan`] does. The iterations are in
+    /// [`GridPlanner::improvements`]; the outcome's counters and time cover them all.
+    ///
+    /// ```
+    /// use adfa::grid::GridMap;
+    /// use adfa::planner::{Algorithm, GridPlanner, PlannerOptions};
+    /// let grid = GridMap::new(40, 30).unwrap();
+    /// let mut ad = GridPlanner::new(grid, Algorithm::Adstar, PlannerOptions::default()).unwrap();
+    /// let out = ad.plan_anytime((1, 1), (38, 28)).unwrap();
+    /// assert_eq!(out.bound, 1.0); // the schedule's last ε
+    /// let bounds: Vec<f64> = ad.improvements().iter().map(|i| i.bound).collect();
+    /// assert_eq!(bounds, [2.5, 1.5, 1.0]);
+    /// ```
+    ///
+    /// # Errors
+    /// As [`GridPlanner::plan`].
+    pub fn plan_anytime(
+        &mut self,
+        start: (u32, u32),
+        goal: (u32, u32),
+    ) -> Result<ReplanOutcome<Cell, f64>, PlannerError> {
+        self.log.set_full_schedule(true);
+        let out = self.plan(start, goal);
+        self.log.set_full_schedule(false);
+        out
+    }
+
+    /// The solutions the last [`GridPlanner::plan`] (or [`GridPlanner::update`]) of an
+    /// anytime algorithm found, in order: one per ε iteration that completed (ARA*, ADFA*;
+    /// AD* one per call, or the whole schedule's after [`GridPlanner::plan_anytime`]), each
+    /// with its ε, cost, proven bound, and the seconds and expansions since the search
+    /// started. Empty for the other algorithms, and when no iteration completed. After an
+    /// ADFA* update it lists the last splice search's iterations.
+    pub fn improvements(&self) -> Vec<Improvement<f64>> {
+        self.log.improvements()
     }
 
     /// Applies `changes` to the map (cells becoming blocked or free) and brings the
@@ -332,6 +391,7 @@ impl GridPlanner {
         self.pending.sort_unstable_by_key(|c| c.index());
         self.pending.dedup();
         let space = Self::space_of(&self.grid, &self.layer, self.connectivity);
+        self.log.clear();
         let out = self.replanner.update(&space, robot, &self.pending);
         self.pending.clear();
         Ok(out?)
@@ -443,26 +503,34 @@ fn body_radius_cells(body: &Body, resolution: f64) -> Result<f64, PlannerError> 
 fn build_replanner(
     algorithm: Algorithm,
     o: &PlannerOptions,
+    log: &anytime::Log,
 ) -> Result<BoxedReplanner, PlannerError> {
     let budget = match o.time_limit {
         Some(l) => Budget::unlimited().with_time_limit(l),
         None => Budget::unlimited(),
     };
     let h = GridDistanceTo;
-    let ara =
-        || AraStar::new(AnytimeConfig::new(o.schedule.clone()).with_at_least_one_solution(true));
+    let ara = || {
+        anytime::LoggedAra::new(
+            AraStar::new(
+                AnytimeConfig::new(o.schedule.clone()).with_at_least_one_solution(o.at_least_one),
+            ),
+            log.clone(),
+        )
+    };
     let splicing = |search| {
         Splicing::new(search, o.relay, h)
             .with_target(o.splice)
             .with_budget(budget.clone())
     };
     let adstar = || -> Result<BoxedReplanner, SearchError> {
-        Ok(Box::new(
+        Ok(Box::new(anytime::LoggedAdStar::new(
             AdStar::new(h)
                 .with_schedule(&o.schedule)?
                 .with_budget(budget.clone())
-                .with_at_least_one_solution(true),
-        ))
+                .with_at_least_one_solution(o.at_least_one),
+            log.clone(),
+        )))
     };
     Ok(match algorithm {
         Algorithm::Astar | Algorithm::Fa => {

@@ -223,3 +223,120 @@ fn path_in_metres_follows_the_frame() {
     assert_eq!(m[7], (13.75, -1.75));
     assert!((p.path_length_m() - 3.5).abs() < 1e-12);
 }
+
+/// The improvement list of one anytime plan: ARA* and ADFA* list what a standalone ARA* on
+/// the same layer finds (same ε steps, costs and bounds), AD*'s `plan_anytime` runs the
+/// whole schedule down to ε = 1 and ends at Dijkstra's optimum, and a non-anytime plan
+/// lists nothing.
+#[test]
+fn anytime_plans_report_their_improvements() {
+    use adfa_search_core::{AnytimeSearch, HeuristicFactory, SearchQuery, Target};
+    let grid = random_grid(60, 40, 7, 22);
+    let (start, goal) = ((1u32, 1u32), (58u32, 38u32));
+    let mut grid = grid;
+    for (x, y) in [start, goal] {
+        grid.set_free(i64::from(x), i64::from(y), true).unwrap();
+    }
+    let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(58, 38).unwrap());
+    // The reference: ARA* by hand over the paper's level (FA*'s layer, point robot).
+    let level = ObstacleLevel::<f64>::new(&grid, LevelParams::unit(0.0)).unwrap();
+    let space = Layered::new(GridSpace::eight(&grid), &level);
+    let mut ara = AraStar::<Cell, f64>::new(AnytimeConfig::new(EpsList::paper()));
+    let h = GridDistanceTo.toward(&space, g);
+    let mut path = Vec::new();
+    ara.search_anytime(
+        &space,
+        SearchQuery::new(s, &Target(g), &h),
+        &mut path,
+        |_, _| {},
+    )
+    .unwrap();
+    let want: Vec<(f64, f64, f64)> = ara
+        .improvements()
+        .iter()
+        .map(|i| (i.eps, i.cost, i.bound))
+        .collect();
+    assert!(!want.is_empty());
+    let optimum = dijkstra(&space, s, g).unwrap().path.unwrap().cost;
+    for a in [Algorithm::Adfa, Algorithm::Ara] {
+        let options = PlannerOptions {
+            layer_costs_always: true, // ARA* over the layer too
+            ..PlannerOptions::default()
+        };
+        let mut p = GridPlanner::new(grid.clone(), a, options).unwrap();
+        let out = p.plan(start, goal).unwrap();
+        let got: Vec<(f64, f64, f64)> = p
+            .improvements()
+            .iter()
+            .map(|i| (i.eps, i.cost, i.bound))
+            .collect();
+        assert_eq!(got, want, "{a}");
+        assert_eq!(out.cost, Some(want.last().unwrap().1), "{a}");
+        assert_eq!(out.bound, want.last().unwrap().2, "{a}");
+        let exps: Vec<u64> = p.improvements().iter().map(|i| i.expansions).collect();
+        assert!(exps.windows(2).all(|w| w[0] <= w[1]), "{a}: {exps:?}");
+        assert!(*exps.last().unwrap() <= out.stats.expanded, "{a}");
+    }
+    let mut ad =
+        GridPlanner::new(grid.clone(), Algorithm::AdstarFa, PlannerOptions::default()).unwrap();
+    let one = ad.plan(start, goal).unwrap();
+    assert_eq!((one.bound, ad.improvements().len()), (2.5, 1));
+    let out = ad.plan_anytime(start, goal).unwrap();
+    let bounds: Vec<f64> = ad.improvements().iter().map(|i| i.bound).collect();
+    assert_eq!(bounds, [2.5, 1.5, 1.0]);
+    assert_eq!(out.bound, 1.0);
+    assert!(costs_agree(out.cost.unwrap(), optimum, 1e-9));
+    assert!(out.stats.expanded >= ad.improvements()[2].expansions);
+    // `plan` again: one iteration, as before.
+    ad.plan(start, goal).unwrap();
+    assert_eq!(ad.improvements().len(), 1);
+    let mut astar = GridPlanner::new(grid, Algorithm::Astar, PlannerOptions::default()).unwrap();
+    astar.plan(start, goal).unwrap();
+    assert!(astar.improvements().is_empty());
+}
+
+/// `layer_costs_always` makes A* search the layer (the same optimum as FA*); `at_least_one:
+/// false` lets a zero time limit end an anytime plan without a path.
+#[test]
+fn layer_costs_and_first_solution_options() {
+    let grid = random_grid(40, 30, 3, 20);
+    let mut grid = grid;
+    grid.set_free(1, 1, true).unwrap();
+    grid.set_free(38, 28, true).unwrap();
+    let plan = |a: Algorithm, o: PlannerOptions| {
+        let mut p = GridPlanner::new(grid.clone(), a, o).unwrap();
+        p.plan((1, 1), (38, 28)).unwrap()
+    };
+    let fa = plan(Algorithm::Fa, PlannerOptions::default()).cost.unwrap();
+    let plain = plan(Algorithm::Astar, PlannerOptions::default())
+        .cost
+        .unwrap();
+    let layered = plan(
+        Algorithm::Astar,
+        PlannerOptions {
+            layer_costs_always: true,
+            ..PlannerOptions::default()
+        },
+    )
+    .cost
+    .unwrap();
+    assert!(costs_agree(layered, fa, 1e-9), "{layered} vs {fa}");
+    assert!(plain < fa, "the layer adds cost here: {plain} vs {fa}");
+    let zero = |at_least_one| PlannerOptions {
+        time_limit: Some(Duration::ZERO),
+        at_least_one,
+        ..PlannerOptions::default()
+    };
+    for a in [Algorithm::Ara, Algorithm::Adfa, Algorithm::Adstar] {
+        assert!(plan(a, zero(true)).solution().is_some(), "{a}");
+        let out = plan(a, zero(false));
+        assert_eq!(out.solution(), None, "{a}");
+        assert!(
+            matches!(
+                out.status,
+                adfa_search_core::SearchStatus::BudgetExhausted(_)
+            ),
+            "{a}"
+        );
+    }
+}
