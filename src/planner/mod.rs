@@ -44,7 +44,7 @@ pub use layer::{LayerChoice, LayerCosts};
 use adfa_footprint::Footprint;
 use adfa_grid_maps::{
     Cell, ChangeSet, Connectivity, GridDistanceTo, GridError, GridMap, GridSpace, LayerError,
-    MoveCosts,
+    MoveCosts, ObstacleLevel,
 };
 use adfa_search_core::replan::RelayRule;
 use adfa_search_core::{
@@ -271,6 +271,16 @@ impl GridPlanner {
     /// The frame that turns cells into metres.
     pub fn frame(&self) -> &MapFrame {
         &self.frame
+    }
+
+    /// The paper's obstacle level the planner searches over (for drawing it), when its layer
+    /// is one: the "F" algorithms (or [`PlannerOptions::layer_costs_always`]) with
+    /// [`LayerChoice::Level`].
+    pub fn level(&self) -> Option<&ObstacleLevel<f64>> {
+        match &self.layer {
+            Layer::Level(l) => Some(l),
+            _ => None,
+        }
     }
 
     /// The space the replanner searches, as it is now (for checks and fresh searches).

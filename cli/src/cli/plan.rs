@@ -6,19 +6,22 @@ use super::map::{UnknownArg, WorldPoint, parse_world};
 use super::output::outln;
 use super::{CliError, CliResult};
 use crate::graph_file;
-use adfa::planner::Algorithm;
+use adfa::planner::{
+    Algorithm, Body, GridPlanner, LayerChoice as PlannerLayer, MapFrame, PlannerError,
+    PlannerOptions,
+};
 use adfa_footprint::{
     CellGoal, Footprint, LatticeCosts, LatticePose, LatticeSpace, OnCell, PoseChecker,
 };
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
-    Cell, Connectivity, Dilation, GridMap, GridSpace, Inflation, InflationParams, LevelParams,
-    Limits, Manhattan, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance, quote,
+    Cell, Connectivity, GridMap, Inflation, InflationParams, LevelParams, Limits, ObstacleLevel,
+    SvgMap, min_clearance, quote,
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, Budget, BudgetLimit, DenseSpace, Engine, Goal,
-    Heuristic, Layered, NodeCost, SearchOutcome, SearchParams, SearchQuery, SearchStatus, Target,
-    ZeroHeuristic,
+    Heuristic, Improvement, Layered, NodeCost, ReplanOutcome, SearchOutcome, SearchParams,
+    SearchQuery, SearchStatus, Target, ZeroHeuristic,
 };
 use clap::{Args, ValueEnum};
 use serde::Serialize;
@@ -462,6 +465,18 @@ pub struct ImprovementReport {
     pub expansions: u64,
 }
 
+impl From<&Improvement<f64>> for ImprovementReport {
+    fn from(imp: &Improvement<f64>) -> Self {
+        ImprovementReport {
+            eps: imp.eps,
+            cost: imp.cost,
+            bound: imp.bound,
+            seconds: imp.seconds,
+            expansions: imp.expansions,
+        }
+    }
+}
+
 /// A finished search: its outcome and path.
 struct Planned<N> {
     outcome: SearchOutcome<N, f64>,
@@ -545,15 +560,7 @@ where
                 space,
                 SearchQuery::new(start, goal, heuristic).within(&m.budget),
                 &mut path,
-                |imp, _| {
-                    list.push(ImprovementReport {
-                        eps: imp.eps,
-                        cost: imp.cost,
-                        bound: imp.bound,
-                        seconds: imp.seconds,
-                        expansions: imp.expansions,
-                    })
-                },
+                |imp, _| list.push(ImprovementReport::from(imp)),
             )?;
             improvements = Some(list);
             o.into()
@@ -584,15 +591,19 @@ fn base_report<N>(p: &Planned<N>, algo: Algorithm) -> PlanReport {
         bound: found.then_some(p.outcome.bound),
         algo: algo.as_str().to_string(),
         improvements: p.improvements.clone(),
-        status: match p.outcome.status {
-            SearchStatus::Found => "found",
-            SearchStatus::NoPath => "no_path",
-            SearchStatus::BudgetExhausted(BudgetLimit::Deadline) => "deadline",
-            SearchStatus::BudgetExhausted(BudgetLimit::Expansions) => "expansions",
-            SearchStatus::BudgetExhausted(BudgetLimit::Cancelled) => "cancelled",
-        }
-        .to_string(),
+        status: status_name(p.outcome.status).to_string(),
         ..PlanReport::default()
+    }
+}
+
+/// The JSON `status` of a search status.
+fn status_name(status: SearchStatus) -> &'static str {
+    match status {
+        SearchStatus::Found => "found",
+        SearchStatus::NoPath => "no_path",
+        SearchStatus::BudgetExhausted(BudgetLimit::Deadline) => "deadline",
+        SearchStatus::BudgetExhausted(BudgetLimit::Expansions) => "expansions",
+        SearchStatus::BudgetExhausted(BudgetLimit::Cancelled) => "cancelled",
     }
 }
 
@@ -621,30 +632,134 @@ impl NodeCost<Cell, f64> for &CliLayer {
     }
 }
 
+/// The layer of the exact footprint models (the planner builds the dilated model's).
 fn build_layer(grid: &GridMap, fp: &Footprint, args: &PlanArgs) -> Result<CliLayer, CliError> {
-    let r = fp.inscribed_cells();
-    Ok(match args.layer {
-        LayerChoice::None => CliLayer::None,
-        LayerChoice::Paper => CliLayer::Paper(
-            ObstacleLevel::new(
-                grid,
-                LevelParams {
-                    f0: args.f0 / 10.0,
-                    f1: args.f1 / 10.0,
-                    rings: args.rings,
-                    ..LevelParams::unit(r)
-                },
-            )
-            .map_err(|e| CliError::new(e.to_string()))?,
-        ),
-        LayerChoice::Inflation => CliLayer::Inflation(
-            Inflation::new(
-                grid,
-                InflationParams::new(r, r + f64::from(args.rings.max(1)), args.f0 / 10.0),
-            )
-            .map_err(|e| CliError::new(e.to_string()))?,
-        ),
+    let err = |e: adfa_grid_maps::LayerError| CliError::new(e.to_string());
+    Ok(match footprint_layer(args, fp.inscribed_cells()) {
+        PlannerLayer::None => CliLayer::None,
+        PlannerLayer::Level(p) => CliLayer::Paper(ObstacleLevel::new(grid, p).map_err(err)?),
+        PlannerLayer::Inflation(p) => CliLayer::Inflation(Inflation::new(grid, p).map_err(err)?),
     })
+}
+
+/// The paper's level from --f0, --f1 (paper units: a straight move costs 10) and --rings,
+/// around a body of inscribed radius `r` cells.
+fn level_params(args: &PlanArgs, r: f64) -> LevelParams {
+    LevelParams {
+        f0: args.f0 / 10.0,
+        f1: args.f1 / 10.0,
+        rings: args.rings,
+        ..LevelParams::unit(r)
+    }
+}
+
+/// The --layer of a footprint plan, around a body of inscribed radius `r` cells.
+fn footprint_layer(args: &PlanArgs, r: f64) -> PlannerLayer {
+    match args.layer {
+        LayerChoice::None => PlannerLayer::None,
+        LayerChoice::Paper => PlannerLayer::Level(level_params(args, r)),
+        LayerChoice::Inflation => PlannerLayer::Inflation(InflationParams::new(
+            r,
+            r + f64::from(args.rings.max(1)),
+            args.f0 / 10.0,
+        )),
+    }
+}
+
+/// What every planner-run plan shares: the search settings of the command line.
+fn planner_options(args: &PlanArgs) -> PlannerOptions {
+    PlannerOptions {
+        weight: args.eps,
+        schedule: args.eps_schedule.clone(),
+        time_limit: args.time_limit,
+        at_least_one: args.at_least_one,
+        ..PlannerOptions::default()
+    }
+}
+
+/// The frame of `robot`'s ROS map, or cells of `resolution` metres (1 without one).
+fn frame_of(robot: Option<&adfa_grid_maps::ros::RobotMap>, resolution: Option<f64>) -> MapFrame {
+    match (robot, resolution) {
+        (Some(r), _) => MapFrame::of_robot_map(r),
+        (None, Some(res)) => MapFrame::with_resolution(res),
+        (None, None) => MapFrame::default(),
+    }
+}
+
+/// Builds the planner and plans once (AD* down its whole schedule): the planner, the
+/// outcome and the seconds of setup before the search started.
+fn run_planner(
+    grid: GridMap,
+    args: &PlanArgs,
+    options: PlannerOptions,
+    (start, goal): ((i64, i64), (i64, i64)),
+    started: Instant,
+) -> Result<(GridPlanner, ReplanOutcome<Cell, f64>, f64), CliError> {
+    let err = |e: PlannerError| CliError::new(e.to_string());
+    let mut planner = GridPlanner::new(grid, args.algo, options).map_err(err)?;
+    let xy = |(x, y): (i64, i64)| (x as u32, y as u32);
+    let footprint = planner.radius_cells() > 0.0;
+    for (p, what) in [(start, "start"), (goal, "goal")] {
+        let cell = planner.grid().cell(p.0, p.1);
+        if footprint && !cell.is_some_and(|c| planner.is_free_for_body(c)) {
+            return Err(CliError::new(format!(
+                "{what} ({},{}) is within the body's inscribed radius of an obstacle",
+                p.0, p.1
+            )));
+        }
+    }
+    let setup = started.elapsed().as_secs_f64();
+    let out = planner.plan_anytime(xy(start), xy(goal)).map_err(err)?;
+    Ok((planner, out, setup))
+}
+
+/// The report of one planner plan (the path fields are the caller's).
+fn planner_report(
+    planner: &GridPlanner,
+    out: &ReplanOutcome<Cell, f64>,
+    algo: Algorithm,
+    setup_seconds: f64,
+) -> PlanReport {
+    let cost = out.solution();
+    let found = cost.is_some();
+    PlanReport {
+        found,
+        cost,
+        steps: if found {
+            planner.path().len().saturating_sub(1)
+        } else {
+            0
+        },
+        expansions: out.stats.expanded,
+        generated: out.stats.generated,
+        seconds: out.stats.elapsed.as_secs_f64(),
+        setup_seconds,
+        bound: found.then_some(out.bound),
+        algo: algo.as_str().to_string(),
+        improvements: algo.is_anytime().then(|| {
+            planner
+                .improvements()
+                .iter()
+                .map(ImprovementReport::from)
+                .collect()
+        }),
+        status: status_name(if found {
+            SearchStatus::Found
+        } else {
+            out.status
+        })
+        .to_string(),
+        ..PlanReport::default()
+    }
+}
+
+/// The path's cell centres in the planner's frame, as JSON rows `[x, y]`.
+fn metres(planner: &GridPlanner) -> Vec<Vec<f64>> {
+    planner
+        .path_m()
+        .into_iter()
+        .map(|(x, y)| vec![x, y])
+        .collect()
 }
 
 fn cells_xy(grid: &GridMap, cells: &[Cell]) -> Vec<[u32; 2]> {
@@ -740,84 +855,29 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         if args.lattice {
             return Err(CliError::new("--lattice needs --footprint"));
         }
-        let conn = if args.connectivity == 4 {
-            Connectivity::Four
-        } else {
-            Connectivity::Eight
-        };
-        let space = GridSpace::new(&grid, conn, MoveCosts::unit());
-        let p = if args.algo == Algorithm::Adstar {
-            let mut path = Vec::new();
-            let setup_seconds = started.elapsed().as_secs_f64();
-            let (outcome, list) = super::profile::adstar_plan(
-                &space,
-                start,
-                goal,
-                &args.eps_schedule,
-                &method.budget,
-                &mut path,
-            )?;
-            Planned {
-                outcome,
-                path,
-                improvements: Some(list),
-                setup_seconds,
-            }
-        } else if args.algo.uses_layer() {
-            // FA*/ADFA* around a point robot: the paper's F0/F1 rings without dilation.
-            let level = ObstacleLevel::new(
-                &grid,
-                LevelParams {
-                    f0: args.f0 / 10.0,
-                    f1: args.f1 / 10.0,
-                    rings: args.rings,
-                    ..LevelParams::unit(0.0)
-                },
-            )
-            .map_err(|e| CliError::new(e.to_string()))?;
-            let layered = Layered::new(space, &level);
-            let h = Octile::new(
-                &GridSpace::new(&grid, Connectivity::Eight, MoveCosts::unit()),
-                goal,
-            );
-            if conn == Connectivity::Four {
-                search(
-                    &layered,
-                    (start, &label),
-                    &Target(goal),
-                    &Manhattan::new(&space, goal),
-                    &method,
-                )?
+        // A point robot: the plain map, or the paper's F0/F1 rings (no dilation) for fa/adfa.
+        let options = PlannerOptions {
+            connectivity: if args.connectivity == 4 {
+                Connectivity::Four
             } else {
-                search(&layered, (start, &label), &Target(goal), &h, &method)?
-            }
-        } else if conn == Connectivity::Eight {
-            search(
-                &space,
-                (start, &label),
-                &Target(goal),
-                &Octile::new(&space, goal),
-                &method,
-            )?
-        } else {
-            search(
-                &space,
-                (start, &label),
-                &Target(goal),
-                &Manhattan::new(&space, goal),
-                &method,
-            )?
+                Connectivity::Eight
+            },
+            frame: frame_of(robot, resolution),
+            layer: PlannerLayer::Level(level_params(args, 0.0)),
+            ..planner_options(args)
         };
-        let mut report = base_report(&p, args.algo);
+        let (planner, out, setup) = run_planner(grid, args, options, (start_xy, goal_xy), started)?;
+        let mut report = planner_report(&planner, &out, args.algo, setup);
+        let path = if report.found { planner.path() } else { &[] };
         if report.found {
-            report.path = cells_xy(&grid, &p.path);
-            report.path_m = robot.map(|r| super::map::path_m(r, &report.path, None));
+            report.path = cells_xy(planner.grid(), path);
+            report.path_m = robot.map(|_| metres(&planner));
             if let Some(res) = resolution {
-                report.length_m = Some(grid.path_length(&p.path) * res);
-                report.min_clearance = Some(min_clearance(&grid, &p.path, res));
+                report.length_m = Some(planner.path_length_m());
+                report.min_clearance = Some(min_clearance(planner.grid(), path, res));
             }
         }
-        write_svg(args, &grid, robot, None, &p.path, start_xy, goal_xy)?;
+        write_svg(args, planner.grid(), robot, None, path, start_xy, goal_xy)?;
         return Ok(report);
     };
     if args.connectivity == 4 {
@@ -832,7 +892,8 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         .map_err(|e| CliError::new(e.to_string()))?;
     // Built once the start and goal are known to be valid (the exact models check them
     // with a few exact tests first): a refused query pays for no layer or cache.
-    let layer: CliLayer;
+    // The paper's level, kept for drawing.
+    let mut level: Option<ObstacleLevel<f64>> = None;
     let model = FootprintModel::of(args);
     let mut pose_path_m = None;
     let mut dilated_fault = None;
@@ -909,7 +970,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
                 }
             )));
         }
-        layer = build_layer(&grid, &fp, args)?;
+        let layer = build_layer(&grid, &fp, args)?;
         let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
         let base = if lattice {
             LatticeSpace::new(&grid, &checker, LatticeCosts::unit(0.25))
@@ -953,41 +1014,36 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
             pose_path_m = Some(super::map::path_m(r, &pose_cells, Some(&angles)));
         }
         body_checker = Some(checker);
+        if let CliLayer::Paper(l) = layer {
+            level = Some(l);
+        }
         (cells, report, Some(headings))
     } else {
-        layer = build_layer(&grid, &fp, args)?;
-        let dilated = match &layer {
-            CliLayer::Paper(l) => l.dilated_map(&grid),
-            CliLayer::Inflation(l) => l.dilated_map(&grid),
-            CliLayer::None => Dilation::new(&grid, fp.inscribed_cells())
-                .map_err(|e| CliError::new(e.to_string()))?
-                .dilated_map(&grid),
+        // The paper's FA*: a point on the map dilated by the inscribed radius, charged the
+        // layer's costs whatever the algorithm (as the exact models are).
+        let r = fp.inscribed_cells();
+        let options = PlannerOptions {
+            frame: frame_of(robot, Some(res)),
+            body: Body::Footprint(fp),
+            layer: footprint_layer(args, r),
+            layer_costs_always: true,
+            ..planner_options(args)
         };
-        for (xy, what) in [(start_xy, "start"), (goal_xy, "goal")] {
-            if !dilated.is_free_xy(xy.0, xy.1) {
-                return Err(CliError::new(format!(
-                    "{what} ({},{}) is within the body's inscribed radius of an obstacle",
-                    xy.0, xy.1
-                )));
-            }
-        }
-        let inner = GridSpace::eight(&dilated);
-        let space = Layered::new(inner, &layer);
-        let p = search(
-            &space,
-            (start, &label),
-            &Target(goal),
-            &Octile::new(&inner, goal),
-            &method,
-        )?;
-        if p.outcome.status.is_found() {
+        let (planner, out, setup) =
+            run_planner(grid.clone(), args, options, (start_xy, goal_xy), started)?;
+        let report = planner_report(&planner, &out, args.algo, setup);
+        let path = if report.found { planner.path() } else { &[] };
+        if report.found {
             // FA* plans a point: check the whole body along the path, and say so when it
             // collides.
             let checker = PoseChecker::new(&grid, &fp).map_err(|e| CliError::new(e.to_string()))?;
-            dilated_fault = super::smooth::motion_fault(&grid, &checker, &p.path)?;
+            dilated_fault = super::smooth::motion_fault(&grid, &checker, path)?;
             body_checker = Some(checker);
         }
-        (p.path.clone(), base_report(&p, args.algo), None)
+        if args.svg.is_some() {
+            level = planner.level().cloned();
+        }
+        (path.to_vec(), report, None)
     };
     report.model = Some(model.name().to_string());
     if report.found {
@@ -1026,11 +1082,15 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
     } else if report.status == "no_path" {
         report.hint = Some(model.no_path_hint().to_string());
     }
-    let level = match &layer {
-        CliLayer::Paper(l) => Some(l),
-        _ => None,
-    };
-    write_svg(args, &grid, robot, level, &p_cells, start_xy, goal_xy)?;
+    write_svg(
+        args,
+        &grid,
+        robot,
+        level.as_ref(),
+        &p_cells,
+        start_xy,
+        goal_xy,
+    )?;
     Ok(report)
 }
 

@@ -18,7 +18,6 @@
 
 use super::map::{UnknownArg, WorldPoint, endpoint, load_map};
 use super::output::outln;
-use super::plan::ImprovementReport;
 use super::{CliError, CliResult};
 use adfa_grid_maps::OctileTo;
 use adfa_grid_maps::{
@@ -27,8 +26,8 @@ use adfa_grid_maps::{
 };
 use adfa_search_core::{
     AdStar, AdStarStart, AnytimeConfig, AnytimeSearch, AraStar, Budget, DenseSpace, EpsList,
-    HeuristicFactory, Layered, Predecessors, QualityProfile, RestartingWeighted, SearchOutcome,
-    SearchStatus, Target, profile_anytime,
+    HeuristicFactory, Layered, Predecessors, QualityProfile, RestartingWeighted, Target,
+    profile_anytime,
 };
 use serde::Serialize;
 use std::path::Path;
@@ -472,55 +471,6 @@ fn blocked_copy(
     Some((after, blocked))
 }
 
-/// `adfa plan --algo adstar` without `--profile`: AD* as an anytime planner on a still map
-/// (like ARA*: ε falls along the schedule within the budget; the path is that of the last
-/// completed iteration, its bound that iteration's ε).
-pub(super) fn adstar_plan<S>(
-    space: &S,
-    start: Cell,
-    goal: Cell,
-    schedule: &EpsList,
-    budget: &Budget,
-    path: &mut Vec<Cell>,
-) -> Result<(SearchOutcome<Cell, f64>, Vec<ImprovementReport>), CliError>
-where
-    S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
-    OctileTo: HeuristicFactory<S>,
-{
-    let mut ad = adstar(schedule)?;
-    let run = ad
-        .run_anytime(space, AdStarStart::Plan { start, goal }, budget)
-        .map_err(|e| CliError::new(e.to_string()))?;
-    let cost = run.last.solution();
-    path.clear();
-    if cost.is_some() {
-        path.extend_from_slice(ad.current_path());
-    }
-    let outcome = SearchOutcome {
-        status: if cost.is_some() {
-            SearchStatus::Found
-        } else {
-            run.last.status
-        },
-        cost,
-        reached: path.last().copied(),
-        bound: run.improvements.last().map_or(f64::INFINITY, |i| i.bound),
-        stats: run.stats,
-    };
-    let list = run
-        .improvements
-        .iter()
-        .map(|imp| ImprovementReport {
-            eps: imp.eps,
-            cost: imp.cost,
-            bound: imp.bound,
-            seconds: imp.seconds,
-            expansions: imp.expansions,
-        })
-        .collect();
-    Ok((outcome, list))
-}
-
 fn cell_text(p: &PointReport) -> String {
     match (p.cost, p.bound) {
         (Some(c), Some(b)) => format!("{c:.1}/{b:.2}"),
@@ -575,7 +525,7 @@ fn print_text(r: &ProfileReport) -> Result<(), CliError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use adfa_search_core::{SearchSpace, dijkstra, path_cost};
+    use adfa_search_core::dijkstra;
 
     /// A 40 × 30 map with a wall across the middle (a gap at the bottom) and scattered
     /// blocks.
@@ -740,42 +690,5 @@ mod tests {
             dijkstra_cost(&space2, start, goal)
         });
         check(&r, before, after);
-    }
-
-    #[test]
-    fn adstar_plan_is_optimal_without_a_limit() {
-        let (grid, start, goal, _, _) = query();
-        let space = GridSpace::new(&grid, Connectivity::Four, MoveCosts::unit());
-        let mut path = Vec::new();
-        let (o, list) = adstar_plan(
-            &space,
-            start,
-            goal,
-            &EpsList::paper(),
-            &Budget::unlimited(),
-            &mut path,
-        )
-        .unwrap();
-        let opt = dijkstra_cost(&space, start, goal).unwrap();
-        assert_eq!(o.status, SearchStatus::Found);
-        assert!((o.cost.unwrap() - opt).abs() < 1e-9 && o.bound == 1.0);
-        assert_eq!(path.first(), Some(&start));
-        assert_eq!(o.reached, Some(goal));
-        assert!((path_cost(&space, &path).unwrap() - opt).abs() < 1e-9);
-        assert!(path.iter().all(|&c| space.is_valid_node(c)));
-        let bounds: Vec<f64> = list.iter().map(|i| i.bound).collect();
-        assert_eq!(bounds, [2.5, 1.5, 1.0]);
-        // Out of expansions at once: no path, nothing proven.
-        let (o, list) = adstar_plan(
-            &space,
-            start,
-            goal,
-            &EpsList::paper(),
-            &Budget::unlimited().with_max_expansions(0),
-            &mut path,
-        )
-        .unwrap();
-        assert!(o.cost.is_none() && list.is_empty() && path.is_empty());
-        assert!(matches!(o.status, SearchStatus::BudgetExhausted(_)));
     }
 }
