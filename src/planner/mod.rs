@@ -163,6 +163,19 @@ pub enum PlannerError {
         /// Why.
         why: &'static str,
     },
+    /// A [`Cell`] that is not one of this map's (e.g. a cell of another, larger map handed
+    /// to [`GridPlanner::update_at`]).
+    #[error("{what} cell index {index} is outside this {width}x{height} map")]
+    ForeignCell {
+        /// `robot`.
+        what: &'static str,
+        /// The cell's index ([`Cell::index`]).
+        index: usize,
+        /// Columns of this map.
+        width: u32,
+        /// Rows of this map.
+        height: u32,
+    },
     /// `update` before `plan`.
     #[error("update called before plan: there is no goal yet")]
     NotPlanned,
@@ -385,17 +398,18 @@ impl GridPlanner {
     /// [`GridPlanner::path`]).
     ///
     /// # Errors
-    /// As [`GridPlanner::update`].
+    /// As [`GridPlanner::update`]; [`PlannerError::ForeignCell`] for a cell that is not one
+    /// of this map's.
     pub fn update_at(&mut self, robot: Cell) -> Result<ReplanOutcome<Cell, f64>, PlannerError> {
         if self.goal.is_none() {
             return Err(PlannerError::NotPlanned);
         }
         if !self.grid.contains(robot) {
-            return Err(PlannerError::InvalidCell {
+            return Err(PlannerError::ForeignCell {
                 what: "robot",
-                x: 0,
-                y: 0,
-                why: "is not a cell of this map",
+                index: robot.index(),
+                width: self.grid.width(),
+                height: self.grid.height(),
             });
         }
         self.pending.sort_unstable_by_key(|c| c.index());

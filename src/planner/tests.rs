@@ -340,3 +340,62 @@ fn layer_costs_and_first_solution_options() {
         );
     }
 }
+
+/// A cell of another (larger) map handed to `update_at` is named by its index and this
+/// map's size, not as a made-up position.
+#[test]
+fn a_cell_of_another_map_is_a_foreign_cell() {
+    let small = GridMap::new(10, 10).unwrap();
+    let big = GridMap::new(100, 100).unwrap();
+    let far = big.cell(90, 90).unwrap();
+    assert!(!small.contains(far));
+    let mut p = GridPlanner::new(small, Algorithm::Da, PlannerOptions::default()).unwrap();
+    p.plan((1, 1), (8, 8)).unwrap();
+    let e = p.update_at(far).unwrap_err();
+    assert_eq!(
+        e,
+        PlannerError::ForeignCell {
+            what: "robot",
+            index: far.index(),
+            width: 10,
+            height: 10,
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        format!("robot cell index {} is outside this 10x10 map", far.index())
+    );
+    // The planner is unharmed: an update from one of its own cells still works.
+    let own = p.path()[1];
+    assert!(p.update_at(own).unwrap().solution().is_some());
+}
+
+/// AD* on a 4-connected grid, run down its whole schedule: the optimum Dijkstra finds, on a
+/// valid path; and the planner shows the level it searches (for drawing) only when it has one.
+#[test]
+fn adstar_four_connected_plan_anytime_is_optimal() {
+    let mut grid = random_grid(50, 30, 11, 15);
+    grid.set_free(1, 1, true).unwrap();
+    grid.set_free(48, 28, true).unwrap();
+    let options = PlannerOptions {
+        connectivity: Connectivity::Four,
+        ..PlannerOptions::default()
+    };
+    let mut p = GridPlanner::new(grid.clone(), Algorithm::Adstar, options).unwrap();
+    let out = p.plan_anytime((1, 1), (48, 28)).unwrap();
+    let space = GridSpace::new(&grid, Connectivity::Four, MoveCosts::unit());
+    let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(48, 28).unwrap());
+    let opt = dijkstra(&space, s, g)
+        .unwrap()
+        .path
+        .expect("this map has a path");
+    assert_eq!(out.bound, 1.0);
+    assert!(costs_agree(out.cost.unwrap(), opt.cost, 1e-9));
+    let walked = path_cost(&space, p.path()).unwrap();
+    assert!(costs_agree(walked, opt.cost, 1e-9));
+    assert_eq!((p.path()[0], *p.path().last().unwrap()), (s, g));
+    assert!(out.stats.expanded >= p.improvements()[2].expansions);
+    assert!(p.level().is_none());
+    let fa = GridPlanner::new(grid, Algorithm::Fa, PlannerOptions::default()).unwrap();
+    assert!(fa.level().is_some());
+}
