@@ -702,15 +702,60 @@ fn run_planner(
     for (p, what) in [(start, "start"), (goal, "goal")] {
         let cell = planner.grid().cell(p.0, p.1);
         if footprint && !cell.is_some_and(|c| planner.is_free_for_body(c)) {
-            return Err(CliError::new(format!(
-                "{what} ({},{}) is within the body's inscribed radius of an obstacle",
-                p.0, p.1
-            )));
+            return Err(too_close(what, p));
         }
     }
     let setup = started.elapsed().as_secs_f64();
     let out = planner.plan_anytime(xy(start), xy(goal)).map_err(err)?;
     Ok((planner, out, setup))
+}
+
+/// The error of a start or goal within the body's inscribed radius of an obstacle.
+fn too_close(what: &str, (x, y): (i64, i64)) -> CliError {
+    CliError::new(format!(
+        "{what} ({x},{y}) is within the body's inscribed radius of an obstacle"
+    ))
+}
+
+/// Whether the body (inscribed radius `r` cells) may stand at `xy` as far as a look at the
+/// cells around it tells: [`holds_disc`], and with the paper's level (`paper`) not walled in
+/// on four sides by cells that cannot hold it (the level blocks such pockets). When it says
+/// no, the planner's layer refuses the cell too.
+fn holds_body(grid: &GridMap, (x, y): (i64, i64), r: f64, paper: bool) -> bool {
+    let blocked = |p: (i64, i64)| !grid.is_free_xy(p.0, p.1) || !holds_disc(grid, p, r);
+    if blocked((x, y)) {
+        return false;
+    }
+    !(paper
+        && [(x - 1, y), (x + 1, y), (x, y - 1), (x, y + 1)]
+            .into_iter()
+            .all(blocked))
+}
+
+/// Whether a disc of radius `r` cells centred on cell `xy` stays clear of every obstacle
+/// cell and of the map's edge: the planner's dilation test (a cell is blocked when its
+/// centre is closer than `r` to the nearest point of an obstacle cell, computed in `f32` as
+/// its distance field is), made on the cells within reach instead of the whole map. When it
+/// says no, every layer of the planner blocks the cell too.
+fn holds_disc(grid: &GridMap, (x, y): (i64, i64), r: f64) -> bool {
+    let reach = r.ceil() as i64 + 1;
+    let radius = r as f32;
+    for oy in y - reach..=y + reach {
+        for ox in x - reach..=x + reach {
+            if grid.is_free_xy(ox, oy) {
+                continue;
+            }
+            let hx = ((x - ox).abs() as f64 - 0.5).max(0.0);
+            let hy = ((y - oy).abs() as f64 - 0.5).max(0.0);
+            // Blocked by both the f32 test of the level and dilation and the f64 test of
+            // inflation: a refusal here is one every layer makes.
+            let d = hx.hypot(hy) as f32;
+            if d < radius && f64::from(d) < r {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 /// The report of one planner plan (the path fields are the caller's).
@@ -1022,6 +1067,14 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
         // The paper's FA*: a point on the map dilated by the inscribed radius, charged the
         // layer's costs whatever the algorithm (as the exact models are).
         let r = fp.inscribed_cells();
+        // Refuse a start or goal the body cannot hold before the planner builds its
+        // whole-map layer (distance field, dilation): a few cells around each tell.
+        let paper = args.layer == LayerChoice::Paper;
+        for (xy, what) in [(start_xy, "start"), (goal_xy, "goal")] {
+            if !holds_body(&grid, xy, r, paper) {
+                return Err(too_close(what, xy));
+            }
+        }
         let options = PlannerOptions {
             frame: frame_of(robot, Some(res)),
             body: Body::Footprint(fp),
@@ -1267,5 +1320,60 @@ fn print_text(r: &PlanReport) -> Result<(), CliError> {
                 None => Ok(()),
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use adfa_grid_maps::Dilation;
+    use adfa_search_core::NodeCost;
+
+    /// The local test agrees with the whole-map layers the planner builds (the dilation and
+    /// inflation; the paper's level refuses whatever it refuses), on random maps and radii,
+    /// map edges included.
+    #[test]
+    fn holds_disc_agrees_with_the_whole_map_layers() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let mut pockets = 0;
+        for round in 0..40 {
+            let (w, h) = (5 + (next() % 30) as u32, 5 + (next() % 30) as u32);
+            let mut grid = GridMap::new(w, h).unwrap();
+            for y in 0..h {
+                for x in 0..w {
+                    if next() % 100 < 8 {
+                        grid.set_free(i64::from(x), i64::from(y), false).unwrap();
+                    }
+                }
+            }
+            let r = [0.0, 0.5, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 1.0 / 0.3, 4.0][round % 10];
+            let dilation = Dilation::new(&grid, r).unwrap();
+            let level = ObstacleLevel::<f64>::new(&grid, LevelParams::unit(r)).unwrap();
+            let inflation =
+                Inflation::<f64>::new(&grid, InflationParams::new(r, r + 2.0, 1.5)).unwrap();
+            for c in grid.cells() {
+                if !grid.is_free(c) {
+                    continue;
+                }
+                let (x, y) = grid.xy(c);
+                let local = holds_disc(&grid, (i64::from(x), i64::from(y)), r);
+                // The dilation and inflation block by distance alone: the same answer. The
+                // level also blocks free pockets walled in on four sides (never a cell the
+                // local test refuses and it accepts).
+                assert_eq!(local, !dilation.is_blocked(c), "({x},{y}) r {r}, {w}x{h}");
+                assert_eq!(local, inflation.entry_cost(c).is_some(), "({x},{y}) r {r}");
+                if !holds_body(&grid, (i64::from(x), i64::from(y)), r, true) {
+                    assert!(level.entry_cost(c).is_none(), "({x},{y}) r {r}");
+                    pockets += usize::from(local);
+                }
+            }
+        }
+        assert!(pockets > 0, "no walled-in pocket was tested");
     }
 }
