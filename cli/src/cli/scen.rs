@@ -1,4 +1,11 @@
 //! `adfa scen`: run Moving AI (v1) and GPPC dynamic (v2) scenario files and check every cost.
+//!
+//! The algorithm names come from the registry ([`Algorithm`], [`SCEN_ALGOS`]), but the
+//! queries run on one kept search engine over the plain grid, not on
+//! [`GridPlanner`](adfa::planner::GridPlanner): scen measures static one-shot A*-family
+//! searches at full speed, and the planner's layered space costs more per expansion (the
+//! same 1,034,552 expansions on `arena2.map.scen --every 5`: 831.8 M instructions in the
+//! searches on the engine, 1,059.9 M on one planner per map, +27%).
 
 use super::args::parse_eps;
 use super::output::outln;
