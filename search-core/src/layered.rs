@@ -19,6 +19,14 @@ use crate::{Cost, DenseSpace, Predecessors, SearchSpace};
 pub trait NodeCost<N, C> {
     /// Extra cost of entering `node`, or `None` when it may not be entered.
     fn entry_cost(&self, node: N) -> Option<C>;
+
+    /// Whether every node costs nothing extra and none is impassable, so that a
+    /// [`Layered`] space may pass its inner space's edges through unchanged (checked once
+    /// per call, not per edge). `false` by default; a layer that can be empty says so here.
+    #[inline(always)]
+    fn costs_nothing(&self) -> bool {
+        false
+    }
 }
 
 impl<N, C, F: Fn(N) -> Option<C>> NodeCost<N, C> for F {
@@ -55,6 +63,9 @@ impl<S: SearchSpace, L: NodeCost<S::Node, S::Cost>> SearchSpace for Layered<S, L
     fn successors(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
         let first = out.len();
         self.inner.successors(node, out);
+        if self.layer.costs_nothing() {
+            return;
+        }
         let mut keep = first;
         for i in first..out.len() {
             let (m, c) = out[i];
@@ -72,6 +83,9 @@ impl<S: SearchSpace, L: NodeCost<S::Node, S::Cost>> SearchSpace for Layered<S, L
     fn successors_padded(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
         let first = out.len();
         self.inner.successors_padded(node, out);
+        if self.layer.costs_nothing() {
+            return;
+        }
         for e in &mut out[first..] {
             let (m, c) = *e;
             *e = match self.layer.entry_cost(m) {
@@ -82,6 +96,9 @@ impl<S: SearchSpace, L: NodeCost<S::Node, S::Cost>> SearchSpace for Layered<S, L
     }
 
     fn edge_cost(&self, from: Self::Node, to: Self::Node) -> Option<Self::Cost> {
+        if self.layer.costs_nothing() {
+            return self.inner.edge_cost(from, to);
+        }
         let extra = self.layer.entry_cost(to)?;
         Some(self.inner.edge_cost(from, to)?.add_saturating(extra))
     }
@@ -100,6 +117,9 @@ impl<S: DenseSpace, L: NodeCost<S::Node, S::Cost>> DenseSpace for Layered<S, L> 
 impl<S: Predecessors, L: NodeCost<S::Node, S::Cost>> Predecessors for Layered<S, L> {
     /// Edges entering `node` all pay `node`'s entry cost; none enter an impassable node.
     fn predecessors(&self, node: Self::Node, out: &mut Vec<(Self::Node, Self::Cost)>) {
+        if self.layer.costs_nothing() {
+            return self.inner.predecessors(node, out);
+        }
         let Some(extra) = self.layer.entry_cost(node) else {
             return;
         };

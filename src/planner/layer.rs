@@ -111,4 +111,9 @@ impl NodeCost<Cell, f64> for LayerCosts<'_> {
     fn entry_cost(&self, node: Cell) -> Option<f64> {
         self.layer.entry(node)
     }
+
+    #[inline(always)]
+    fn costs_nothing(&self) -> bool {
+        matches!(self.layer, Layer::Nothing)
+    }
 }

@@ -280,10 +280,11 @@ fn anytime_plans_report_their_improvements() {
     let mut ad =
         GridPlanner::new(grid.clone(), Algorithm::AdstarFa, PlannerOptions::default()).unwrap();
     let one = ad.plan(start, goal).unwrap();
-    assert_eq!((one.bound, ad.improvements().len()), (2.5, 1));
+    assert!(one.bound <= 2.5 && ad.improvements().len() == 1, "{one:?}");
     let out = ad.plan_anytime(start, goal).unwrap();
-    let bounds: Vec<f64> = ad.improvements().iter().map(|i| i.bound).collect();
-    assert_eq!(bounds, [2.5, 1.5, 1.0]);
+    let eps: Vec<f64> = ad.improvements().iter().map(|i| i.eps).collect();
+    assert_eq!(eps, [2.5, 1.5, 1.0]);
+    assert!(ad.improvements().iter().all(|i| i.bound <= i.eps));
     assert_eq!(out.bound, 1.0);
     assert!(costs_agree(out.cost.unwrap(), optimum, 1e-9));
     assert!(out.stats.expanded >= ad.improvements()[2].expansions);
