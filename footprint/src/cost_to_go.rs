@@ -26,7 +26,8 @@ struct Backward<C> {
     /// `2·generation` = seen (open) this generation, `2·generation + 1` = closed.
     stamp: Vec<u32>,
     generation: u32,
-    heap: BinaryHeap<Reverse<(u64, u32)>>,
+    /// Entries `key << 32 | cell index` (one integer comparison per heap step).
+    heap: BinaryHeap<Reverse<u128>>,
     goal: Option<Cell>,
     toward: Cell,
     forward: Vec<C>,
@@ -213,7 +214,7 @@ impl<C: Cost> LatticeCostToGo<C> {
                     b.g[gi] = C::zero();
                     b.stamp[gi] = 2 * generation;
                     let k = self.back_h(goal, start, space);
-                    b.heap.push(Reverse((k.key(), gi as u32)));
+                    b.heap.push(Reverse(heap_entry(k, gi)));
                 } else {
                     b.exhausted = true;
                 }
@@ -227,7 +228,11 @@ impl<C: Cost> LatticeCostToGo<C> {
             euclid: space.euclidean(goal),
             back: space.euclidean(toward),
             forward,
-            turn: space.costs().turn,
+            turn_action: if space.heading_step() > 1 {
+                space.costs().turn.times(space.heading_step() as u32)
+            } else {
+                space.costs().turn
+            },
             goal,
             valid: same_grid,
             leave: false,
@@ -235,7 +240,9 @@ impl<C: Cost> LatticeCostToGo<C> {
     }
 
     /// Euclidean distance from `c` to the backward target, scaled and floored like
-    /// [`LatticeEuclidean`] (consistent on the 2D graph).
+    /// [`LatticeEuclidean`] (consistent on the 2D graph). (The exact free-space cost of the
+    /// 16 moves, a maximum of 16 dual planes, is up to 2.7 % larger: measured, it saved 2 % of
+    /// the backward expansions on ost100d and cost 5 % more instructions in all.)
     fn back_h(&self, c: Cell, toward: Cell, space: &LatticeSpace<'_, C>) -> C {
         space.euclidean(toward).estimate(LatticePose {
             cell: c,
@@ -247,6 +254,13 @@ impl<C: Cost> LatticeCostToGo<C> {
     fn xy(&self, i: usize) -> (i64, i64) {
         ((i % self.stride) as i64 - 1, (i / self.stride) as i64 - 1)
     }
+}
+
+/// A backward heap entry: the priority's key above the cell index (indices fit 32 bits: the
+/// engine's node bound is below `u32::MAX` for every lattice it searches).
+#[inline(always)]
+fn heap_entry<C: Cost>(k: C, cell: usize) -> u128 {
+    (u128::from(k.key()) << 32) | cell as u128
 }
 
 #[inline(always)]
@@ -277,7 +291,8 @@ pub struct LatticeHeuristic<'h, 'a, C, L> {
     euclid: LatticeEuclidean<C>,
     back: LatticeEuclidean<C>,
     forward: [C; HEADINGS],
-    turn: C,
+    /// The cost of one turn action of the space (two steps of 22.5° in the 8-heading model).
+    turn_action: C,
     goal: Cell,
     valid: bool,
     leave: bool,
@@ -286,10 +301,26 @@ pub struct LatticeHeuristic<'h, 'a, C, L> {
 impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
     /// The 2D cost-to-go of `cell` (`None`: the goal cannot be reached from it in 2D, so not
     /// on the lattice either), resuming the backward search as far as needed.
+    #[inline]
     pub fn cost_to_go(&self, cell: Cell) -> Option<C> {
         if !self.valid {
             return Some(C::zero());
         }
+        {
+            // The common case, inlined: a closed cell.
+            let b = self.ctg.inner.borrow();
+            let i = cell.index();
+            let st = *b.stamp.get(i)?;
+            if st == 2 * b.generation + 1 {
+                return Some(b.g[i]);
+            }
+        }
+        self.resume(cell)
+    }
+
+    /// [`LatticeHeuristic::cost_to_go`] of a cell not closed yet: resumes the backward search.
+    #[inline(never)]
+    fn resume(&self, cell: Cell) -> Option<C> {
         let ctg = self.ctg;
         let mut guard = ctg.inner.borrow_mut();
         let b = &mut *guard;
@@ -306,10 +337,14 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
         }
         let grid = self.space.grid();
         let checker = self.space.checker();
+        let field = checker.field().raw();
         let stride = ctg.stride as isize;
+        let offsets: [isize; HEADINGS] =
+            core::array::from_fn(|h| PRIMITIVES[h].0 as isize + PRIMITIVES[h].1 as isize * stride);
         let back = &self.back;
-        while let Some(Reverse((_, vi))) = b.heap.pop() {
-            let v = vi as usize;
+        let open = 2 * b.generation;
+        while let Some(Reverse(entry)) = b.heap.pop() {
+            let v = (entry as u32) as usize;
             if b.stamp[v] == closed {
                 continue; // stale entry
             }
@@ -320,12 +355,15 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
             // Every 2D move into `v` pays `entry(v)` (`v` is enterable: it was pushed).
             let extra = self.layer.entry_cost(vc).unwrap_or_else(C::zero);
             let (vx, vy) = ctg.xy(v);
+            // The field counts the outside as obstacles: a cell at least 2.5 from every
+            // obstacle has all 16 neighbours (at most 2 cells per axis) on the map.
+            let interior = field[v] >= 2.5;
             for (h, &(dx, dy)) in PRIMITIVES.iter().enumerate() {
                 let (ux, uy) = (vx - i64::from(dx), vy - i64::from(dy));
-                if ux < 0 || uy < 0 || ux >= ctg.width || uy >= ctg.height {
+                if !interior && (ux < 0 || uy < 0 || ux >= ctg.width || uy >= ctg.height) {
                     continue;
                 }
-                let u = (v as isize - (dx as isize + dy as isize * stride)) as usize;
+                let u = (v as isize - offsets[h]) as usize;
                 let st = b.stamp[u];
                 if st == closed {
                     continue;
@@ -335,13 +373,13 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
                     continue;
                 }
                 let ng = gv.add_saturating(self.forward[h]).add_saturating(extra);
-                if st != 2 * b.generation || ng < b.g[u] {
+                if st != open || ng < b.g[u] {
                     b.g[u] = ng;
-                    b.stamp[u] = 2 * b.generation;
+                    b.stamp[u] = open;
                     // Padded coordinates of `u` are (ux + 1, uy + 1): no division.
                     let k =
                         ng.add_saturating(back.estimate_padded(ux as f64 + 1.0, uy as f64 + 1.0));
-                    b.heap.push(Reverse((k.key(), u as u32)));
+                    b.heap.push(Reverse(heap_entry(k, u)));
                 }
             }
             if v == i {
@@ -354,69 +392,106 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
 }
 
 impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
-    /// The heading-aware variant: `max(Euclidean, leave bound)` (see [`LatticeCostToGo`]), up to
-    /// 17 look-ups per estimate instead of one: fewer expansions (ost100d: 179 k against
-    /// 223 k) but, measured, slower per query than the default `max(Euclidean, h2d(cell))`.
+    /// The heading-aware variant: `max(Euclidean, leave bound)` (see [`LatticeCostToGo`]):
+    /// fewer expansions (the bench's three long ost100d queries: 657 k against 752 k) but
+    /// about six look-ups per estimate instead of one, measured 1.52 G instructions against
+    /// 1.07 G for the default `max(Euclidean, h2d(cell))` (`examples/lattice_query.rs` under
+    /// callgrind). Truncating the exit search after `K` turns (admissible and consistent,
+    /// with `turns(K + 1) + h2d(c)` for the rest) does not pay either: K = 0 expands 727 k for
+    /// 1.21 G instructions.
     pub fn heading_aware(mut self) -> Self {
         self.leave = true;
         self
     }
 
     /// The heading-aware bound (see [`LatticeCostToGo`]): the cheapest way to leave the cell
-    /// (`k` turns in place, each paying `turn + entry(c)`, then the forward move of the exit
-    /// heading, paying `forward + entry(c')`) plus the 2D cost-to-go of the cell left to.
+    /// (turns in place, each paying the space's turn cost plus `entry(c)`, then the forward
+    /// move of the exit heading, paying `forward + entry(c')`) plus the 2D cost-to-go of the
+    /// cell left to.
+    ///
+    /// Exits are tried by the number of turns they need, nearest first, and the search stops
+    /// once `turns(k) + h2d(c)` reaches the best found: every exit costs at least `h2d(c)`
+    /// after its turns (`h2d(c)` is the minimum over the exits, by the backward search's
+    /// Bellman equation). Typically two or four look-ups instead of sixteen, for the same
+    /// value.
     fn leave_bound(&self, node: LatticePose) -> Option<C> {
         let c = node.cell;
-        let i = c.index();
-        let (x, y) = self.ctg.xy(i);
-        let stride = self.ctg.stride as isize;
-        let turn_step = self
+        let here = self.cost_to_go(c)?;
+        if node.is_unheaded() {
+            // An unheaded start leaves along any heading without turning: the minimum over
+            // the exits is `h2d(c)` itself.
+            return Some(here);
+        }
+        // A turn of `k` sixteenths is `ceil(k / step)` turn actions of the space, each
+        // paying its turn cost and the cell's entry cost (`OnCell`).
+        let step = self.space.heading_step().max(1);
+        let per_turn = self
             .layer
             .entry_cost(c)
-            .map(|e| self.turn.add_saturating(e));
+            .map(|e| self.turn_action.add_saturating(e));
         let h0 = node.heading as usize % HEADINGS;
-        let mut best: Option<C> = None;
-        for (t, &(dx, dy)) in PRIMITIVES.iter().enumerate() {
-            let k = if node.is_unheaded() {
-                0 // an unheaded start leaves along any heading without turning
-            } else {
-                let k = (t + HEADINGS - h0) % HEADINGS;
-                k.min(HEADINGS - k) as u32
+        let i = c.index();
+        let at = Exits {
+            i,
+            xy: self.ctg.xy(i),
+            // The field counts the outside as obstacles: at 2.5 or more from every obstacle,
+            // all 16 neighbours (at most 2 cells per axis) are on the map.
+            interior: self.space.checker().field().raw()[i] >= 2.5,
+        };
+        let mut best = self.exit(&at, h0);
+        for k in 1..=HEADINGS / 2 {
+            let Some(per_turn) = per_turn else {
+                break; // the cell cannot be re-entered: no turns
             };
-            let turns = match (k, turn_step) {
-                (0, _) => C::zero(),
-                (_, Some(step)) => step.times(k),
-                (_, None) => continue,
-            };
-            if let Some(b) = best {
-                if turns >= b {
-                    continue;
+            let turns = per_turn.times(k.div_ceil(step) as u32);
+            if best.is_some_and(|b| turns.add_saturating(here) >= b) {
+                break;
+            }
+
+            for t in [(h0 + k) % HEADINGS, (h0 + HEADINGS - k) % HEADINGS] {
+                if let Some(a) = self.exit(&at, t) {
+                    let v = turns.add_saturating(a);
+                    if best.is_none_or(|b| v < b) {
+                        best = Some(v);
+                    }
                 }
-            }
-            let (nx, ny) = (x + i64::from(dx), y + i64::from(dy));
-            if nx < 0 || ny < 0 || nx >= self.ctg.width || ny >= self.ctg.height {
-                continue;
-            }
-            let n = Cell::from_index((i as isize + dx as isize + dy as isize * stride) as usize);
-            let Some(e) = self.layer.entry_cost(n) else {
-                continue;
-            };
-            if !may_use(self.space.grid(), self.space.checker(), n) {
-                continue;
-            }
-            let Some(rest) = self.cost_to_go(n) else {
-                continue;
-            };
-            let v = turns
-                .add_saturating(self.forward[t])
-                .add_saturating(e)
-                .add_saturating(rest);
-            if best.is_none_or(|b| v < b) {
-                best = Some(v);
+                if k == HEADINGS / 2 {
+                    break; // both sides name the same heading
+                }
             }
         }
         best
     }
+
+    /// The cost of leaving the cell by the forward move of heading `t` and going on in 2D:
+    /// `forward[t] + entry(c') + h2d(c')` for `c' = c + PRIMITIVES[t]`, `None` when `c'` is
+    /// off the map, unusable, not enterable or cannot reach the goal.
+    #[inline]
+    fn exit(&self, at: &Exits, t: usize) -> Option<C> {
+        let (dx, dy) = PRIMITIVES[t];
+        if !at.interior {
+            let (nx, ny) = (at.xy.0 + i64::from(dx), at.xy.1 + i64::from(dy));
+            if nx < 0 || ny < 0 || nx >= self.ctg.width || ny >= self.ctg.height {
+                return None;
+            }
+        }
+        let stride = self.ctg.stride as isize;
+        let n = Cell::from_index((at.i as isize + dx as isize + dy as isize * stride) as usize);
+        let e = self.layer.entry_cost(n)?;
+        if !may_use(self.space.grid(), self.space.checker(), n) {
+            return None;
+        }
+        let rest = self.cost_to_go(n)?;
+        Some(self.forward[t].add_saturating(e).add_saturating(rest))
+    }
+}
+
+/// The cell a leave bound starts from: padded index, map coordinates, and whether every
+/// neighbour is on the map.
+struct Exits {
+    i: usize,
+    xy: (i64, i64),
+    interior: bool,
 }
 
 impl<C: Cost, L: NodeCost<Cell, C>> Heuristic<LatticePose, C> for LatticeHeuristic<'_, '_, C, L> {
@@ -428,22 +503,16 @@ impl<C: Cost, L: NodeCost<Cell, C>> Heuristic<LatticePose, C> for LatticeHeurist
         if !self.valid {
             return self.euclid.estimate(node);
         }
-        let e = self.euclid.estimate(node);
-        let Some(here) = self.cost_to_go(node.cell) else {
-            return C::max_value();
+        // Both bounds dominate the Euclidean one, so the maximum with it is the bound itself:
+        // every 2D move costs at least `scale` times its length (the scale is the cheapest
+        // forward cost per cell), so `h2d(c) ≥ scale·|c − goal|` (triangle inequality), and
+        // the leave bound is `h2d` of a neighbour plus at least the 2D move there, so
+        // `≥ h2d(c)`. (A cell without a way out has no 2D cost-to-go either.)
+        let bound = if self.leave {
+            self.leave_bound(node)
+        } else {
+            self.cost_to_go(node.cell)
         };
-        if !self.leave {
-            return if here > e { here } else { e };
-        }
-        match self.leave_bound(node) {
-            Some(d) => {
-                if d > e {
-                    d
-                } else {
-                    e
-                }
-            }
-            None => C::max_value(),
-        }
+        bound.unwrap_or_else(C::max_value)
     }
 }

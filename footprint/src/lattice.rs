@@ -130,8 +130,10 @@ impl<C: Cost> LatticeEuclidean<C> {
         // (as accurate as `hypot`, which costs ~5% of a long cost-to-go query in libm).
         let (dx, dy) = (x - self.gx, y - self.gy);
         let d = (dx * dx + dy * dy).sqrt() * self.scale;
-        // Integer costs round to nearest in `from_f64`: floor first to stay admissible.
-        let d = if self.integral { d.floor() } else { d };
+        // Integer costs round to nearest in `from_f64`: floor first to stay admissible. `d`
+        // is ≥ 0, so truncation is the floor; `f64::floor` is a libm call on baseline x86-64
+        // that LLVM hoists out of the branch (it is pure), paid by float costs too.
+        let d = if self.integral { (d as u64) as f64 } else { d };
         C::from_f64(d).unwrap_or_else(C::zero)
     }
 }
@@ -140,14 +142,7 @@ impl<C: Cost> Heuristic<LatticePose, C> for LatticeEuclidean<C> {
     #[inline]
     fn estimate(&self, node: LatticePose) -> C {
         let i = node.cell.index();
-        let (x, y) = ((i % self.stride) as f64, (i / self.stride) as f64);
-        // Integral coordinates: the sum of squares is exact, so `sqrt` is correctly rounded
-        // (as accurate as `hypot`, which costs ~5% of a long cost-to-go query in libm).
-        let (dx, dy) = (x - self.gx, y - self.gy);
-        let d = (dx * dx + dy * dy).sqrt() * self.scale;
-        // Integer costs round to nearest in `from_f64`: floor first to stay admissible.
-        let d = if self.integral { d.floor() } else { d };
-        C::from_f64(d).unwrap_or_else(C::zero)
+        self.estimate_padded((i % self.stride) as f64, (i / self.stride) as f64)
     }
 }
 
@@ -319,6 +314,12 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
     fn forward_target(&self, from: Cell, h: usize) -> Option<Cell> {
         let s = self.grid.stride();
         let i = from.index();
+        // The checker's field counts the map's outside as obstacles (border cells hold 0), so
+        // a cell at least 2.5 from every obstacle is at least 2 cells inside the map: every
+        // primitive (at most 2 cells per axis) stays on it, and no division is needed.
+        if self.checker.field().raw().get(i).is_some_and(|&d| d >= 2.5) {
+            return Some(Cell::from_index((i as isize + self.deltas[h]) as usize));
+        }
         let (px, py) = ((i % s) as i64, (i / s) as i64);
         let (dx, dy) = PRIMITIVES[h];
         let (nx, ny) = (px + i64::from(dx), py + i64::from(dy));

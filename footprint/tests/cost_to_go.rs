@@ -283,3 +283,85 @@ fn unreachable_goal_and_reset_after_map_change() {
     assert_eq!(r.path.map(|p| p.cost), want.path.map(|p| p.cost));
     assert!(space.is_valid_node(start));
 }
+
+#[test]
+fn heading_aware_is_admissible_and_consistent_in_both_lattice_models() {
+    // The heading-aware bound (turns to the exit heading, then the 2D cost-to-go) against the
+    // exact lattice cost (Dijkstra) at sampled poses, and h(n) ≤ c(n, m) + h(m) on every edge
+    // out of them, with the FA* level as the cost layer: on the 16-heading lattice and on the
+    // 8-heading model with checked turns and unheaded starts (whose turn action is two steps
+    // of 22.5° paying the cell's entry cost once).
+    let mut rng = Rng(57);
+    let (mut checked, mut edges) = (0, 0);
+    for fp in [
+        Footprint::new(0.5, 0.3, 0.1).unwrap(),
+        Footprint::new(0.3, 0.2, 0.1)
+            .unwrap()
+            .with_offset(-0.05, 0.03)
+            .unwrap(),
+    ] {
+        for eight in [false, true] {
+            for _ in 0..3 {
+                let grid = walled(&mut rng, 36, 26);
+                let pc = PoseChecker::new(&grid, &fp).unwrap();
+                let level = ObstacleLevel::<u32>::paper(&grid, fp.inscribed_cells()).unwrap();
+                let space = if eight {
+                    LatticeSpace::eight_headings(&grid, &pc, LatticeCosts::paper(2))
+                        .unwrap()
+                        .with_unheaded_starts()
+                } else {
+                    LatticeSpace::new(&grid, &pc, LatticeCosts::paper(2)).unwrap()
+                };
+                let layered = Layered::new(space, LevelRef(&level));
+                let mut ps = poses(&space, &grid);
+                if ps.len() < 2 {
+                    continue;
+                }
+                if eight {
+                    let cells: Vec<Cell> = ps.iter().map(|p| p.cell).collect();
+                    ps.extend(cells.into_iter().map(LatticePose::unheaded));
+                }
+                let g = ps[rng.below(ps.len() as u64) as usize].cell;
+                let ctg = LatticeCostToGo::new(&grid);
+                let h = ctg
+                    .heuristic(&space, LevelRef(&level), g, ps[0].cell)
+                    .heading_aware();
+                let plain_ctg = LatticeCostToGo::new(&grid);
+                let plain = plain_ctg.heuristic(&space, LevelRef(&level), g, ps[0].cell);
+                let mut engine = Engine::new();
+                let mut succ = Vec::new();
+                for _ in 0..25 {
+                    let p = ps[rng.below(ps.len() as u64) as usize];
+                    let truth = engine
+                        .search(
+                            &layered,
+                            p,
+                            &CellGoal(g),
+                            &ZeroHeuristic,
+                            &SearchParams::astar(),
+                        )
+                        .unwrap();
+                    let est = h.estimate(p);
+                    let Some(path) = truth.path else { continue };
+                    assert!(est <= path.cost, "h {est} > cost {} at {p:?}", path.cost);
+                    assert!(est >= plain.estimate(p), "below the plain bound at {p:?}");
+                    checked += 1;
+                    succ.clear();
+                    layered.successors(p, &mut succ);
+                    for &(m, c) in &succ {
+                        let hm = h.estimate(m);
+                        assert!(
+                            est <= c.saturating_add(hm),
+                            "inconsistent: h({p:?}) = {est} > {c} + h({m:?}) = {hm}"
+                        );
+                        edges += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        checked >= 80 && edges >= 150,
+        "{checked} poses, {edges} edges"
+    );
+}
