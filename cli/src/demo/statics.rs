@@ -2,10 +2,13 @@
 //! ADFA* (ARA* over the FA* level), with the pictures of Fig. 2/9 and Fig. 6.
 
 use super::DemoError;
-use adfa_footprint::{Footprint, FootprintGrid, PoseChecker};
+use adfa_footprint::{
+    CellGoal, Footprint, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, OnCell,
+    PoseChecker,
+};
 use adfa_grid_maps::render::Marker;
 use adfa_grid_maps::{
-    Cell, GridMap, GridSpace, LevelParams, MoveCosts, ObstacleLevel, Octile, SvgMap, min_clearance,
+    Cell, GridMap, GridSpace, LevelParams, ObstacleLevel, Octile, SvgMap, min_clearance,
 };
 use adfa_search_core::{
     AnytimeConfig, AnytimeSearch, AraStar, DenseSpace, Engine, EpsList, Goal, Heuristic, Layered,
@@ -63,7 +66,8 @@ pub struct StaticRow {
     pub algo: String,
     /// Path length through the cell centres in metres.
     pub length_m: Option<f64>,
-    /// Path cost on the algorithm's own space (moves 1 / √2 plus level costs).
+    /// Path cost on the algorithm's own space (moves 1 / √2 plus level costs; the exact
+    /// footprint model adds 0.25 per 22.5° turned in place).
     pub cost: Option<f64>,
     /// Moves.
     pub steps: usize,
@@ -75,6 +79,11 @@ pub struct StaticRow {
     pub bound: Option<f64>,
     /// Smallest distance from a path cell centre to an obstacle, in metres.
     pub min_clearance_m: Option<f64>,
+    /// The footprint model's path as lattice poses `(x, y, heading)` (heading 0..16 as
+    /// [`PRIMITIVES`](adfa_footprint::PRIMITIVES); a turn in place repeats the cell), so its
+    /// whole motion can be checked; empty for the point models. Not in the JSON.
+    #[serde(skip)]
+    pub poses: Vec<(u32, u32, u8)>,
 }
 
 /// One improvement of ADFA* on the static query.
@@ -134,6 +143,7 @@ fn row(
         seconds: o.stats.elapsed.as_secs_f64(),
         bound: found.then_some(o.bound),
         min_clearance_m: found.then(|| min_clearance(grid, path, resolution)),
+        poses: Vec::new(),
     }
 }
 
@@ -198,31 +208,65 @@ pub(crate) fn run(grid: &GridMap, fa: &FaSetup) -> Result<Statics, DemoError> {
         rows.push(r);
     }
     eps_paths.push((1.0, rows[1].clone(), fa_path.clone()));
-    // Footprint-exact A*: the rectangle checked at every move's heading, plus the level.
+    // Footprint-exact A*: the model of `plan --body exact` (the 8 grid headings, the
+    // rectangle checked along every move and across every turn in place, 0.25 per 22.5° of
+    // turn, any start heading), plus the level; the lattice cost-to-go as the heuristic.
     let checker =
         PoseChecker::new(grid, &fa.footprint).map_err(|e| DemoError::Setup(e.to_string()))?;
-    let fgrid = FootprintGrid::new(grid, &checker, MoveCosts::unit())
-        .map_err(|e| DemoError::Setup(e.to_string()))?;
-    let exact_space = Layered::new(fgrid, &fa.level);
-    if !exact_space.is_valid_node(start) {
+    let exact = LatticeSpace::eight_headings(grid, &checker, LatticeCosts::unit(0.25))
+        .map_err(|e| DemoError::Setup(e.to_string()))?
+        .with_unheaded_starts();
+    let exact_space = Layered::new(exact, OnCell(&fa.level));
+    let s = LatticePose::unheaded(start);
+    if !exact_space.is_valid_node(s) {
         return Err(DemoError::Setup(
             "the body collides at the demo start".into(),
         ));
     }
-    let (o, exact_path) = plan(
+    let ctg = LatticeCostToGo::new(grid);
+    let exact_h = ctg.heuristic(&exact, &fa.level, goal, start);
+    let mut poses = Vec::new();
+    let o = Engine::new().search_into(
         &exact_space,
-        start,
-        &Target(goal),
-        &fgrid.octile(goal),
+        s,
+        &CellGoal(goal),
+        &exact_h,
         &astar,
+        &mut poses,
+        &mut (),
     )?;
-    rows.push(row(
-        grid,
-        fa.resolution,
-        "A* (exact footprint)",
-        &o,
-        &exact_path,
-    ));
+    // Turns in place repeat a cell: the path drawn and measured is the cells visited.
+    let mut exact_path: Vec<Cell> = poses.iter().map(|p| p.cell).collect();
+    exact_path.dedup();
+    let found = o.status.is_found();
+    rows.push(StaticRow {
+        algo: "A* (exact footprint)".into(),
+        length_m: found.then(|| length_m(grid, fa.resolution, &exact_path)),
+        cost: if found { o.cost } else { None },
+        steps: if found {
+            exact_path.len().saturating_sub(1)
+        } else {
+            0
+        },
+        expansions: o.stats.expanded,
+        seconds: o.stats.elapsed.as_secs_f64(),
+        bound: found.then_some(o.bound),
+        min_clearance_m: found.then(|| min_clearance(grid, &exact_path, fa.resolution)),
+        // The unheaded start stands at the heading of its first move.
+        poses: poses
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let h = if p.is_unheaded() {
+                    poses.get(i + 1).map_or(0, |n| n.heading)
+                } else {
+                    p.heading
+                };
+                let (x, y) = grid.xy(p.cell);
+                (x, y, h)
+            })
+            .collect(),
+    });
     // ADFA* on one query: ARA* over the FA* space, ε = 2.5, 1.5, 1.
     let mut ara = AraStar::new(AnytimeConfig::new(EpsList::paper()));
     let mut path = Vec::new();
