@@ -1,29 +1,25 @@
-//! Would a curvature pass pay? Plans the bench's long ost100d and arena2 queries on the lattice
-//! (cost-to-go heuristic), smooths them with [`PathSmoother`] (body-checked shortcuts, the
-//! inscribed radius as minimum clearance), then rounds each corner of the smoothed polyline
-//! with the largest circular arc (tangent to both segments, radius at most `R_MAX` m, halving
-//! down to one cell) whose motion stays free: body poses sampled along the arc at most 0.05
-//! cells and 0.01 rad apart, each tested exactly ([`CollisionChecker::collides`]), and the
-//! reference point keeping the clearance. It prints, per path, the length, the turns in place
-//! left, and the largest heading change per metre of driving (the arcs' 1/r; turns in place
-//! are infinite).
+//! Does the curvature pass pay? Plans the bench's long ost100d and arena2 queries on the
+//! lattice (cost-to-go heuristic), smooths them with [`PathSmoother`] (body-checked shortcuts,
+//! the inscribed radius as minimum clearance), then rounds the corners with
+//! [`PathSmoother::round_corners`] (body-checked arcs of radius up to `R_MAX` m). It prints,
+//! per path, the length, the turns in place left, the largest heading change per metre of
+//! driving (the tightest arc's 1/r; a turn in place is infinite) and the clearance.
 //!
 //! ```text
 //! ADFA_BENCH_DATA=/work/shared/benchmarks/movingai \
 //!     cargo run --release -p adfa-footprint --example round_corners
 //! ```
-//! (Sampled, so a measurement, not a checked planner: the sweep between samples is not
-//! covered as [`PathSmoother`]'s checks are.)
 //!
 //! Measured (2026-12-22): every corner of the five smoothed paths takes a free arc (39/39,
 //! 36/36, 38/38 on ost100d, 7/7 and 17/17 on arena2), so no turn in place is left; the paths
-//! get 0.1–0.7 % shorter (ost100d −0.12 to −0.16 m of ~109 m, arena2 −0.02 and −0.06 m of
-//! ~8.6 m); the tightest arc has radius 0.12–0.25 m (4–8 rad/m), the median 1 m on
-//! ost100d but 0.12–0.25 m on arena2's tighter corridors.
+//! get 0.1–0.7 % shorter (ost100d −0.12 to −0.15 m of ~109 m, arena2 −0.02 and −0.06 m of
+//! ~8.6 m); the tightest arc has radius 0.12–0.25 m (4–8 rad/m), the median 1 m (the
+//! largest tried) on ost100d but 0.12–0.25 m in arena2's tighter corridors; the clearance
+//! stays the smoothed path's.
 
 use adfa_footprint::{
-    CellGoal, CollisionChecker, Footprint, HEADINGS, LatticeCostToGo, LatticeCosts, LatticePose,
-    LatticeSpace, NoLayer, PathSmoother, PoseChecker, SmoothPose, heading_angle,
+    CellGoal, Footprint, HEADINGS, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace,
+    NoLayer, PathPiece, PathSmoother, PoseChecker, heading_angle,
 };
 use adfa_grid_maps::{Cell, Dilation, GridMap, GridSpace, Octile};
 use adfa_search_core::{Engine, SearchParams, Target};
@@ -111,100 +107,6 @@ fn start_pose(grid: &GridMap, pc: &PoseChecker, s: Cell, g: Cell) -> Option<Latt
         })
 }
 
-fn angle_diff(a: f64, b: f64) -> f64 {
-    let mut d = (b - a).rem_euclid(std::f64::consts::TAU);
-    if d > std::f64::consts::PI {
-        d -= std::f64::consts::TAU;
-    }
-    d
-}
-
-/// The rounded path's figures.
-#[derive(Debug, Default)]
-struct Rounded {
-    length: f64,
-    corners: usize,
-    rounded: usize,
-    /// Largest heading change per cell driven (1/r of the tightest arc).
-    max_curvature: f64,
-    min_radius: f64,
-    /// Radii of the rounded corners (cells).
-    radii: Vec<f64>,
-}
-
-/// Rounds the corners of `poses` (a smoothed polyline, cells).
-#[allow(clippy::needless_range_loop)] // corner `k` reads its two segments and `pts[k]`
-fn round(
-    grid: &GridMap,
-    pc: &PoseChecker,
-    geo: &CollisionChecker,
-    poses: &[SmoothPose],
-    r_max: f64,
-    clearance: f64,
-) -> Rounded {
-    let pts: Vec<(f64, f64)> = poses.iter().map(|p| (p.x, p.y)).collect();
-    let seg = |k: usize| {
-        let (p, q) = (pts[k], pts[k + 1]);
-        let (dx, dy) = (q.0 - p.0, q.1 - p.1);
-        let len = dx.hypot(dy);
-        (len, dy.atan2(dx))
-    };
-    let free = |x: f64, y: f64, th: f64| {
-        let Some(c) = grid.cell(x.round() as i64, y.round() as i64) else {
-            return false;
-        };
-        !geo.collides(x, y, th) && f64::from(pc.field().distance(c)) >= clearance
-    };
-    let mut out = Rounded {
-        min_radius: f64::INFINITY,
-        ..Rounded::default()
-    };
-    let mut length: f64 = (0..pts.len().saturating_sub(1)).map(|k| seg(k).0).sum();
-    for k in 1..pts.len().saturating_sub(1) {
-        let ((l_in, a), (l_out, b)) = (seg(k - 1), seg(k));
-        let phi = angle_diff(a, b);
-        if phi.abs() < 1e-9 {
-            continue;
-        }
-        out.corners += 1;
-        if phi.abs() > 170f64.to_radians() {
-            continue; // a U-turn: stays a turn in place
-        }
-        let sigma = phi.signum();
-        let half = (phi.abs() / 2.0).tan();
-        let mut r = r_max;
-        while r >= 1.0 {
-            let t = r * half;
-            if t <= 0.5 * l_in && t <= 0.5 * l_out {
-                let p = pts[k];
-                let start = (p.0 - a.cos() * t, p.1 - a.sin() * t);
-                let c = (
-                    start.0 + sigma * r * (-a.sin()),
-                    start.1 + sigma * r * a.cos(),
-                );
-                let n = ((r * phi.abs() / 0.05).max(phi.abs() / 0.01)).ceil() as usize;
-                let ok = (0..=n).all(|j| {
-                    let th = a + phi * j as f64 / n as f64;
-                    let (x, y) = (c.0 + sigma * r * th.sin(), c.1 - sigma * r * th.cos());
-                    free(x, y, th)
-                });
-                if ok {
-                    // The two tangent pieces (2t) become the arc (r·|φ|).
-                    length += r * phi.abs() - 2.0 * t;
-                    out.rounded += 1;
-                    out.max_curvature = out.max_curvature.max(1.0 / r);
-                    out.min_radius = out.min_radius.min(r);
-                    out.radii.push(r);
-                    break;
-                }
-            }
-            r /= 2.0;
-        }
-    }
-    out.length = length;
-    out
-}
-
 fn main() {
     let cases: [(&str, Footprint, &[XyQuery]); 2] = [
         ("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[]),
@@ -221,7 +123,6 @@ fn main() {
         };
         let res = fp.resolution();
         let pc = PoseChecker::new(&grid, &fp).unwrap();
-        let geo = CollisionChecker::new(&grid, &fp).unwrap();
         let lattice = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
         let ctg = LatticeCostToGo::<f64>::new(&grid);
         for (s, g) in queries(&grid, &pc, &fp, &all, extra) {
@@ -238,44 +139,46 @@ fn main() {
             };
             let cells: Vec<Cell> = path.nodes.iter().map(|p| p.cell).collect();
             let clearance = fp.inscribed_cells();
-            let sm = match PathSmoother::new(&grid, &pc)
-                .with_min_clearance(clearance)
-                .smooth(&cells)
-            {
+            let smoother = PathSmoother::new(&grid, &pc).with_min_clearance(clearance);
+            let sm = match smoother.smooth(&cells) {
                 Ok(sm) => sm,
                 Err(e) => {
                     println!("{name}: smoothing refused: {e}");
                     continue;
                 }
             };
-            // The tightest radius the arcs could use and keep clearance: any; the clearance
-            // rule is the smoother's (inscribed radius) where the polyline already keeps it.
-            let keep = clearance.min(sm.min_clearance);
-            let mut rd = round(&grid, &pc, &geo, &sm.poses, R_MAX / res, keep);
-            rd.radii.sort_by(f64::total_cmp);
-            let median = rd.radii.get(rd.radii.len() / 2).map_or(0.0, |r| r * res);
-            let at_max = rd
-                .radii
+            let rd = smoother.round_corners(&sm, R_MAX / res);
+            let mut radii: Vec<f64> = rd
+                .pieces
                 .iter()
-                .filter(|&&r| r * res >= R_MAX - 1e-9)
-                .count();
+                .filter_map(|p| match p {
+                    PathPiece::Arc { radius, .. } => Some(radius * res),
+                    _ => None,
+                })
+                .collect();
+            radii.sort_by(f64::total_cmp);
+            let median = radii.get(radii.len() / 2).copied().unwrap_or(0.0);
+            let at_max = radii.iter().filter(|&&r| r >= R_MAX - 1e-9).count();
             println!(
-                "{name} {:?}->{:?}: smoothed {:.2} m, {} turns in place | rounded {:.2} m ({:+.3} m), \
-                 {}/{} corners rounded, {} turns in place left, max heading change {:.2} rad/m \
-                 (min radius {:.2} m, median {:.2} m, {} at {R_MAX} m)",
+                "{name} {:?}->{:?}: smoothed {:.2} m, {} turns in place, clearance {:.2} m | \
+                 rounded {:.2} m ({:+.3} m), {}/{} corners rounded, {} turns in place left, \
+                 max heading change {:.2} rad/m (min radius {:.2} m, median {:.2} m, {} at \
+                 {R_MAX} m), clearance {:.2} m",
                 grid.xy(s),
                 grid.xy(g),
                 sm.length * res,
                 sm.turns,
+                sm.min_clearance * res,
                 rd.length * res,
                 (rd.length - sm.length) * res,
-                rd.rounded,
-                rd.corners,
-                rd.corners - rd.rounded,
+                rd.arcs,
+                sm.turns,
+                rd.turns_in_place,
                 rd.max_curvature / res,
-                rd.min_radius * res,
+                radii.first().copied().unwrap_or(0.0),
                 median,
                 at_max,
+                rd.min_clearance * res,
             );
         }
     }

@@ -24,6 +24,7 @@
 mod body;
 mod checker;
 mod cost_to_go;
+mod curvature;
 mod error;
 mod footprint;
 mod grid;
@@ -37,6 +38,7 @@ mod stencil;
 pub use body::CONTACT_TOLERANCE;
 pub use checker::{CollisionChecker, ObstacleIndex};
 pub use cost_to_go::{LatticeCostToGo, LatticeHeuristic, NoLayer};
+pub use curvature::{MIN_ARC_RADIUS, PathPiece, RoundedPath};
 pub use error::FootprintError;
 pub use footprint::Footprint;
 pub use grid::FootprintGrid;

@@ -99,7 +99,7 @@ fn heading(p: (f64, f64), q: (f64, f64)) -> f64 {
     (q.1 - p.1).atan2(q.0 - p.0)
 }
 
-fn angle_diff(a: f64, b: f64) -> f64 {
+pub(crate) fn angle_diff(a: f64, b: f64) -> f64 {
     let mut d = (b - a).rem_euclid(std::f64::consts::TAU);
     if d > std::f64::consts::PI {
         d -= std::f64::consts::TAU;
@@ -127,6 +127,18 @@ impl<'a> PathSmoother<'a> {
             0.0
         };
         self
+    }
+
+    pub(crate) fn min_clearance(&self) -> f64 {
+        self.min_clearance
+    }
+
+    pub(crate) fn checker(&self) -> &'a PoseChecker {
+        self.checker
+    }
+
+    pub(crate) fn grid(&self) -> &'a GridMap {
+        self.grid
     }
 
     fn point(&self, c: Cell) -> (f64, f64) {

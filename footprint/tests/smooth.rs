@@ -4,8 +4,8 @@
 mod common;
 
 use adfa_footprint::{
-    CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, PathSmoother,
-    PoseChecker, SmoothError, SmoothedPath,
+    CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, PathPiece,
+    PathSmoother, PoseChecker, RoundedPath, SmoothError, SmoothedPath,
 };
 use adfa_grid_maps::{GridMap, MoveCosts};
 use adfa_search_core::{Engine, SearchParams, SearchSpace, astar};
@@ -249,4 +249,136 @@ fn eight_heading_model_with_checked_turns_is_executable() {
     }
     assert!(found >= 15, "{found}");
     eprintln!("{found} paths, {dearer} dearer than the unchecked exact grid");
+}
+
+/// The oracle on a rounded path: lines every 1/50 cell, arcs every 1/50 cell of arc and at
+/// least 200 samples, turns in place every 1/200 of their angle; consecutive pieces join
+/// (same point; same heading where a line meets an arc). Returns the arcs' count.
+fn assert_rounded_free(grid: &GridMap, b: &Body, r: &RoundedPath) -> usize {
+    let mut arcs = 0;
+    let mut prev: Option<adfa_footprint::SmoothPose> = None;
+    for piece in &r.pieces {
+        let n = match piece {
+            PathPiece::Line { .. } => (piece.length() * 50.0).ceil().max(1.0) as usize,
+            PathPiece::Arc { .. } => {
+                arcs += 1;
+                ((piece.length() * 50.0).ceil() as usize).max(200)
+            }
+            PathPiece::Turn { .. } => 200,
+        };
+        let start = piece.pose_at(0.0);
+        if let Some(p) = prev {
+            assert!(
+                (p.x - start.x).hypot(p.y - start.y) < 1e-9,
+                "pieces do not join: {p:?} then {piece:?}"
+            );
+            if !matches!(piece, PathPiece::Turn { .. }) {
+                let d = (start.theta - p.theta).rem_euclid(std::f64::consts::TAU);
+                assert!(
+                    d.min(std::f64::consts::TAU - d) < 1e-9,
+                    "heading jumps at {piece:?}"
+                );
+            }
+        }
+        for j in 0..=n {
+            let q = piece.pose_at(j as f64 / n as f64);
+            assert!(
+                !collides(grid, b, q.x, q.y, q.theta, 2.0 * TOL),
+                "{piece:?} collides at {q:?}"
+            );
+        }
+        prev = Some(piece.pose_at(1.0));
+    }
+    arcs
+}
+
+#[test]
+fn rounded_corners_never_collide_and_are_never_longer() {
+    // The curvature pass on smoothed lattice paths of random maps, with and without a
+    // clearance: the whole motion is free by the oracle, the path is never longer than the
+    // smoothed one, ends where it does, and the clearance never drops below the smoothed
+    // path's (or the requested one).
+    let mut rng = Rng(43);
+    let fps = [
+        Footprint::new(0.5, 0.3, 0.1).unwrap(),
+        Footprint::new(0.6, 0.2, 0.1)
+            .unwrap()
+            .with_offset(0.1, 0.0)
+            .unwrap(),
+        Footprint::new(0.3, 0.1, 0.1).unwrap(),
+    ];
+    let (mut rounded, mut arcs, mut shorter, mut in_place, mut refused) = (0, 0, 0, 0, 0);
+    for fp in &fps {
+        for _ in 0..4 {
+            let grid = random_grid(&mut rng, 40, 30, 4);
+            let pc = PoseChecker::new(&grid, fp).unwrap();
+            let b = body_of(fp);
+            let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
+            let poses: Vec<LatticePose> = grid
+                .cells()
+                .flat_map(|c| lat.poses_at(c).collect::<Vec<_>>())
+                .collect();
+            if poses.len() < 2 {
+                continue;
+            }
+            for _ in 0..4 {
+                let s = poses[rng.below(poses.len() as u64) as usize];
+                let g = poses[rng.below(poses.len() as u64) as usize].cell;
+                let Some(p) = Engine::new()
+                    .search(
+                        &lat,
+                        s,
+                        &CellGoal(g),
+                        &lat.euclidean(g),
+                        &SearchParams::astar(),
+                    )
+                    .unwrap()
+                    .path
+                else {
+                    continue;
+                };
+                let cells: Vec<_> = p.nodes.iter().map(|q| q.cell).collect();
+                for clear in [0.0, fp.inscribed_cells()] {
+                    let sm = PathSmoother::new(&grid, &pc).with_min_clearance(clear);
+                    // (The greedy smoother can still refuse a lattice path: a shortcut's
+                    // arrival heading may leave the next raw turn blocked; not this pass.)
+                    let Ok(smoothed) = sm.smooth(&cells) else {
+                        refused += 1;
+                        continue;
+                    };
+                    for max_radius in [3.0, 12.0] {
+                        let r = sm.round_corners(&smoothed, max_radius);
+                        rounded += 1;
+                        let n = assert_rounded_free(&grid, &b, &r);
+                        assert_eq!(n, r.arcs);
+                        assert_eq!(r.arcs + r.turns_in_place, smoothed.turns, "{r:?}");
+                        assert!(r.length <= smoothed.length + 1e-9);
+                        assert!(
+                            r.min_clearance >= clear.min(smoothed.min_clearance) - 1e-9,
+                            "clearance {} < {}",
+                            r.min_clearance,
+                            clear.min(smoothed.min_clearance)
+                        );
+                        if let (Some(f), Some(l)) = (r.pieces.first(), r.pieces.last()) {
+                            let (a, z) = (f.pose_at(0.0), l.pose_at(1.0));
+                            let (p0, pn) = (smoothed.poses[0], *smoothed.poses.last().unwrap());
+                            assert!((a.x - p0.x).hypot(a.y - p0.y) < 1e-9);
+                            assert!((z.x - pn.x).hypot(z.y - pn.y) < 1e-9);
+                        }
+                        arcs += r.arcs;
+                        in_place += r.turns_in_place;
+                        shorter += usize::from(r.length < smoothed.length - 1e-9);
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{rounded} rounded: {arcs} arcs, {in_place} turns in place left, {shorter} shorter \
+         ({refused} smoothings refused)"
+    );
+    assert!(
+        rounded >= 40 && arcs > 20 && shorter > 10,
+        "{rounded} {arcs} {shorter}"
+    );
 }
