@@ -23,7 +23,7 @@ pub use adfa_search_core as core;
 
 pub mod planner;
 pub use planner::{
-    Algorithm, Body, GridPlanner, LayerChoice, MapFrame, PlannerError, PlannerOptions,
+    Algorithm, Body, BodyModel, GridPlanner, LayerChoice, MapFrame, PlannerError, PlannerOptions,
 };
 
 /// The README's Rust examples, compiled and run as doc tests.

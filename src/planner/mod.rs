@@ -32,25 +32,28 @@
 //! obstacle appeared next to it) still plans and moves out; the goal must be a cell the body
 //! can enter.
 
+#[macro_use]
+mod registry;
 mod algorithm;
 mod frame;
+mod lattice;
 mod layer;
 
 pub use algorithm::{Algorithm, UnknownAlgorithm};
 pub use frame::MapFrame;
+pub use lattice::{BodyModel, LatticePlannerSpace};
 pub use layer::{LayerChoice, LayerCosts};
 
-use adfa_footprint::Footprint;
+use adfa_footprint::{Footprint, FootprintError};
 use adfa_grid_maps::{
     Cell, ChangeSet, Connectivity, GridDistanceTo, GridError, GridMap, GridSpace, LayerError,
     MoveCosts,
 };
 use adfa_search_core::replan::RelayRule;
 use adfa_search_core::{
-    AdStar, AnytimeConfig, AraStar, BestFirst, Budget, DStarLite, EpsList, FromScratch, Layered,
-    ReplanError, ReplanOutcome, Replanner, SearchError, SpliceTarget, Splicing, ZeroHeuristic,
-    path_cost,
+    EpsList, Layered, ReplanError, ReplanOutcome, Replanner, SearchError, SpliceTarget, path_cost,
 };
+use lattice::PoseModel;
 use layer::Layer;
 use std::time::Duration;
 
@@ -60,6 +63,12 @@ pub type PlannerSpace<'a> = Layered<GridSpace<'a, f64>, LayerCosts<'a>>;
 
 /// A replanner the planner can hold: any [`Replanner`] over [`PlannerSpace`].
 type BoxedReplanner = Box<dyn for<'a> Replanner<PlannerSpace<'a>> + Send>;
+
+/// What the planner searches: cells (the dilated model) or poses (the exact models).
+enum Search {
+    Cells(BoxedReplanner),
+    Poses(Box<PoseModel>),
+}
 
 /// The robot's body as the grid planner sees it.
 #[derive(Copy, Clone, Debug, PartialEq, Default)]
@@ -85,6 +94,17 @@ pub struct PlannerOptions {
     pub frame: MapFrame,
     /// The robot's body (default: a point).
     pub body: Body,
+    /// How the body is modelled (default: [`BodyModel::Dilated`], the map dilated by the
+    /// body's inscribed radius); the exact models need [`Body::Footprint`].
+    pub body_model: BodyModel,
+    /// Cost of one 22.5° heading step of a turn in place, in cells, for the exact body
+    /// models (default 0.25, as `adfa plan --lattice`; a 45° turn of
+    /// [`BodyModel::Exact`] costs two steps).
+    pub turn_cost: f64,
+    /// The dilation radius (cells) of the exact models' cost layer (`None`, the default:
+    /// the body's inscribed radius). The exact models check the body themselves, so the
+    /// layer only adds its costs; the dilated model's layer always uses the body radius.
+    pub layer_radius: Option<f64>,
     /// The cost layer of the "F" algorithms (default: the paper's obstacle level in unit
     /// costs).
     pub layer: LayerChoice,
@@ -112,6 +132,9 @@ impl Default for PlannerOptions {
             connectivity: Connectivity::Eight,
             frame: MapFrame::default(),
             body: Body::Point,
+            body_model: BodyModel::Dilated,
+            turn_cost: 0.25,
+            layer_radius: None,
             layer: LayerChoice::default(),
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,
@@ -157,6 +180,31 @@ pub enum PlannerError {
     /// The replanner failed.
     #[error(transparent)]
     Replan(#[from] ReplanError),
+    /// An exact body model ([`BodyModel::Exact`], [`BodyModel::Lattice`]) without a
+    /// [`Body::Footprint`].
+    #[error("the {} body model needs a rectangular body (Body::Footprint)", .0.as_str())]
+    NeedsFootprint(BodyModel),
+    /// A pose method ([`GridPlanner::plan_poses`], ...) on a planner of the dilated model.
+    #[error("poses need an exact body model (BodyModel::Exact or BodyModel::Lattice)")]
+    NotExact,
+    /// A start, goal or robot pose of an exact model outside the map, of a heading the
+    /// model has not, or where the body collides.
+    #[error("{what} pose ({x}, {y}) heading {heading} {why}")]
+    InvalidPose {
+        /// `start`, `goal` or `robot`.
+        what: &'static str,
+        /// Column.
+        x: u32,
+        /// Row.
+        y: u32,
+        /// Heading index (16: unheaded).
+        heading: u8,
+        /// Why.
+        why: &'static str,
+    },
+    /// The footprint does not fit the map (exact models).
+    #[error(transparent)]
+    Footprint(#[from] FootprintError),
 }
 
 impl From<SearchError> for PlannerError {
@@ -178,7 +226,7 @@ pub struct GridPlanner {
     /// The layer: the dilation by the body radius, with the cost layer's costs for the "F"
     /// algorithms.
     layer: Layer,
-    replanner: BoxedReplanner,
+    search: Search,
     /// Cells changed since the last `plan`/`update`, for the replanner.
     pending: Vec<Cell>,
     goal: Option<Cell>,
@@ -188,6 +236,7 @@ impl core::fmt::Debug for GridPlanner {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("GridPlanner")
             .field("algorithm", &self.algorithm)
+            .field("body_model", &self.body_model())
             .field("size", &(self.grid.width(), self.grid.height()))
             .field("radius_cells", &self.radius)
             .field("path_nodes", &self.path().len())
@@ -215,8 +264,21 @@ impl GridPlanner {
                 reason: format!("{} (must be a finite number >= 1)", options.weight),
             });
         }
-        let layer = Layer::build(&grid, options.layer, radius, algorithm.uses_layer())?;
-        let replanner = build_replanner(algorithm, &options)?;
+        let (layer, search) = if options.body_model.is_exact() {
+            // The lattice checks the body: the layer only adds the "F" algorithms' costs.
+            let costs = algorithm.uses_layer();
+            let r = if costs {
+                options.layer_radius.unwrap_or(radius)
+            } else {
+                0.0
+            };
+            let poses = PoseModel::new(&grid, algorithm, &options)?;
+            let layer = Layer::build(&grid, options.layer, r, costs)?;
+            (layer, Search::Poses(Box::new(poses)))
+        } else {
+            let layer = Layer::build(&grid, options.layer, radius, algorithm.uses_layer())?;
+            (layer, Search::Cells(build_replanner(algorithm, &options)?))
+        };
         Ok(GridPlanner {
             algorithm,
             connectivity: options.connectivity,
@@ -224,7 +286,7 @@ impl GridPlanner {
             radius,
             grid,
             layer,
-            replanner,
+            search,
             pending: Vec::new(),
             goal: None,
         })
@@ -241,9 +303,14 @@ impl GridPlanner {
     }
 
     /// Whether the body may enter `cell`: a free map cell beyond the body's inscribed radius
-    /// from every obstacle.
+    /// from every obstacle (exact models: where the body stands free at some heading).
     pub fn is_free_for_body(&self, cell: Cell) -> bool {
-        self.grid.contains(cell) && self.grid.is_free(cell) && self.layer.entry(cell).is_some()
+        let free =
+            self.grid.contains(cell) && self.grid.is_free(cell) && self.layer.entry(cell).is_some();
+        match &self.search {
+            Search::Cells(_) => free,
+            Search::Poses(m) => free && m.fits(&self.grid, cell),
+        }
     }
 
     /// The body's inscribed radius in cells (0 for a point).
@@ -256,12 +323,17 @@ impl GridPlanner {
         &self.frame
     }
 
-    /// The space the replanner searches, as it is now (for checks and fresh searches).
+    /// The space the replanner searches, as it is now (for checks and fresh searches); for
+    /// the exact models the grid under their layer, while they search
+    /// [`GridPlanner::lattice_space`].
     pub fn space(&self) -> PlannerSpace<'_> {
         Self::space_of(&self.grid, &self.layer, self.connectivity)
     }
 
-    /// Plans from `start` to `goal` (columns, rows), replacing any earlier plan.
+    /// Plans from `start` to `goal` (columns, rows), replacing any earlier plan. The exact
+    /// models plan between poses: on the lattice the start faces the goal, the goal pose is
+    /// the heading of arriving from the start (each the nearest free heading), and
+    /// [`BodyModel::Exact`] starts unheaded (see [`GridPlanner::plan_poses`] to choose).
     ///
     /// # Errors
     /// [`PlannerError::InvalidCell`] when either is outside the map or where the body does
@@ -273,10 +345,13 @@ impl GridPlanner {
     ) -> Result<ReplanOutcome<Cell, f64>, PlannerError> {
         let s = self.body_cell("start", start)?;
         let g = self.body_cell("goal", goal)?;
+        let Search::Cells(replanner) = &mut self.search else {
+            return self.plan_cells_exact(s, g);
+        };
         self.pending.clear();
         self.goal = Some(g);
         let space = Self::space_of(&self.grid, &self.layer, self.connectivity);
-        Ok(self.replanner.plan(&space, s, g)?)
+        Ok(replanner.plan(&space, s, g)?)
     }
 
     /// Applies `changes` to the map (cells becoming blocked or free) and brings the
@@ -291,6 +366,9 @@ impl GridPlanner {
             return Ok(0);
         }
         let update = self.layer.update(&self.grid, &applied)?;
+        if let Search::Poses(m) = &mut self.search {
+            m.apply(&self.grid, &applied, &update.changed)?;
+        }
         for c in &applied {
             if let Some(cell) = self.grid.cell(i64::from(c.x), i64::from(c.y)) {
                 self.pending.push(cell);
@@ -313,7 +391,9 @@ impl GridPlanner {
     }
 
     /// As [`GridPlanner::update`], with the robot's cell (e.g. a node of
-    /// [`GridPlanner::path`]).
+    /// [`GridPlanner::path`]). The exact models take the robot's first pose at that cell on
+    /// the current path (off the path: unheaded for [`BodyModel::Exact`], the free heading
+    /// facing the goal on the lattice); [`GridPlanner::update_pose`] says which.
     ///
     /// # Errors
     /// As [`GridPlanner::update`].
@@ -329,17 +409,24 @@ impl GridPlanner {
                 why: "is not a cell of this map",
             });
         }
+        let Search::Cells(replanner) = &mut self.search else {
+            return self.update_cell_exact(robot);
+        };
         self.pending.sort_unstable_by_key(|c| c.index());
         self.pending.dedup();
         let space = Self::space_of(&self.grid, &self.layer, self.connectivity);
-        let out = self.replanner.update(&space, robot, &self.pending);
+        let out = replanner.update(&space, robot, &self.pending);
         self.pending.clear();
         Ok(out?)
     }
 
-    /// The current path, robot (or start) first, as cells; empty when there is none.
+    /// The current path, robot (or start) first, as cells; empty when there is none. For
+    /// the exact models the cells of [`GridPlanner::poses`], turns in place merged.
     pub fn path(&self) -> &[Cell] {
-        Replanner::<PlannerSpace<'_>>::path(&*self.replanner)
+        match &self.search {
+            Search::Cells(r) => Replanner::<PlannerSpace<'_>>::path(&**r),
+            Search::Poses(m) => m.cells(),
+        }
     }
 
     /// The current path as (column, row) pairs.
@@ -362,6 +449,9 @@ impl GridPlanner {
     /// The current path's cost on the current space (`None`: no path, or one the last
     /// changes broke and no update has repaired yet).
     pub fn path_cost(&self) -> Option<f64> {
+        if let Search::Poses(m) = &self.search {
+            return m.path_cost(&self.grid, &self.layer);
+        }
         let p = self.path();
         if p.is_empty() {
             return None;
@@ -414,7 +504,7 @@ impl GridPlanner {
         }
         // The robot may stand inside the dilation (it is where it is, and may step out); the
         // goal must be a cell the body can enter.
-        if what == "goal" && self.layer.entry(cell).is_none() {
+        if what == "goal" && !self.body_model().is_exact() && self.layer.entry(cell).is_none() {
             return Err(bad(
                 "is too close to an obstacle for the body (within its inscribed radius)",
             ));
@@ -444,47 +534,14 @@ fn build_replanner(
     algorithm: Algorithm,
     o: &PlannerOptions,
 ) -> Result<BoxedReplanner, PlannerError> {
-    let budget = match o.time_limit {
-        Some(l) => Budget::unlimited().with_time_limit(l),
-        None => Budget::unlimited(),
-    };
-    let h = GridDistanceTo;
-    let ara =
-        || AraStar::new(AnytimeConfig::new(o.schedule.clone()).with_at_least_one_solution(true));
-    let splicing = |search| {
-        Splicing::new(search, o.relay, h)
-            .with_target(o.splice)
-            .with_budget(budget.clone())
-    };
-    let adstar = || -> Result<BoxedReplanner, SearchError> {
-        Ok(Box::new(
-            AdStar::new(h)
-                .with_schedule(&o.schedule)?
-                .with_budget(budget.clone())
-                .with_at_least_one_solution(true),
-        ))
-    };
-    Ok(match algorithm {
-        Algorithm::Astar | Algorithm::Fa => {
-            Box::new(FromScratch::astar(h).with_budget(budget.clone()))
-        }
-        Algorithm::Dijkstra => Box::new(
-            FromScratch::astar(|_: &PlannerSpace<'_>, _: Cell| ZeroHeuristic)
-                .with_budget(budget.clone()),
-        ),
-        Algorithm::Wastar => {
-            Box::new(FromScratch::new(BestFirst::weighted(o.weight), h).with_budget(budget.clone()))
-        }
-        Algorithm::Da | Algorithm::Dfa => Box::new(splicing(BestFirst::astar())),
-        Algorithm::Ara => Box::new(FromScratch::new(ara(), h).with_budget(budget.clone())),
-        Algorithm::Adfa => Box::new(
-            Splicing::new(ara(), o.relay, h)
-                .with_target(o.splice)
-                .with_budget(budget.clone()),
-        ),
-        Algorithm::DstarLite => Box::new(DStarLite::new(h).with_budget(budget.clone())),
-        Algorithm::Adstar | Algorithm::AdstarFa => adstar().map_err(ReplanError::from)?,
-    })
+    registry_replanner!(
+        algorithm,
+        o,
+        GridDistanceTo,
+        PlannerSpace<'_>,
+        Cell,
+        BoxedReplanner
+    )
 }
 
 #[cfg(test)]

@@ -1,0 +1,58 @@
+//! The registry's algorithms as replanners: one `match` shared by every body model (the
+//! cell space of the dilated model and the pose spaces of the exact models differ in type
+//! only).
+
+/// `Result<$boxed, PlannerError>`: `algorithm` ([`Algorithm`](super::Algorithm)) as a boxed
+/// replanner over `$space` (nodes `$node`), with the heuristic factory `h` and the relay,
+/// splice target, weight, schedule and time limit of the options `o`.
+macro_rules! registry_replanner {
+    ($algorithm:expr, $o:expr, $h:expr, $space:ty, $node:ty, $boxed:ty) => {{
+        use ::adfa_search_core::{
+            AdStar, AnytimeConfig, AraStar, BestFirst, Budget, DStarLite, FromScratch, ReplanError,
+            SearchError, Splicing, ZeroHeuristic,
+        };
+        let (algorithm, o, h): (Algorithm, &PlannerOptions, _) = ($algorithm, $o, $h);
+        let budget = match o.time_limit {
+            Some(l) => Budget::unlimited().with_time_limit(l),
+            None => Budget::unlimited(),
+        };
+        let ara = || {
+            AraStar::new(AnytimeConfig::new(o.schedule.clone()).with_at_least_one_solution(true))
+        };
+        let splicing = |search| {
+            Splicing::new(search, o.relay, h)
+                .with_target(o.splice)
+                .with_budget(budget.clone())
+        };
+        let adstar = || -> Result<$boxed, SearchError> {
+            Ok(Box::new(
+                AdStar::new(h)
+                    .with_schedule(&o.schedule)?
+                    .with_budget(budget.clone())
+                    .with_at_least_one_solution(true),
+            ))
+        };
+        let r: Result<$boxed, PlannerError> = Ok(match algorithm {
+            Algorithm::Astar | Algorithm::Fa => {
+                Box::new(FromScratch::astar(h).with_budget(budget.clone()))
+            }
+            Algorithm::Dijkstra => Box::new(
+                FromScratch::astar(|_: &$space, _: $node| ZeroHeuristic)
+                    .with_budget(budget.clone()),
+            ),
+            Algorithm::Wastar => Box::new(
+                FromScratch::new(BestFirst::weighted(o.weight), h).with_budget(budget.clone()),
+            ),
+            Algorithm::Da | Algorithm::Dfa => Box::new(splicing(BestFirst::astar())),
+            Algorithm::Ara => Box::new(FromScratch::new(ara(), h).with_budget(budget.clone())),
+            Algorithm::Adfa => Box::new(
+                Splicing::new(ara(), o.relay, h)
+                    .with_target(o.splice)
+                    .with_budget(budget.clone()),
+            ),
+            Algorithm::DstarLite => Box::new(DStarLite::new(h).with_budget(budget.clone())),
+            Algorithm::Adstar | Algorithm::AdstarFa => adstar().map_err(ReplanError::from)?,
+        });
+        r
+    }};
+}
