@@ -1,11 +1,12 @@
 //! The replay on the footprint lattice (`adfa replay --footprint LxW --resolution R
 //! --lattice`): the robot is a pose (cell, heading) of a rectangular body, blobs change
-//! cells, and every replanner runs over [`LatticeSpace`] (DFA*/ADFA* with the obstacle level
-//! on it), told the exact lattice poses each change affects ([`LatticeChanges`]).
+//! cells, and every algorithm is a [`GridPlanner`] with [`BodyModel::Lattice`] (DFA*/ADFA*
+//! with the obstacle level on the lattice), which keeps its pose checker in step with the
+//! map and tells the replanner exactly the lattice poses each change affects.
 //!
 //! After every update each path is checked: it starts at the robot's pose and ends at the
 //! goal pose, every step is a lattice move, its cost is the sum of its edges, every pose and
-//! sampled intermediate pose of every move is collision-free by the R-tree/parry
+//! sampled intermediate pose of every move is collision-free by the replay's own R-tree/parry
 //! [`CollisionChecker`] (not the cached stencils the lattice searches with), and its cost is
 //! compared with a fresh lattice A*.
 
@@ -13,213 +14,82 @@ use super::report::{AlgoTotals, QueryRow, ReplayReport};
 use super::rng::SplitMix64;
 use super::world::{BlobParams, World};
 use super::{Algorithm, DEFAULT_ALGOS, Query, ReplayConfig, ReplayError};
-use adfa_footprint::{
-    CollisionChecker, EuclideanTo, Footprint, LatticeChanges, LatticeCosts, LatticePose,
-    LatticeSpace, OnCell, PoseChecker, heading_angle,
+use adfa::planner::{
+    Body, BodyModel, GridPlanner, LatticePlannerSpace, LayerChoice, MapFrame, PlannerOptions,
 };
-use adfa_grid_maps::{Cell, CellChange, CellLayer, GridMap, ObstacleLevel};
+use adfa_footprint::{
+    CollisionChecker, EuclideanTo, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker,
+    heading_angle,
+};
+use adfa_grid_maps::{Cell, CellChange, GridMap, ObstacleLevel};
 use adfa_search_core::{
-    AnytimeConfig, AraStar, BestFirst, DStarLite, Engine, FromScratch, Layered, NodeCost,
-    ReplanError, ReplanOutcome, Replanner, SearchError, SearchParams, SearchSpace, Splicing,
-    Target, TimeLimited, costs_agree, path_cost,
+    DenseSpace, Engine, HeuristicFactory, ReplanOutcome, SearchError, SearchParams, SearchSpace,
+    Target, costs_agree,
 };
 use std::time::Instant;
 
 /// Turn cost of one heading step (22.5°), in cells: as `adfa plan --lattice`.
 const TURN: f64 = 0.25;
 
-/// The world on the lattice: the cell world, plus the collision caches kept in step.
-struct LatWorld {
-    w: World,
-    /// The paper's obstacle level for DFA*/ADFA* (`None` for the other algorithms).
-    level: Option<ObstacleLevel<f64>>,
-    checker: PoseChecker,
+/// The planner options of `algo` on the lattice: the body `fp`, the paper's obstacle level
+/// of [`ReplayConfig::level`] (at its own dilation radius) for the "F" algorithms, the time
+/// limit on the anytime ones only.
+fn lattice_options(config: &ReplayConfig, algo: Algorithm, fp: &Footprint) -> PlannerOptions {
+    PlannerOptions {
+        frame: MapFrame::with_resolution(fp.resolution()),
+        body: Body::Footprint(*fp),
+        body_model: BodyModel::Lattice,
+        turn_cost: TURN,
+        layer: LayerChoice::Level(config.level),
+        layer_radius: Some(config.level.radius),
+        relay: config.relay,
+        splice: config.splice,
+        schedule: config.schedule.clone(),
+        time_limit: if algo.is_anytime() {
+            config.time_limit
+        } else {
+            None
+        },
+        ..PlannerOptions::default()
+    }
+}
+
+/// The replay's own geometric checker, kept in step with the world: the validation oracle
+/// (the planner searches with its cached stencils).
+struct Geo {
     geo: CollisionChecker,
     free: Vec<bool>,
-    changes: LatticeChanges,
     scratch: Vec<CellChange>,
 }
 
-impl LatWorld {
-    fn new(
-        map: &GridMap,
-        level: Option<ObstacleLevel<f64>>,
-        fp: &Footprint,
-    ) -> Result<Self, ReplayError> {
-        let bad = |e: adfa_footprint::FootprintError| ReplayError::InvalidParameter {
-            name: "footprint",
-            reason: e.to_string(),
-        };
-        Ok(LatWorld {
-            w: World::new(map),
-            level,
-            checker: PoseChecker::new(map, fp).map_err(bad)?,
-            geo: CollisionChecker::new(map, fp).map_err(bad)?,
+impl Geo {
+    fn new(map: &GridMap, fp: &Footprint) -> Result<Self, ReplayError> {
+        Ok(Geo {
+            geo: CollisionChecker::new(map, fp).map_err(bad_footprint)?,
             free: map.raw().to_vec(),
-            changes: LatticeChanges::new(1),
             scratch: Vec::new(),
         })
     }
 
-    /// Brings the caches and the level up to date after the world flipped `cells`, and
-    /// records the affected poses (of the flipped cells and of the cells whose level changed).
-    fn sync(&mut self, cells: &[Cell]) {
+    /// Follows the cells the world flipped.
+    fn sync(&mut self, grid: &GridMap, cells: &[Cell]) {
         self.scratch.clear();
         for &c in cells {
-            let now = self.w.grid.is_free(c);
+            let now = grid.is_free(c);
             if self.free[c.index()] != now {
                 self.free[c.index()] = now;
-                let (x, y) = self.w.grid.xy(c);
+                let (x, y) = grid.xy(c);
                 self.scratch.push(CellChange { x, y, free: now });
             }
         }
-        // Same grid: the update cannot fail (a size mismatch is the only error).
-        let _ = self
-            .changes
-            .apply(&self.w.grid, &mut self.checker, &self.scratch);
         self.geo.update(&self.scratch);
-        self.changes.add_cells(cells);
-        if let Some(level) = &mut self.level {
-            // Same grid: the update cannot fail (a size mismatch is the only error).
-            if let Ok(update) = level.update(&self.w.grid, &self.scratch) {
-                self.changes.add_cells(&update.changed);
-            }
-        }
-    }
-
-    fn lattice(&self) -> LatticeSpace<'_, f64> {
-        // The checker was built for this grid: `new` cannot fail.
-        LatticeSpace::new(&self.w.grid, &self.checker, LatticeCosts::unit(TURN))
-            .expect("checker built for this grid")
     }
 }
 
-type Level<'a> = Layered<LatticeSpace<'a, f64>, OnCell<LevelOrNone<'a>>>;
-
-/// The world's obstacle level as lattice entry costs (DFA*/ADFA*'s worlds have one; a world
-/// without adds nothing).
-#[derive(Copy, Clone, Debug)]
-struct LevelOrNone<'a>(Option<&'a ObstacleLevel<f64>>);
-
-impl NodeCost<Cell, f64> for LevelOrNone<'_> {
-    #[inline]
-    fn entry_cost(&self, cell: Cell) -> Option<f64> {
-        self.0.map_or(Some(0.0), |l| l.entry_cost(cell))
-    }
-}
-
-/// A replanner on the lattice world, with or without the world's cost layer.
-trait LatAgent {
-    fn plan(
-        &mut self,
-        w: &LatWorld,
-        s: LatticePose,
-        g: LatticePose,
-    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError>;
-    fn update(
-        &mut self,
-        w: &LatWorld,
-        r: LatticePose,
-        changed: &[LatticePose],
-    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError>;
-    fn path(&self) -> &[LatticePose];
-    fn path_cost(&self, w: &LatWorld) -> Option<f64>;
-    fn fresh(
-        &mut self,
-        w: &LatWorld,
-        from: LatticePose,
-        goal: LatticePose,
-    ) -> Result<(Option<f64>, u64), SearchError>;
-}
-
-struct Plain<R> {
-    r: R,
-    oracle: Engine<LatticePose, f64>,
-    scratch: Vec<LatticePose>,
-}
-
-struct WithLevel<R>(Plain<R>);
-
-fn plain<R>(r: R) -> Plain<R> {
-    Plain {
-        r,
-        oracle: Engine::new(),
-        scratch: Vec::new(),
-    }
-}
-
-impl<R: for<'a> Replanner<LatticeSpace<'a, f64>>> LatAgent for Plain<R> {
-    fn plan(
-        &mut self,
-        w: &LatWorld,
-        s: LatticePose,
-        g: LatticePose,
-    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
-        self.r.plan(&w.lattice(), s, g)
-    }
-    fn update(
-        &mut self,
-        w: &LatWorld,
-        r: LatticePose,
-        changed: &[LatticePose],
-    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
-        self.r.update(&w.lattice(), r, changed)
-    }
-    fn path(&self) -> &[LatticePose] {
-        self.r.path()
-    }
-    fn path_cost(&self, w: &LatWorld) -> Option<f64> {
-        path_cost(&w.lattice(), self.r.path())
-    }
-    fn fresh(
-        &mut self,
-        w: &LatWorld,
-        from: LatticePose,
-        goal: LatticePose,
-    ) -> Result<(Option<f64>, u64), SearchError> {
-        let s = w.lattice();
-        fresh_on(&s, &mut self.oracle, &mut self.scratch, from, goal)
-    }
-}
-
-fn with_level(w: &LatWorld) -> Level<'_> {
-    Layered::new(w.lattice(), OnCell(LevelOrNone(w.level.as_ref())))
-}
-
-impl<R> LatAgent for WithLevel<R>
-where
-    R: for<'a> Replanner<Level<'a>>,
-{
-    fn plan(
-        &mut self,
-        w: &LatWorld,
-        s: LatticePose,
-        g: LatticePose,
-    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
-        self.0.r.plan(&with_level(w), s, g)
-    }
-    fn update(
-        &mut self,
-        w: &LatWorld,
-        r: LatticePose,
-        changed: &[LatticePose],
-    ) -> Result<ReplanOutcome<LatticePose, f64>, ReplanError> {
-        self.0.r.update(&with_level(w), r, changed)
-    }
-    fn path(&self) -> &[LatticePose] {
-        self.0.r.path()
-    }
-    fn path_cost(&self, w: &LatWorld) -> Option<f64> {
-        path_cost(&with_level(w), self.0.r.path())
-    }
-    fn fresh(
-        &mut self,
-        w: &LatWorld,
-        from: LatticePose,
-        goal: LatticePose,
-    ) -> Result<(Option<f64>, u64), SearchError> {
-        let s = with_level(w);
-        fresh_on(&s, &mut self.0.oracle, &mut self.0.scratch, from, goal)
+fn bad_footprint(e: adfa_footprint::FootprintError) -> ReplayError {
+    ReplayError::InvalidParameter {
+        name: "footprint",
+        reason: e.to_string(),
     }
 }
 
@@ -232,10 +102,9 @@ fn fresh_on<S>(
     goal: LatticePose,
 ) -> Result<(Option<f64>, u64), SearchError>
 where
-    S: adfa_search_core::DenseSpace<Node = LatticePose, Cost = f64>,
-    EuclideanTo: adfa_search_core::HeuristicFactory<S>,
+    S: DenseSpace<Node = LatticePose, Cost = f64>,
+    EuclideanTo: HeuristicFactory<S>,
 {
-    use adfa_search_core::HeuristicFactory;
     let h = EuclideanTo.toward(s, goal);
     let o = oracle.search_into(
         s,
@@ -250,6 +119,20 @@ where
         o.status.is_found().then_some(o.cost).flatten(),
         o.stats.expanded,
     ))
+}
+
+/// The fresh A* on the planner's current lattice.
+fn fresh(
+    planner: &GridPlanner,
+    oracle: &mut Engine<LatticePose, f64>,
+    scratch: &mut Vec<LatticePose>,
+    from: LatticePose,
+    goal: LatticePose,
+) -> Result<(Option<f64>, u64), SearchError> {
+    match planner.lattice_space() {
+        Some(s) => fresh_on::<LatticePlannerSpace<'_>>(&s, oracle, scratch, from, goal),
+        None => Ok((None, 0)),
+    }
 }
 
 /// The free heading at `cell` closest to the direction of `toward`, and the one closest to the
@@ -415,7 +298,9 @@ pub fn run_lattice(
         return Err(ReplayError::NoQueries);
     }
     let n = config.queries.unwrap_or(queries.len()).min(queries.len());
-    let base = LatWorld::new(map, None, fp)?;
+    let checker = PoseChecker::new(map, fp).map_err(bad_footprint)?;
+    let base = LatticeSpace::new(map, &checker, LatticeCosts::unit(TURN)).map_err(bad_footprint)?;
+    let (mut oracle, mut scratch) = (Engine::new(), Vec::new());
     let mut picked = Vec::new();
     let mut skipped = Vec::new();
     for (index, q) in queries[..n].iter().enumerate() {
@@ -428,12 +313,14 @@ pub fn run_lattice(
         };
         let (s, g) = (cell(q.start, "start")?, cell(q.goal, "goal")?);
         let reach = 2 * fp.circumscribed_cells().ceil() as i64 + 2;
-        let there = near_pose(&base.checker, map, s, g, reach).map(|p| p.0);
-        let back = near_pose(&base.checker, map, g, s, reach).map(|p| p.1);
+        let there = near_pose(&checker, map, s, g, reach).map(|p| p.0);
+        let back = near_pose(&checker, map, g, s, reach).map(|p| p.1);
         let poses = there.zip(back);
         let reachable = poses.is_some_and(|(sp, gp)| {
-            let mut a = plain(FromScratch::astar(EuclideanTo));
-            matches!(LatAgent::fresh(&mut a, &base, sp, gp), Ok((Some(_), _)))
+            matches!(
+                fresh_on(&base, &mut oracle, &mut scratch, sp, gp),
+                Ok((Some(_), _))
+            )
         });
         match poses {
             Some(p) if reachable && p.0.cell != p.1.cell => picked.push((index, p)),
@@ -448,15 +335,6 @@ pub fn run_lattice(
             ),
         });
     }
-    let limit = config
-        .time_limit
-        .unwrap_or(std::time::Duration::from_secs(86_400));
-    let ara = || {
-        let cfg = AnytimeConfig::new(config.schedule.clone()).with_at_least_one_solution(true);
-        TimeLimited::new(AraStar::new(cfg), limit)
-    };
-    let splicing =
-        || Splicing::new(BestFirst::astar(), config.relay, EuclideanTo).with_target(config.splice);
     let mut parts: Vec<super::Part> = Vec::new();
     for &algo in &config.algos {
         for &(qi, (start, goal)) in &picked {
@@ -467,46 +345,13 @@ pub fn run_lattice(
                 algo,
                 config,
             };
+            let planner = GridPlanner::new(map.clone(), algo, lattice_options(config, algo, fp))
+                .map_err(|e| ReplayError::InvalidParameter {
+                    name: "footprint",
+                    reason: e.to_string(),
+                })?;
             let mut t = AlgoTotals::default();
-            let plain_world = || LatWorld::new(map, None, fp);
-            let level_world = || {
-                // Checked above: the parameters build a level.
-                let level = ObstacleLevel::new(map, config.level).ok();
-                LatWorld::new(map, level, fp)
-            };
-            let row = match algo {
-                Algorithm::Astar => run.simulate(
-                    plain_world()?,
-                    &mut plain(FromScratch::astar(EuclideanTo)),
-                    &mut t,
-                ),
-                Algorithm::Da => run.simulate(plain_world()?, &mut plain(splicing()), &mut t),
-                Algorithm::DstarLite => run.simulate(
-                    plain_world()?,
-                    &mut plain(DStarLite::new(EuclideanTo)),
-                    &mut t,
-                ),
-                Algorithm::Ara => run.simulate(
-                    plain_world()?,
-                    &mut plain(FromScratch::new(ara(), EuclideanTo)),
-                    &mut t,
-                ),
-                Algorithm::Dfa => {
-                    run.simulate(level_world()?, &mut WithLevel(plain(splicing())), &mut t)
-                }
-                Algorithm::Adfa => run.simulate(
-                    level_world()?,
-                    &mut WithLevel(plain(
-                        Splicing::new(ara(), config.relay, EuclideanTo).with_target(config.splice),
-                    )),
-                    &mut t,
-                ),
-                // Refused above.
-                other => Err(ReplayError::InvalidParameter {
-                    name: "algo",
-                    reason: format!("{other} does not run on the lattice yet"),
-                }),
-            }?;
+            let row = run.simulate(World::new(map), Geo::new(map, fp)?, planner, &mut t)?;
             parts.push((algo, qi, t, row));
         }
     }
@@ -526,37 +371,34 @@ struct LatRun<'c> {
 }
 
 impl LatRun<'_> {
-    fn path_ok<A: LatAgent>(
+    fn path_ok(
         &self,
-        w: &LatWorld,
-        agent: &A,
+        geo: &Geo,
+        p: &GridPlanner,
         out: &ReplanOutcome<LatticePose, f64>,
         robot: LatticePose,
     ) -> bool {
         let Some(cost) = out.cost else {
-            return agent.path().is_empty();
+            return p.poses().is_empty();
         };
-        let p = agent.path();
+        let path = p.poses();
         out.solution().is_some()
-            && p.first() == Some(&robot)
-            && p.last() == Some(&self.goal)
-            && agent
-                .path_cost(w)
-                .is_some_and(|c| costs_agree(c, cost, 1e-9))
-            && body_free(&w.geo, &w.w.grid, p)
+            && path.first() == Some(&robot)
+            && path.last() == Some(&self.goal)
+            && p.path_cost().is_some_and(|c| costs_agree(c, cost, 1e-9))
+            && body_free(&geo.geo, p.grid(), path)
     }
 
-    fn simulate<A: LatAgent>(
+    fn simulate(
         &self,
-        mut world: LatWorld,
-        agent: &mut A,
+        mut world: World,
+        mut geo: Geo,
+        mut agent: GridPlanner,
         t: &mut AlgoTotals,
     ) -> Result<QueryRow, ReplayError> {
-        let err = |e: ReplanError| ReplayError::Replan {
-            algo: self.algo,
-            source: e.into(),
-        };
-        let serr = |e: SearchError| err(e.into());
+        let err = |e| ReplayError::replan(self.algo, e);
+        let serr = |e: SearchError| ReplayError::from((self.algo, e));
+        let (mut oracle, mut scratch) = (Engine::new(), Vec::new());
         let cfg = self.config;
         let params = BlobParams {
             per_tick: cfg.blobs_per_tick,
@@ -564,16 +406,16 @@ impl LatRun<'_> {
             sensor: cfg.sensor,
             vanish: cfg.vanish,
         };
-        let first = agent.plan(&world, self.start, self.goal).map_err(err)?;
-        let (opt0, fresh0) = agent.fresh(&world, self.start, self.goal).map_err(serr)?;
+        let first = agent.plan_poses(self.start, self.goal).map_err(err)?;
+        let (opt0, fresh0) =
+            fresh(&agent, &mut oracle, &mut scratch, self.start, self.goal).map_err(serr)?;
         t.plan_expansions += first.stats.expanded;
         t.record_bound(&first);
-        if !self.path_ok(&world, agent, &first, self.start)
-            || first.cost.is_some() != opt0.is_some()
+        if !self.path_ok(&geo, &agent, &first, self.start) || first.cost.is_some() != opt0.is_some()
         {
             t.invalid_paths += 1;
         }
-        let (max_ticks, progress) = super::report::mission_pace(cfg, agent.path().len(), opt0);
+        let (max_ticks, progress) = super::report::mission_pace(cfg, agent.poses().len(), opt0);
         let mut row = QueryRow {
             query: self.qi,
             algo: self.algo.as_str().to_string(),
@@ -591,12 +433,11 @@ impl LatRun<'_> {
                 break;
             }
             row.ticks = tick + 1;
-            let path = agent.path();
+            let path = agent.poses();
             if path.len() > 1 {
                 let k = (cfg.step as usize).min(path.len() - 1);
                 // Turns in place add nothing.
                 row.travelled += world
-                    .w
                     .grid
                     .polyline_length(path[..=k].iter().map(|p| p.cell));
                 robot = path[k];
@@ -606,26 +447,26 @@ impl LatRun<'_> {
             }
             // The cells ahead on the path (the world draws blobs there).
             let mut remaining: Vec<Cell> = Vec::new();
-            if let Some(r) = agent.path().iter().position(|&p| p == robot) {
-                for p in &agent.path()[r..] {
+            if let Some(r) = agent.poses().iter().position(|&p| p == robot) {
+                for p in &agent.poses()[r..] {
                     if remaining.last() != Some(&p.cell) {
                         remaining.push(p.cell);
                     }
                 }
             }
             let mut rng = SplitMix64::for_tick(cfg.seed, self.qi, tick);
-            world.changes.clear();
-            let changed = world
-                .w
-                .tick(&mut rng, tick, robot.cell, goal_cell, &remaining, &params);
-            world.sync(&changed);
-            let (mut opt, mut fresh) = (None, 0);
-            let valid_ends = {
-                let s = world.lattice();
-                s.is_valid_node(robot) && s.is_valid_node(self.goal)
+            let changed = world.tick(&mut rng, tick, robot.cell, goal_cell, &remaining, &params);
+            agent.apply(&world.changes_of(&changed)).map_err(err)?;
+            geo.sync(&world.grid, &changed);
+            let ends_valid = |a: &GridPlanner| {
+                a.lattice_space()
+                    .is_some_and(|s| s.is_valid_node(robot) && s.is_valid_node(self.goal))
             };
+            let (mut opt, mut fresh_x) = (None, 0);
+            let valid_ends = ends_valid(&agent);
             if valid_ends {
-                (opt, fresh) = agent.fresh(&world, robot, self.goal).map_err(serr)?;
+                (opt, fresh_x) =
+                    fresh(&agent, &mut oracle, &mut scratch, robot, self.goal).map_err(serr)?;
             }
             let over_bound = match (opt, opt0) {
                 (None, _) => true,
@@ -637,16 +478,17 @@ impl LatRun<'_> {
             };
             // Blobs under the body are always taken back (the robot stands there).
             if !valid_ends || (over_bound && cfg.keep_goal_reachable) {
-                let back = world.w.undo_appeared(tick);
-                world.sync(&back);
-                (opt, fresh) = agent.fresh(&world, robot, self.goal).map_err(serr)?;
+                let back = world.undo_appeared(tick);
+                agent.apply(&world.changes_of(&back)).map_err(err)?;
+                geo.sync(&world.grid, &back);
+                (opt, fresh_x) =
+                    fresh(&agent, &mut oracle, &mut scratch, robot, self.goal).map_err(serr)?;
             }
-            let changed_poses = world.changes.poses_for(&world.w.grid).to_vec();
             let t0 = Instant::now();
-            let out = agent.update(&world, robot, &changed_poses).map_err(err)?;
+            let out = agent.update_pose(robot).map_err(err)?;
             let seconds = t0.elapsed().as_secs_f64();
-            let valid = self.path_ok(&world, agent, &out, robot);
-            t.record_update(&mut row, &out, seconds, fresh, opt, valid);
+            let valid = self.path_ok(&geo, &agent, &out, robot);
+            t.record_update(&mut row, &out, seconds, fresh_x, opt, valid);
         }
         t.finish_query(&mut row, robot == self.goal);
         Ok(row)
