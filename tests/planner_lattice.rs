@@ -218,9 +218,19 @@ fn room(seed: u64) -> GridMap {
 
 /// One mission: plan, then walk 3 poses per round with up to 3 changes a round, checking
 /// every path against the references.
-fn mission(model: BodyModel, algorithm: Algorithm, seed: u64, events: &[(u32, u32, bool)]) {
+fn mission(
+    model: BodyModel,
+    cost_to_go: bool,
+    algorithm: Algorithm,
+    seed: u64,
+    events: &[(u32, u32, bool)],
+) {
     let grid = room(seed);
-    let mut p = GridPlanner::new(grid, algorithm, options(model)).unwrap();
+    let o = PlannerOptions {
+        cost_to_go,
+        ..options(model)
+    };
+    let mut p = GridPlanner::new(grid, algorithm, o).unwrap();
     let out = p.plan((4, 11), (27, 11)).unwrap();
     let goal = p.goal_pose().unwrap();
     let mut robot = *p
@@ -308,8 +318,10 @@ proptest! {
         events in proptest::collection::vec((0u32..32, 0u32..22, any::<bool>()), 0..24),
     ) {
         for model in [BodyModel::Exact, BodyModel::Lattice] {
-            for a in Algorithm::ALL {
-                mission(model, a, seed, &events);
+            for cost_to_go in [true, false] {
+                for a in Algorithm::ALL {
+                    mission(model, cost_to_go, a, seed, &events);
+                }
             }
         }
     }
@@ -446,4 +458,63 @@ fn bad_input_is_a_typed_error() {
         Err(PlannerError::NotExact)
     );
     assert!(dilated.poses().is_empty() && dilated.lattice_space().is_none());
+}
+
+/// The cost-to-go heuristic: the same optimal costs as the Euclidean with fewer expansions,
+/// and forgotten when the map changes (a wall that opens makes the goal reachable from cells
+/// the old cost-to-go knew as cut off).
+#[test]
+fn cost_to_go_saves_expansions_and_follows_map_changes() {
+    let mut grid = GridMap::new(40, 24).unwrap();
+    for y in 0..24 {
+        grid.set_free(20, y, false).unwrap();
+    }
+    let start = LatticePose {
+        cell: grid.cell(5, 18).unwrap(),
+        heading: 0,
+    };
+    let goal = LatticePose {
+        cell: grid.cell(35, 18).unwrap(),
+        heading: 0,
+    };
+    for a in [Algorithm::Astar, Algorithm::Da, Algorithm::Ara] {
+        let planner = |ctg| {
+            let o = PlannerOptions {
+                cost_to_go: ctg,
+                ..options(BodyModel::Lattice)
+            };
+            GridPlanner::new(grid.clone(), a, o).unwrap()
+        };
+        let (mut with, mut without) = (planner(true), planner(false));
+        for p in [&mut with, &mut without] {
+            assert_eq!(
+                p.plan_poses(start, goal).unwrap().cost,
+                None,
+                "{a}: walled off"
+            );
+        }
+        let mut gap = ChangeSet::default();
+        for y in 2..9 {
+            gap.free(20, y);
+        }
+        let mut outs = Vec::new();
+        for p in [&mut with, &mut without] {
+            p.apply(&gap).unwrap();
+            let out = p.update_pose(start).unwrap();
+            let (opt, _) = reference(p.grid(), BodyModel::Lattice, a, start, goal, &[]);
+            assert!(opt.is_some());
+            assert!(
+                costs_agree(out.cost.unwrap(), opt.unwrap(), 1e-9),
+                "{a}: {out:?} vs {opt:?}"
+            );
+            assert_collision_free(p.grid(), p.poses());
+            outs.push(out);
+        }
+        assert!(
+            outs[0].stats.expanded < outs[1].stats.expanded,
+            "{a}: {} expansions with the cost-to-go, {} without",
+            outs[0].stats.expanded,
+            outs[1].stats.expanded
+        );
+    }
 }

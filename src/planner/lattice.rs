@@ -36,9 +36,10 @@
 //! ```
 
 use super::layer::{Layer, LayerCosts};
+use super::pose_space::{LatticePlannerSpace, PoseHeuristics};
 use super::{Algorithm, Body, GridPlanner, PlannerError, PlannerOptions, Search};
 use adfa_footprint::{
-    EuclideanTo, Footprint, HEADINGS, LatticeChanges, LatticeCosts, LatticePose, LatticeSpace,
+    Footprint, HEADINGS, LatticeChanges, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace,
     OnCell, PoseChecker, heading_angle,
 };
 use adfa_grid_maps::{Cell, CellChange, Connectivity, GridMap};
@@ -83,10 +84,6 @@ impl BodyModel {
     }
 }
 
-/// The space the exact models search: the lattice of the planner's [`BodyModel`] under its
-/// cost layer (costs of the "F" algorithms; nothing for the others).
-pub type LatticePlannerSpace<'a> = Layered<LatticeSpace<'a, f64>, OnCell<LayerCosts<'a>>>;
-
 /// A replanner over [`LatticePlannerSpace`].
 pub(crate) type BoxedPoseReplanner = Box<dyn for<'a> Replanner<LatticePlannerSpace<'a>> + Send>;
 
@@ -96,6 +93,9 @@ pub(crate) struct PoseModel {
     model: BodyModel,
     costs: LatticeCosts<f64>,
     checker: PoseChecker,
+    /// The lazy 2D cost-to-go of the forward searches ([`PlannerOptions::cost_to_go`]),
+    /// reset whenever the map changes.
+    ctg: Option<LatticeCostToGo<f64>>,
     changes: LatticeChanges,
     replanner: BoxedPoseReplanner,
     /// The path's cells (turns in place merged), refreshed after every call.
@@ -121,7 +121,7 @@ impl PoseModel {
         let replanner = registry_replanner!(
             algorithm,
             options,
-            EuclideanTo,
+            PoseHeuristics,
             LatticePlannerSpace<'_>,
             LatticePose,
             BoxedPoseReplanner
@@ -130,6 +130,7 @@ impl PoseModel {
             model,
             costs: LatticeCosts::unit(options.turn_cost),
             checker,
+            ctg: options.cost_to_go.then(|| LatticeCostToGo::new(grid)),
             changes: LatticeChanges::new(model.heading_step()),
             replanner,
             cells: Vec::new(),
@@ -144,7 +145,18 @@ impl PoseModel {
         grid: &'a GridMap,
         layer: &'a Layer,
     ) -> Result<LatticePlannerSpace<'a>, PlannerError> {
-        space_of(self.model, &self.checker, self.costs, grid, layer)
+        let goal = self.goal.map_or(Cell::from_index(0), |g| g.cell);
+        let start = self.poses().first().map_or(goal, |p| p.cell);
+        let ends = (goal, start);
+        space_of(
+            self.model,
+            &self.checker,
+            self.costs,
+            grid,
+            layer,
+            self.ctg.as_ref(),
+            ends,
+        )
     }
 
     /// The checker (kept in step with the map).
@@ -228,7 +240,17 @@ impl PoseModel {
         start: LatticePose,
         goal: LatticePose,
     ) -> Result<ReplanOutcome<LatticePose, f64>, PlannerError> {
-        let space = space_of(self.model, &self.checker, self.costs, grid, layer)?;
+        let ctg = self.ctg.as_ref();
+        let ends = (goal.cell, start.cell);
+        let space = space_of(
+            self.model,
+            &self.checker,
+            self.costs,
+            grid,
+            layer,
+            ctg,
+            ends,
+        )?;
         check_pose(self.model, &space, "start", start)?;
         check_pose(self.model, &space, "goal", goal)?;
         let out = self.replanner.plan(&space, start, goal);
@@ -248,6 +270,11 @@ impl PoseModel {
         layer_changed: &[Cell],
     ) -> Result<(), PlannerError> {
         self.changes.apply(grid, &mut self.checker, applied)?;
+        if let Some(ctg) = &mut self.ctg {
+            if !applied.is_empty() || !layer_changed.is_empty() {
+                ctg.reset();
+            }
+        }
         for c in applied {
             if let Some(cell) = grid.cell(i64::from(c.x), i64::from(c.y)) {
                 self.changes.add_cells(&[cell]);
@@ -277,7 +304,17 @@ impl PoseModel {
             }
         }
         self.changes.clear();
-        let space = space_of(self.model, &self.checker, self.costs, grid, layer)?;
+        let (ctg, goal) = (self.ctg.as_ref(), self.goal.map_or(robot.cell, |g| g.cell));
+        let ends = (goal, robot.cell);
+        let space = space_of(
+            self.model,
+            &self.checker,
+            self.costs,
+            grid,
+            layer,
+            ctg,
+            ends,
+        )?;
         check_pose(self.model, &space, "robot", robot)?;
         let out = self.replanner.update(&space, robot, &self.changed);
         self.refresh_cells();
@@ -326,7 +363,7 @@ fn check_pose(
     what: &'static str,
     pose: LatticePose,
 ) -> Result<(), PlannerError> {
-    let grid = space.inner.grid();
+    let grid = space.lattice().grid();
     let bad = |why| {
         let (x, y) = if grid.contains(pose.cell) {
             grid.xy(pose.cell)
@@ -365,13 +402,16 @@ fn check_pose(
     Ok(())
 }
 
-/// The lattice of `model` on `grid` under `layer`.
+/// The lattice of `model` on `grid` under `layer`, with the cost-to-go `ctg` of searches
+/// toward `ends.0` started at `ends.1`.
 fn space_of<'a>(
     model: BodyModel,
     checker: &'a PoseChecker,
     costs: LatticeCosts<f64>,
     grid: &'a GridMap,
     layer: &'a Layer,
+    ctg: Option<&'a LatticeCostToGo<f64>>,
+    ends: (Cell, Cell),
 ) -> Result<LatticePlannerSpace<'a>, PlannerError> {
     let lattice = match model {
         BodyModel::Exact => {
@@ -379,7 +419,8 @@ fn space_of<'a>(
         }
         _ => LatticeSpace::new(grid, checker, costs)?,
     };
-    Ok(Layered::new(lattice, OnCell(LayerCosts::new(layer))))
+    let layered = Layered::new(lattice, OnCell(LayerCosts::new(layer)));
+    Ok(LatticePlannerSpace::new(layered, ctg, ends.0, ends.1))
 }
 
 /// Options the exact models cannot honour.

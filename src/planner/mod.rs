@@ -38,11 +38,13 @@ mod algorithm;
 mod frame;
 mod lattice;
 mod layer;
+mod pose_space;
 
 pub use algorithm::{Algorithm, UnknownAlgorithm};
 pub use frame::MapFrame;
-pub use lattice::{BodyModel, LatticePlannerSpace};
+pub use lattice::BodyModel;
 pub use layer::{LayerChoice, LayerCosts};
+pub use pose_space::{LatticePlannerSpace, LayeredLattice};
 
 use adfa_footprint::{Footprint, FootprintError};
 use adfa_grid_maps::{
@@ -105,6 +107,12 @@ pub struct PlannerOptions {
     /// the body's inscribed radius). The exact models check the body themselves, so the
     /// layer only adds its costs; the dilated model's layer always uses the body radius.
     pub layer_radius: Option<f64>,
+    /// Whether the exact models' searches toward the goal use the lazy 2D cost-to-go
+    /// ([`LatticeCostToGo`](adfa_footprint::LatticeCostToGo), as `adfa plan --lattice`: the
+    /// same optimal costs as the Euclidean heuristic, fewer expansions; default true). It
+    /// is rebuilt lazily after every map change. D* Lite and AD* search backward toward the
+    /// robot and always use the Euclidean heuristic.
+    pub cost_to_go: bool,
     /// The cost layer of the "F" algorithms (default: the paper's obstacle level in unit
     /// costs).
     pub layer: LayerChoice,
@@ -135,6 +143,7 @@ impl Default for PlannerOptions {
             body_model: BodyModel::Dilated,
             turn_cost: 0.25,
             layer_radius: None,
+            cost_to_go: true,
             layer: LayerChoice::default(),
             relay: RelayRule::MinF,
             splice: SpliceTarget::Goal,

@@ -14,9 +14,7 @@ use super::report::{AlgoTotals, QueryRow, ReplayReport};
 use super::rng::SplitMix64;
 use super::world::{BlobParams, World};
 use super::{Algorithm, DEFAULT_ALGOS, Query, ReplayConfig, ReplayError};
-use adfa::planner::{
-    Body, BodyModel, GridPlanner, LatticePlannerSpace, LayerChoice, MapFrame, PlannerOptions,
-};
+use adfa::planner::{Body, BodyModel, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_footprint::{
     CollisionChecker, EuclideanTo, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker,
     heading_angle,
@@ -42,6 +40,8 @@ fn lattice_options(config: &ReplayConfig, algo: Algorithm, fp: &Footprint) -> Pl
         turn_cost: TURN,
         layer: LayerChoice::Level(config.level),
         layer_radius: Some(config.level.radius),
+        // The replay's reference heuristic, for every algorithm (as before the planner).
+        cost_to_go: false,
         relay: config.relay,
         splice: config.splice,
         schedule: config.schedule.clone(),
@@ -130,7 +130,7 @@ fn fresh(
     goal: LatticePose,
 ) -> Result<(Option<f64>, u64), SearchError> {
     match planner.lattice_space() {
-        Some(s) => fresh_on::<LatticePlannerSpace<'_>>(&s, oracle, scratch, from, goal),
+        Some(s) => fresh_on(s.layered(), oracle, scratch, from, goal),
         None => Ok((None, 0)),
     }
 }
