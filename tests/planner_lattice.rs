@@ -14,11 +14,11 @@ use adfa::grid::{ChangeSet, Connectivity, GridMap, LevelParams, ObstacleLevel};
 use adfa::planner::{
     Algorithm, Body, BodyModel, GridPlanner, LayerChoice, MapFrame, PlannerError, PlannerOptions,
 };
-use adfa_search_core::{Layered, SearchSpace, costs_agree};
+use adfa_search_core::{DenseSpace, Layered, SearchSpace, costs_agree};
 use common::Rng;
 use proptest::prelude::*;
-use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
 
 const RES: f64 = 0.1;
 
@@ -35,23 +35,10 @@ fn options(model: BodyModel) -> PlannerOptions {
     }
 }
 
-#[derive(PartialEq)]
-struct Item(f64, LatticePose);
-impl Eq for Item {}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then_with(|| o.1.cmp(&self.1))
-    }
-}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
-/// Dijkstra's optimum from `from` to `goal` over `s` (hash map and binary heap: nothing
-/// shared with the library's engine).
-fn dijkstra<S: SearchSpace<Node = LatticePose, Cost = f64>>(
+/// Dijkstra's optimum from `from` to `goal` over `s` (its own heap of (cost bits, dense
+/// index): non-negative costs order as their bits; nothing shared with the library's
+/// engine).
+fn dijkstra<S: DenseSpace<Node = LatticePose, Cost = f64>>(
     s: &S,
     from: LatticePose,
     goal: LatticePose,
@@ -59,25 +46,25 @@ fn dijkstra<S: SearchSpace<Node = LatticePose, Cost = f64>>(
     if !s.is_valid_node(from) || !s.is_valid_node(goal) {
         return None;
     }
-    let mut best: HashMap<LatticePose, f64> = HashMap::new();
-    let mut heap = BinaryHeap::new();
-    best.insert(from, 0.0);
-    heap.push(Item(0.0, from));
+    let mut dist = vec![f64::INFINITY; s.node_bound()];
+    let mut heap = BinaryHeap::from([Reverse((0u64, s.index(from)))]);
+    dist[s.index(from)] = 0.0;
     let mut out = Vec::new();
-    while let Some(Item(d, n)) = heap.pop() {
-        if n == goal {
-            return Some(d);
-        }
-        if best.get(&n).is_some_and(|&b| d > b) {
+    while let Some(Reverse((bits, i))) = heap.pop() {
+        let d = f64::from_bits(bits);
+        if d > dist[i] {
             continue;
         }
+        if s.node(i) == goal {
+            return Some(d);
+        }
         out.clear();
-        s.successors(n, &mut out);
+        s.successors(s.node(i), &mut out);
         for &(m, c) in &out {
-            let nd = d + c;
-            if best.get(&m).is_none_or(|&b| nd < b) {
-                best.insert(m, nd);
-                heap.push(Item(nd, m));
+            let (j, nd) = (s.index(m), d + c);
+            if nd < dist[j] {
+                dist[j] = nd;
+                heap.push(Reverse((nd.to_bits(), j)));
             }
         }
     }
@@ -286,24 +273,23 @@ fn mission(
         if robot == goal {
             break;
         }
-        let mut changes = ChangeSet::default();
         let (rx, ry) = p.grid().xy(robot.cell);
         let (gx, gy) = p.grid().xy(goal.cell);
-        for &(x, y, block) in chunk {
-            let near = |(cx, cy): (u32, u32)| {
-                (i64::from(x) - i64::from(cx)).abs() <= reach
-                    && (i64::from(y) - i64::from(cy)).abs() <= reach
-            };
-            // Never under the robot's body or at the goal.
-            if near((rx, ry)) || near((gx, gy)) {
-                continue;
-            }
-            if block {
-                changes.block(x, y)
-            } else {
-                changes.free(x, y)
-            }
-        }
+        let apart = |x: u32, y: u32, (cx, cy): (u32, u32)| {
+            (i64::from(x) - i64::from(cx)).abs() > reach
+                || (i64::from(y) - i64::from(cy)).abs() > reach
+        };
+        // Never under the robot's body or at the goal.
+        let changes = chunk
+            .iter()
+            .filter(|&&(x, y, _)| apart(x, y, (rx, ry)) && apart(x, y, (gx, gy)))
+            .fold(ChangeSet::default(), |mut set, &(x, y, block)| {
+                match block {
+                    true => set.block(x, y),
+                    false => set.free(x, y),
+                }
+                set
+            });
         p.apply(&changes).unwrap();
         let out = p.update_pose(robot).unwrap();
         check(&p, robot, out.cost, out.bound);
