@@ -504,3 +504,45 @@ fn cost_to_go_saves_expansions_and_follows_map_changes() {
         );
     }
 }
+
+/// A refused robot pose loses none of the changes: the next update hands them over.
+#[test]
+fn a_refused_update_keeps_the_changes_for_the_next() {
+    let grid = GridMap::new(40, 24).unwrap();
+    let pose = |x, y| LatticePose {
+        cell: grid.cell(x, y).unwrap(),
+        heading: 0,
+    };
+    let (start, goal) = (pose(5, 12), pose(35, 12));
+    let mut p = GridPlanner::new(
+        grid.clone(),
+        Algorithm::DstarLite,
+        options(BodyModel::Lattice),
+    )
+    .unwrap();
+    assert!(p.plan_poses(start, goal).unwrap().cost.is_some());
+    let mut wall = ChangeSet::default();
+    for y in 4..20 {
+        wall.block(20, y);
+    }
+    p.apply(&wall).unwrap();
+    let refused = p.update_pose(pose(0, 0));
+    assert!(
+        matches!(refused, Err(PlannerError::InvalidPose { .. })),
+        "{refused:?}"
+    );
+    let out = p.update_pose(start).unwrap();
+    let (opt, walked) = reference(
+        p.grid(),
+        BodyModel::Lattice,
+        Algorithm::DstarLite,
+        start,
+        goal,
+        p.poses(),
+    );
+    assert!(
+        costs_agree(out.cost.unwrap(), opt.unwrap(), 1e-9),
+        "{out:?} vs {opt:?}"
+    );
+    assert!(costs_agree(walked.unwrap(), opt.unwrap(), 1e-9));
+}

@@ -293,17 +293,6 @@ impl PoseModel {
         if self.goal.is_none() {
             return Err(PlannerError::NotPlanned);
         }
-        self.changed.clear();
-        let poses = self.changes.poses_for(grid);
-        for (i, &p) in poses.iter().enumerate() {
-            self.changed.push(p);
-            // The exact model's unheaded states (starts only) change with their cell.
-            let last_of_cell = poses.get(i + 1).is_none_or(|n| n.cell != p.cell);
-            if self.model == BodyModel::Exact && last_of_cell {
-                self.changed.push(LatticePose::unheaded(p.cell));
-            }
-        }
-        self.changes.clear();
         let (ctg, goal) = (self.ctg.as_ref(), self.goal.map_or(robot.cell, |g| g.cell));
         let ends = (goal, robot.cell);
         let space = space_of(
@@ -315,7 +304,19 @@ impl PoseModel {
             ctg,
             ends,
         )?;
+        // Checked before the changes are handed over: a refused robot loses none of them.
         check_pose(self.model, &space, "robot", robot)?;
+        self.changed.clear();
+        let poses = self.changes.poses_for(grid);
+        for (i, &p) in poses.iter().enumerate() {
+            self.changed.push(p);
+            // The exact model's unheaded states (starts only) change with their cell.
+            let last_of_cell = poses.get(i + 1).is_none_or(|n| n.cell != p.cell);
+            if self.model == BodyModel::Exact && last_of_cell {
+                self.changed.push(LatticePose::unheaded(p.cell));
+            }
+        }
+        self.changes.clear();
         let out = self.replanner.update(&space, robot, &self.changed);
         self.refresh_cells();
         Ok(out?)
