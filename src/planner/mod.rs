@@ -25,7 +25,9 @@
 //! body's inscribed radius of an obstacle and, for the "F" algorithms, adds the chosen
 //! layer's costs), the replanner one of `FromScratch`, `Splicing`, `DStarLite` and `AdStar`
 //! with the [`GridDistanceTo`] heuristic. For research variants, compose those directly (see
-//! the crate's README).
+//! the crate's README). With an exact [`BodyModel`] (`Exact`, `Lattice`) the same
+//! replanners run over the footprint crate's (cell, heading) lattice instead
+//! ([`LatticePlannerSpace`]; see [`BodyModel`] and [`GridPlanner::plan_poses`]).
 //!
 //! Diagonal moves never cut the corners of the map's obstacle cells; the dilation blocks
 //! entering cells, as the paper's FA* does. A robot standing inside the dilation (an
