@@ -420,8 +420,11 @@ fn space_of<'a>(
         }
         _ => LatticeSpace::new(grid, checker, costs)?,
     };
+    let costs = !matches!(layer, Layer::Nothing);
     let layered = Layered::new(lattice, OnCell(LayerCosts::new(layer)));
-    Ok(LatticePlannerSpace::new(layered, ctg, ends.0, ends.1))
+    Ok(LatticePlannerSpace::new(
+        layered, costs, ctg, ends.0, ends.1,
+    ))
 }
 
 /// Options the exact models cannot honour.

@@ -14,10 +14,14 @@ use adfa_search_core::{
 pub type LayeredLattice<'a> = Layered<LatticeSpace<'a, f64>, OnCell<LayerCosts<'a>>>;
 
 /// The space the exact body models search: [`LayeredLattice`] (every search method forwards
-/// to it), with the planner's lazy 2D cost-to-go ([`LatticeCostToGo`]) when it uses one.
+/// to it, or straight to the lattice when the layer adds nothing), with the planner's lazy
+/// 2D cost-to-go ([`LatticeCostToGo`]) when it uses one.
 #[derive(Copy, Clone)]
 pub struct LatticePlannerSpace<'a> {
     layered: LayeredLattice<'a>,
+    /// Whether the layer has costs (else the lattice is searched without it: the same
+    /// edges and costs, without an entry lookup per successor).
+    costs: bool,
     ctg: Option<&'a LatticeCostToGo<f64>>,
     goal: Cell,
     start: Cell,
@@ -32,24 +36,33 @@ impl core::fmt::Debug for LatticePlannerSpace<'_> {
 }
 
 impl<'a> LatticePlannerSpace<'a> {
-    /// The space; `ctg` (for the searches toward `goal`, started at `start`) or none.
+    /// The space; `costs`: whether the layer adds costs (it then blocks nothing either);
+    /// `ctg` (for the searches toward `goal`, started at `start`) or none.
     pub(crate) fn new(
         layered: LayeredLattice<'a>,
+        costs: bool,
         ctg: Option<&'a LatticeCostToGo<f64>>,
         goal: Cell,
         start: Cell,
     ) -> Self {
         LatticePlannerSpace {
             layered,
+            costs,
             ctg,
             goal,
             start,
         }
     }
 
-    /// The layered lattice (for fresh searches and checks).
+    /// The layered lattice (for fresh searches and checks; the space itself searches the
+    /// same edges at the same costs, faster when the layer adds nothing).
     pub fn layered(&self) -> &LayeredLattice<'a> {
         &self.layered
+    }
+
+    /// Whether the layer adds costs (the "F" algorithms).
+    pub fn has_costs(&self) -> bool {
+        self.costs
     }
 
     /// The lattice under the layer.
@@ -58,50 +71,62 @@ impl<'a> LatticePlannerSpace<'a> {
     }
 }
 
+/// Forwards `$call` to the layered lattice, or to the lattice alone when the layer adds
+/// nothing.
+macro_rules! forward {
+    ($self:ident.$f:ident($($a:expr),*)) => {
+        if $self.costs {
+            $self.layered.$f($($a),*)
+        } else {
+            $self.layered.inner.$f($($a),*)
+        }
+    };
+}
+
 impl SearchSpace for LatticePlannerSpace<'_> {
     type Node = LatticePose;
     type Cost = f64;
     #[inline(always)]
     fn successors(&self, node: LatticePose, out: &mut Vec<(LatticePose, f64)>) {
-        self.layered.successors(node, out)
+        forward!(self.successors(node, out))
     }
     #[inline(always)]
     fn successors_padded(&self, node: LatticePose, out: &mut Vec<(LatticePose, f64)>) {
-        self.layered.successors_padded(node, out)
+        forward!(self.successors_padded(node, out))
     }
     #[inline]
     fn edge_cost(&self, from: LatticePose, to: LatticePose) -> Option<f64> {
-        self.layered.edge_cost(from, to)
+        forward!(self.edge_cost(from, to))
     }
     #[inline(always)]
     fn is_valid_node(&self, node: LatticePose) -> bool {
-        self.layered.is_valid_node(node)
+        forward!(self.is_valid_node(node))
     }
 }
 
 impl DenseSpace for LatticePlannerSpace<'_> {
     #[inline(always)]
     fn node_bound(&self) -> usize {
-        self.layered.node_bound()
+        self.layered.inner.node_bound()
     }
     #[inline(always)]
     fn index(&self, node: LatticePose) -> usize {
-        self.layered.index(node)
+        self.layered.inner.index(node)
     }
     #[inline(always)]
     fn node(&self, index: usize) -> LatticePose {
-        self.layered.node(index)
+        self.layered.inner.node(index)
     }
     #[inline(always)]
     fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
-        self.layered.prefetch_successors(index, slot)
+        forward!(self.prefetch_successors(index, slot))
     }
 }
 
 impl Predecessors for LatticePlannerSpace<'_> {
     #[inline(always)]
     fn predecessors(&self, node: LatticePose, out: &mut Vec<(LatticePose, f64)>) {
-        self.layered.predecessors(node, out)
+        forward!(self.predecessors(node, out))
     }
 }
 
@@ -114,7 +139,7 @@ pub(crate) enum PoseHeuristic<'s, 'a> {
 }
 
 impl Heuristic<LatticePose, f64> for PoseHeuristic<'_, '_> {
-    #[inline]
+    #[inline(always)]
     fn estimate(&self, node: LatticePose) -> f64 {
         match self {
             PoseHeuristic::CostToGo(h) => h.estimate(node),

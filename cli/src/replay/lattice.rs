@@ -16,13 +16,13 @@ use super::world::{BlobParams, World};
 use super::{Algorithm, DEFAULT_ALGOS, Query, ReplayConfig, ReplayError};
 use adfa::planner::{Body, BodyModel, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_footprint::{
-    CollisionChecker, EuclideanTo, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker,
+    CollisionChecker, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker,
     heading_angle,
 };
 use adfa_grid_maps::{Cell, CellChange, GridMap, ObstacleLevel};
 use adfa_search_core::{
-    DenseSpace, Engine, HeuristicFactory, ReplanOutcome, SearchError, SearchParams, SearchSpace,
-    Target, costs_agree,
+    DenseSpace, Engine, Heuristic, ReplanOutcome, SearchError, SearchParams, SearchSpace, Target,
+    costs_agree,
 };
 use std::time::Instant;
 
@@ -93,24 +93,21 @@ fn bad_footprint(e: adfa_footprint::FootprintError) -> ReplayError {
     }
 }
 
-/// A fresh lattice A* (Euclidean heuristic) to the goal pose: optimal cost and expansions.
-fn fresh_on<S>(
+/// A fresh lattice A* (with `h`, the lattice's Euclidean heuristic) to the goal pose:
+/// optimal cost and expansions.
+fn fresh_on<S: DenseSpace<Node = LatticePose, Cost = f64>>(
     s: &S,
+    h: &impl Heuristic<LatticePose, f64>,
     oracle: &mut Engine<LatticePose, f64>,
     scratch: &mut Vec<LatticePose>,
     from: LatticePose,
     goal: LatticePose,
-) -> Result<(Option<f64>, u64), SearchError>
-where
-    S: DenseSpace<Node = LatticePose, Cost = f64>,
-    EuclideanTo: HeuristicFactory<S>,
-{
-    let h = EuclideanTo.toward(s, goal);
+) -> Result<(Option<f64>, u64), SearchError> {
     let o = oracle.search_into(
         s,
         from,
         &Target(goal),
-        &h,
+        h,
         &SearchParams::astar(),
         scratch,
         &mut (),
@@ -130,7 +127,10 @@ fn fresh(
     goal: LatticePose,
 ) -> Result<(Option<f64>, u64), SearchError> {
     match planner.lattice_space() {
-        Some(s) => fresh_on(s.layered(), oracle, scratch, from, goal),
+        Some(s) => {
+            let h = s.lattice().euclidean(goal.cell);
+            fresh_on(&s, &h, oracle, scratch, from, goal)
+        }
         None => Ok((None, 0)),
     }
 }
@@ -318,7 +318,14 @@ pub fn run_lattice(
         let poses = there.zip(back);
         let reachable = poses.is_some_and(|(sp, gp)| {
             matches!(
-                fresh_on(&base, &mut oracle, &mut scratch, sp, gp),
+                fresh_on(
+                    &base,
+                    &base.euclidean(gp.cell),
+                    &mut oracle,
+                    &mut scratch,
+                    sp,
+                    gp
+                ),
                 Ok((Some(_), _))
             )
         });
