@@ -546,3 +546,36 @@ fn a_refused_update_keeps_the_changes_for_the_next() {
     );
     assert!(costs_agree(walked.unwrap(), opt.unwrap(), 1e-9));
 }
+
+/// Poses in metres: the cell centres of the frame, headings turned into the frame (rows run
+/// down the map, so a move down the rows faces −y in metres); an unheaded start takes the
+/// heading of its first move.
+#[test]
+fn pose_path_in_metres_follows_the_frame() {
+    let grid = GridMap::new(24, 30).unwrap();
+    let o = PlannerOptions {
+        frame: MapFrame {
+            resolution: RES,
+            x: 2.0,
+            y: -1.0,
+            yaw: 0.0,
+        },
+        ..options(BodyModel::Exact)
+    };
+    let mut p = GridPlanner::new(grid, Algorithm::Astar, o).unwrap();
+    p.plan((5, 12), (5, 20)).unwrap();
+    assert!(p.poses()[0].is_unheaded());
+    let m = p.pose_path_m();
+    let cells = p.path_m();
+    assert_eq!(m.len(), p.poses().len());
+    assert_eq!(cells.len(), 9, "straight down 8 cells: {:?}", p.poses());
+    for ((x, y, theta), (cx, cy)) in m.iter().zip(&cells) {
+        assert!((x - cx).abs() < 1e-12 && (y - cy).abs() < 1e-12);
+        assert!(
+            (theta + std::f64::consts::FRAC_PI_2).abs() < 1e-12,
+            "{theta}"
+        );
+    }
+    // Row 12 of 30 rows, column 5: 17.5 cells up from the lower-left corner, 5.5 across.
+    assert!((m[0].0 - (2.0 + 0.55)).abs() < 1e-12 && (m[0].1 - (-1.0 + 1.75)).abs() < 1e-12);
+}
