@@ -4,7 +4,6 @@
 //!
 //! [`GridPlanner::improvements`]: super::GridPlanner::improvements
 
-use adfa_grid_maps::{Cell, GridDistanceTo};
 use adfa_search_core::{
     AdStar, AdStarStart, AraStar, DenseSpace, Goal, Heuristic, HeuristicFactory, Improvement,
     PathSearch, Predecessors, ReplanError, ReplanOutcome, Replanner, SearchError, SearchOutcome,
@@ -55,32 +54,33 @@ impl Log {
     }
 }
 
-/// ARA* as a [`PathSearch`] that logs each search's improvements.
-pub(crate) struct LoggedAra {
-    ara: AraStar<Cell, f64>,
+/// ARA* as a [`PathSearch`] that logs each search's improvements (nodes `N`: cells or
+/// poses).
+pub(crate) struct LoggedAra<N> {
+    ara: AraStar<N, f64>,
     log: Log,
 }
 
-impl LoggedAra {
-    pub(crate) fn new(ara: AraStar<Cell, f64>, log: Log) -> Self {
+impl<N> LoggedAra<N> {
+    pub(crate) fn new(ara: AraStar<N, f64>, log: Log) -> Self {
         LoggedAra { ara, log }
     }
 }
 
-impl<S> PathSearch<S> for LoggedAra
+impl<S, N> PathSearch<S> for LoggedAra<N>
 where
-    S: DenseSpace<Node = Cell, Cost = f64>,
-    AraStar<Cell, f64>: PathSearch<S>,
+    S: DenseSpace<Node = N, Cost = f64>,
+    AraStar<N, f64>: PathSearch<S>,
 {
     fn search_path<G, H>(
         &mut self,
         space: &S,
-        query: SearchQuery<'_, Cell, G, H>,
-        path: &mut Vec<Cell>,
-    ) -> Result<SearchOutcome<Cell, f64>, SearchError>
+        query: SearchQuery<'_, N, G, H>,
+        path: &mut Vec<N>,
+    ) -> Result<SearchOutcome<N, f64>, SearchError>
     where
-        G: Goal<Cell> + ?Sized,
-        H: Heuristic<Cell, f64>,
+        G: Goal<N> + ?Sized,
+        H: Heuristic<N, f64>,
     {
         let out = self.ara.search_path(space, query, path);
         self.log.set(self.ara.improvements());
@@ -89,18 +89,19 @@ where
 }
 
 /// AD* that logs its improvements; its `plan` runs ε down the whole schedule within the
-/// budget when the log says so ([`AdStar::run_anytime`]), one iteration otherwise.
-pub(crate) struct LoggedAdStar {
-    ad: AdStar<Cell, f64, GridDistanceTo>,
+/// budget when the log says so ([`AdStar::run_anytime`]), one iteration otherwise (nodes
+/// `N`, heuristic factory `F`).
+pub(crate) struct LoggedAdStar<N, F> {
+    ad: AdStar<N, f64, F>,
     log: Log,
 }
 
-impl LoggedAdStar {
-    pub(crate) fn new(ad: AdStar<Cell, f64, GridDistanceTo>, log: Log) -> Self {
+impl<N, F> LoggedAdStar<N, F> {
+    pub(crate) fn new(ad: AdStar<N, f64, F>, log: Log) -> Self {
         LoggedAdStar { ad, log }
     }
 
-    fn log_one(&self, out: &ReplanOutcome<Cell, f64>) {
+    fn log_one(&self, out: &ReplanOutcome<N, f64>) {
         match (out.status, out.cost) {
             (SearchStatus::Found, Some(cost)) => self.log.set(&[Improvement {
                 eps: out.bound,
@@ -114,17 +115,13 @@ impl LoggedAdStar {
     }
 }
 
-impl<S> Replanner<S> for LoggedAdStar
+impl<S, N, F> Replanner<S> for LoggedAdStar<N, F>
 where
-    S: DenseSpace<Node = Cell, Cost = f64> + Predecessors,
-    GridDistanceTo: HeuristicFactory<S>,
+    S: DenseSpace<Node = N, Cost = f64> + Predecessors,
+    N: Copy + Eq + core::hash::Hash + core::fmt::Debug,
+    F: HeuristicFactory<S>,
 {
-    fn plan(
-        &mut self,
-        space: &S,
-        start: Cell,
-        goal: Cell,
-    ) -> Result<ReplanOutcome<Cell, f64>, ReplanError> {
+    fn plan(&mut self, space: &S, start: N, goal: N) -> Result<ReplanOutcome<N, f64>, ReplanError> {
         self.log.clear();
         if !self.log.full_schedule() {
             let out = self.ad.plan(space, start, goal)?;
@@ -146,20 +143,20 @@ where
     fn update(
         &mut self,
         space: &S,
-        robot: Cell,
-        changed: &[Cell],
-    ) -> Result<ReplanOutcome<Cell, f64>, ReplanError> {
+        robot: N,
+        changed: &[N],
+    ) -> Result<ReplanOutcome<N, f64>, ReplanError> {
         self.log.clear();
         let out = self.ad.update(space, robot, changed)?;
         self.log_one(&out);
         Ok(out)
     }
 
-    fn path(&self) -> &[Cell] {
-        self.ad.current_path()
+    fn path(&self) -> &[N] {
+        self.ad.path()
     }
 
-    fn goal(&self) -> Option<Cell> {
-        Replanner::<S>::goal(&self.ad)
+    fn goal(&self) -> Option<N> {
+        self.ad.goal()
     }
 }

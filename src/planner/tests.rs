@@ -4,7 +4,7 @@
 
 use super::*;
 use adfa_grid_maps::{Dilation, LevelParams, ObstacleLevel};
-use adfa_search_core::{costs_agree, dijkstra};
+use adfa_search_core::{AnytimeConfig, AraStar, costs_agree, dijkstra};
 use proptest::prelude::*;
 
 /// Dijkstra's optimum from `from` to `goal` on a space built from scratch for `grid`.
