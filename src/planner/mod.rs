@@ -424,8 +424,10 @@ impl GridPlanner {
     /// let mut ad = GridPlanner::new(grid, Algorithm::Adstar, PlannerOptions::default()).unwrap();
     /// let out = ad.plan_anytime((1, 1), (38, 28)).unwrap();
     /// assert_eq!(out.bound, 1.0); // the schedule's last ε
-    /// let bounds: Vec<f64> = ad.improvements().iter().map(|i| i.bound).collect();
-    /// assert_eq!(bounds, [2.5, 1.5, 1.0]);
+    /// let steps: Vec<f64> = ad.improvements().iter().map(|i| i.eps).collect();
+    /// assert_eq!(steps, [2.5, 1.5, 1.0]);
+    /// // Each proven bound is at most its ε (on an open map cost / h(goal) proves 1 already).
+    /// assert!(ad.improvements().iter().all(|i| i.bound <= i.eps));
     /// ```
     ///
     /// # Errors
