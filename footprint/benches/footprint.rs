@@ -3,6 +3,8 @@
 //! building the layers; footprint-aware A* against point A* on the same dilated map; and
 //! (printed once) the share of expanded cells that needed exact collision tests.
 
+#[path = "../examples/common/mod.rs"]
+mod common;
 use adfa_footprint::{
     CellGoal, ExactTest, Footprint, FootprintGrid, LatticeCostToGo, LatticeCosts, LatticePose,
     LatticeSpace, NoLayer, PathSmoother, PoseChecker,
@@ -12,6 +14,7 @@ use adfa_grid_maps::{
     MoveCosts, ObstacleLevel, Octile,
 };
 use adfa_search_core::{Engine, Observer, SearchParams, Target};
+use common::{XyQuery, bench_cases, load_scen, long_queries, start_pose};
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Instant;
@@ -297,55 +300,6 @@ fn benches(c: &mut Criterion) {
     g.finish();
 }
 
-/// A Moving AI map and scenario from `ADFA_BENCH_DATA` (None, with a note, when absent).
-/// A query as ((start x, y), (goal x, y)).
-type XyQuery = ((u32, u32), (u32, u32));
-
-fn load_scen(name: &str) -> Option<(GridMap, Vec<XyQuery>)> {
-    let dir = std::env::var("ADFA_BENCH_DATA")
-        .unwrap_or_else(|_| "../shared/benchmarks/movingai".to_string());
-    let dir = std::path::Path::new(&dir);
-    let grid = match adfa_grid_maps::movingai::read_map(&dir.join(format!("{name}.map"))) {
-        Ok(g) => g,
-        Err(e) => {
-            eprintln!("skipping {name}: {e} (set ADFA_BENCH_DATA)");
-            return None;
-        }
-    };
-    let text = std::fs::read_to_string(dir.join(format!("{name}.map.scen"))).ok()?;
-    let qs = text
-        .lines()
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split_whitespace().collect();
-            if f.len() < 9 {
-                return None;
-            }
-            let n = |i: usize| f[i].parse::<u32>().ok();
-            Some(((n(4)?, n(5)?), (n(6)?, n(7)?)))
-        })
-        .collect();
-    Some((grid, qs))
-}
-
-/// The CLI's start heading: the free heading pointing most directly at the goal.
-fn start_pose(grid: &GridMap, pc: &PoseChecker, s: Cell, g: Cell) -> Option<LatticePose> {
-    let ((sx, sy), (gx, gy)) = (grid.xy(s), grid.xy(g));
-    let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
-    let gap = |a: f64| {
-        let d = (a - want).rem_euclid(std::f64::consts::TAU);
-        d.min(std::f64::consts::TAU - d)
-    };
-    (0..adfa_footprint::HEADINGS)
-        .filter(|&h| pc.pose_free(s, h))
-        .min_by(|&a, &b| {
-            gap(adfa_footprint::heading_angle(a)).total_cmp(&gap(adfa_footprint::heading_angle(b)))
-        })
-        .map(|h| LatticePose {
-            cell: s,
-            heading: h as u8,
-        })
-}
-
 struct ScenCase {
     name: &'static str,
     grid: GridMap,
@@ -356,39 +310,7 @@ struct ScenCase {
 fn scen_case(name: &'static str, fp: Footprint, extra: &[XyQuery], n: usize) -> Option<ScenCase> {
     let (grid, all) = load_scen(name)?;
     let pc = PoseChecker::new(&grid, &fp).unwrap();
-    let dil = Dilation::new(&grid, fp.inscribed_cells())
-        .unwrap()
-        .dilated_map(&grid);
-    let mut queries = Vec::new();
-    // The longest scenario queries whose ends suit every model, plus the given ones.
-    for &((sx, sy), (gx, gy)) in extra.iter().chain(all.iter().rev()) {
-        if queries.len() >= n + extra.len() {
-            break;
-        }
-        let (Some(s), Some(g)) = (
-            grid.cell(sx.into(), sy.into()),
-            grid.cell(gx.into(), gy.into()),
-        ) else {
-            continue;
-        };
-        let ok =
-            |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
-        let point = GridSpace::eight(&dil);
-        if ok(s)
-            && ok(g)
-            && Engine::<Cell, f64>::new()
-                .search(
-                    &point,
-                    s,
-                    &Target(g),
-                    &Octile::new(&point, g),
-                    &SearchParams::astar(),
-                )
-                .is_ok_and(|r| r.path.is_some())
-        {
-            queries.push((s, g));
-        }
-    }
+    let queries = long_queries(&grid, &pc, &fp, &all, extra, n);
     Some(ScenCase {
         name,
         grid,
@@ -433,15 +355,7 @@ fn lattice_cost<H: adfa_search_core::Heuristic<LatticePose, f64>>(
 }
 
 fn scen_benches(c: &mut Criterion) {
-    let cases = [
-        scen_case("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[], 3),
-        scen_case(
-            "arena2",
-            Footprint::new(0.7, 0.3, 0.05).unwrap(),
-            &[((259, 43), (268, 198))],
-            3,
-        ),
-    ];
+    let cases = bench_cases().map(|(name, fp, extra)| scen_case(name, fp, extra, 3));
     for case in cases.into_iter().flatten() {
         let grid = &case.grid;
         let t = Instant::now();

@@ -12,91 +12,13 @@
 //! (not loading the map or building the checker). `arena2` as a second argument runs
 //! arena2's queries instead. Without `ONCE` it runs five passes and prints the best wall time.
 
+mod common;
 use adfa_footprint::{
-    CellGoal, Footprint, HEADINGS, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace,
-    NoLayer, PoseChecker, heading_angle,
+    CellGoal, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer, PoseChecker,
 };
-use adfa_grid_maps::{Cell, Dilation, GridMap, GridSpace, MoveCosts, Octile};
+use adfa_grid_maps::{Cell, Dilation, GridSpace, MoveCosts, Octile};
 use adfa_search_core::{Engine, Observer, SearchParams, Target};
-
-type XyQuery = ((u32, u32), (u32, u32));
-
-fn load_scen(name: &str) -> (GridMap, Vec<XyQuery>) {
-    let dir = std::env::var("ADFA_BENCH_DATA")
-        .unwrap_or_else(|_| "../shared/benchmarks/movingai".to_string());
-    let dir = std::path::Path::new(&dir);
-    let grid = adfa_grid_maps::movingai::read_map(&dir.join(format!("{name}.map")))
-        .expect("map (set ADFA_BENCH_DATA)");
-    let text = std::fs::read_to_string(dir.join(format!("{name}.map.scen"))).expect("scenario");
-    let qs = text
-        .lines()
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split_whitespace().collect();
-            if f.len() < 9 {
-                return None;
-            }
-            let n = |i: usize| f[i].parse::<u32>().ok();
-            Some(((n(4)?, n(5)?), (n(6)?, n(7)?)))
-        })
-        .collect();
-    (grid, qs)
-}
-
-/// The bench's selection: the `n` longest scenario queries whose ends suit every model.
-fn queries(
-    grid: &GridMap,
-    pc: &PoseChecker,
-    dil: &GridMap,
-    all: &[XyQuery],
-    extra: &[XyQuery],
-    n: usize,
-) -> Vec<(Cell, Cell)> {
-    let point = GridSpace::eight(dil);
-    let ok = |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
-    let mut out = Vec::new();
-    for &((sx, sy), (gx, gy)) in extra.iter().chain(all.iter().rev()) {
-        if out.len() >= n + extra.len() {
-            break;
-        }
-        let (Some(s), Some(g)) = (
-            grid.cell(sx.into(), sy.into()),
-            grid.cell(gx.into(), gy.into()),
-        ) else {
-            continue;
-        };
-        if ok(s)
-            && ok(g)
-            && Engine::<Cell, f64>::new()
-                .search(
-                    &point,
-                    s,
-                    &Target(g),
-                    &Octile::new(&point, g),
-                    &SearchParams::astar(),
-                )
-                .is_ok_and(|r| r.path.is_some())
-        {
-            out.push((s, g));
-        }
-    }
-    out
-}
-
-fn start_pose(grid: &GridMap, pc: &PoseChecker, s: Cell, g: Cell) -> Option<LatticePose> {
-    let ((sx, sy), (gx, gy)) = (grid.xy(s), grid.xy(g));
-    let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
-    let gap = |a: f64| {
-        let d = (a - want).rem_euclid(std::f64::consts::TAU);
-        d.min(std::f64::consts::TAU - d)
-    };
-    (0..HEADINGS)
-        .filter(|&h| pc.pose_free(s, h))
-        .min_by(|&a, &b| gap(heading_angle(a)).total_cmp(&gap(heading_angle(b))))
-        .map(|h| LatticePose {
-            cell: s,
-            heading: h as u8,
-        })
-}
+use common::{bench_cases, load_scen, long_queries, start_pose};
 
 #[derive(Default)]
 struct Count(u64);
@@ -190,22 +112,21 @@ fn run(
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let mode = args.get(1).map_or("ctg", String::as_str);
-    let (name, fp, extra): (&str, Footprint, &[XyQuery]) = match args.get(2).map(String::as_str) {
-        Some("arena2") => (
-            "arena2",
-            Footprint::new(0.7, 0.3, 0.05).unwrap(),
-            &[((259, 43), (268, 198))],
-        ),
-        _ => ("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[]),
+    let [ost100d, arena2] = bench_cases();
+    let (name, fp, extra) = match args.get(2).map(String::as_str) {
+        Some("arena2") => arena2,
+        _ => ost100d,
     };
-    let (grid, all) = load_scen(name);
+    let Some((grid, all)) = load_scen(name) else {
+        std::process::exit(2);
+    };
     let pc = PoseChecker::new(&grid, &fp).unwrap();
     let dil = Dilation::new(&grid, fp.inscribed_cells())
         .unwrap()
         .dilated_map(&grid);
     let point = GridSpace::new(&dil, Default::default(), MoveCosts::<f64>::unit());
     let lattice = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
-    let qs: Vec<(LatticePose, Cell)> = queries(&grid, &pc, &dil, &all, extra, 3)
+    let qs: Vec<(LatticePose, Cell)> = long_queries(&grid, &pc, &fp, &all, extra, 3)
         .into_iter()
         .filter_map(|(s, g)| Some((start_pose(&grid, &pc, s, g)?, g)))
         .collect();

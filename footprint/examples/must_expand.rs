@@ -25,107 +25,16 @@
 //! (`ADFA_BENCH_DATA` is the directory of the Moving AI maps; as in the bench, the default is
 //! `../shared/benchmarks/movingai` from the working directory.)
 
+mod common;
 use adfa_footprint::{
-    CellGoal, Footprint, HEADINGS, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace,
-    NoLayer, PoseChecker, heading_angle,
+    CellGoal, HEADINGS, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer,
+    PoseChecker,
 };
-use adfa_grid_maps::{Cell, Dilation, GridMap, GridSpace, Octile};
+use adfa_grid_maps::Cell;
 use adfa_search_core::{
-    DenseSpace, Engine, Heuristic, Observer, Predecessors, SearchParams, SearchSpace, Target,
-    ZeroHeuristic,
+    DenseSpace, Engine, Heuristic, Observer, Predecessors, SearchParams, SearchSpace, ZeroHeuristic,
 };
-
-type XyQuery = ((u32, u32), (u32, u32));
-
-fn data_dir() -> std::path::PathBuf {
-    let dir = std::env::var("ADFA_BENCH_DATA")
-        .unwrap_or_else(|_| "../shared/benchmarks/movingai".to_string());
-    std::path::PathBuf::from(dir)
-}
-
-fn load_scen(name: &str) -> Option<(GridMap, Vec<XyQuery>)> {
-    let dir = data_dir();
-    let grid = match adfa_grid_maps::movingai::read_map(&dir.join(format!("{name}.map"))) {
-        Ok(g) => g,
-        Err(e) => {
-            eprintln!("skipping {name}: {e} (set ADFA_BENCH_DATA)");
-            return None;
-        }
-    };
-    let text = std::fs::read_to_string(dir.join(format!("{name}.map.scen"))).ok()?;
-    let qs = text
-        .lines()
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split_whitespace().collect();
-            if f.len() < 9 {
-                return None;
-            }
-            let n = |i: usize| f[i].parse::<u32>().ok();
-            Some(((n(4)?, n(5)?), (n(6)?, n(7)?)))
-        })
-        .collect();
-    Some((grid, qs))
-}
-
-/// The bench's query selection (`scen_case` in `benches/footprint.rs`).
-fn bench_queries(
-    grid: &GridMap,
-    fp: &Footprint,
-    all: &[XyQuery],
-    extra: &[XyQuery],
-    n: usize,
-) -> Vec<(Cell, Cell)> {
-    let pc = PoseChecker::new(grid, fp).unwrap();
-    let dil = Dilation::new(grid, fp.inscribed_cells())
-        .unwrap()
-        .dilated_map(grid);
-    let point = GridSpace::eight(&dil);
-    let ok = |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
-    let mut out = Vec::new();
-    for &((sx, sy), (gx, gy)) in extra.iter().chain(all.iter().rev()) {
-        if out.len() >= n + extra.len() {
-            break;
-        }
-        let (Some(s), Some(g)) = (
-            grid.cell(sx.into(), sy.into()),
-            grid.cell(gx.into(), gy.into()),
-        ) else {
-            continue;
-        };
-        if ok(s)
-            && ok(g)
-            && Engine::<Cell, f64>::new()
-                .search(
-                    &point,
-                    s,
-                    &Target(g),
-                    &Octile::new(&point, g),
-                    &SearchParams::astar(),
-                )
-                .is_ok_and(|r| r.path.is_some())
-        {
-            out.push((s, g));
-        }
-    }
-    out
-}
-
-/// The CLI's (and the bench's) start heading: the free heading pointing most directly at the goal.
-fn start_pose(grid: &GridMap, pc: &PoseChecker, s: Cell, g: Cell) -> Option<LatticePose> {
-    let ((sx, sy), (gx, gy)) = (grid.xy(s), grid.xy(g));
-    let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
-    let gap = |a: f64| {
-        let d = (a - want).rem_euclid(std::f64::consts::TAU);
-        d.min(std::f64::consts::TAU - d)
-    };
-    (0..HEADINGS)
-        .filter(|&h| pc.pose_free(s, h))
-        .min_by(|&a, &b| gap(heading_angle(a)).total_cmp(&gap(heading_angle(b))))
-        .map(|h| LatticePose {
-            cell: s,
-            heading: h as u8,
-        })
-}
+use common::{bench_cases, load_scen, long_queries, start_pose};
 
 /// Records `g*` of every state a Dijkstra expands.
 struct Record<'s> {
@@ -228,19 +137,11 @@ fn must_expand<H: Heuristic<LatticePose, f64>>(
 }
 
 fn main() {
-    let cases: [(&str, Footprint, &[XyQuery]); 2] = [
-        ("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[]),
-        (
-            "arena2",
-            Footprint::new(0.7, 0.3, 0.05).unwrap(),
-            &[((259, 43), (268, 198))],
-        ),
-    ];
     println!(
         "map query | C* | reachable states | must expand (f < C*) / may expand (f <= C*) / A* expanded: \
          euclid | cost-to-go | heading-aware | ratio euclid/ctg (must; A*) | ratio euclid/heading-aware (must; A*) | perfect h*: must/may (euclid must / h* may)"
     );
-    for (name, fp, extra) in cases {
+    for (name, fp, extra) in bench_cases() {
         let Some((grid, all)) = load_scen(name) else {
             continue;
         };
@@ -248,7 +149,7 @@ fn main() {
         let lattice = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
         let mut engine: Engine<LatticePose, f64> = Engine::new();
         let mut path = Vec::new();
-        for (s, g) in bench_queries(&grid, &fp, &all, extra, 3) {
+        for (s, g) in long_queries(&grid, &pc, &fp, &all, extra, 3) {
             let Some(start) = start_pose(&grid, &pc, s, g) else {
                 continue;
             };

@@ -17,115 +17,28 @@
 //! largest tried) on ost100d but 0.12–0.25 m in arena2's tighter corridors; the clearance
 //! stays the smoothed path's.
 
+mod common;
 use adfa_footprint::{
-    CellGoal, Footprint, HEADINGS, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace,
-    NoLayer, PathPiece, PathSmoother, PoseChecker, heading_angle,
+    CellGoal, LatticeCostToGo, LatticeCosts, LatticeSpace, NoLayer, PathPiece, PathSmoother,
+    PoseChecker,
 };
-use adfa_grid_maps::{Cell, Dilation, GridMap, GridSpace, Octile};
-use adfa_search_core::{Engine, SearchParams, Target};
-
-type XyQuery = ((u32, u32), (u32, u32));
+use adfa_grid_maps::Cell;
+use adfa_search_core::{Engine, SearchParams};
+use common::{bench_cases, load_scen, long_queries, start_pose};
 
 /// Largest arc radius tried, metres.
 const R_MAX: f64 = 1.0;
 
-fn load_scen(name: &str) -> Option<(GridMap, Vec<XyQuery>)> {
-    let dir = std::env::var("ADFA_BENCH_DATA")
-        .unwrap_or_else(|_| "../shared/benchmarks/movingai".to_string());
-    let dir = std::path::Path::new(&dir);
-    let grid = adfa_grid_maps::movingai::read_map(&dir.join(format!("{name}.map"))).ok()?;
-    let text = std::fs::read_to_string(dir.join(format!("{name}.map.scen"))).ok()?;
-    let qs = text
-        .lines()
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split_whitespace().collect();
-            if f.len() < 9 {
-                return None;
-            }
-            let n = |i: usize| f[i].parse::<u32>().ok();
-            Some(((n(4)?, n(5)?), (n(6)?, n(7)?)))
-        })
-        .collect();
-    Some((grid, qs))
-}
-
-/// The bench's selection (`scen_case` in `benches/footprint.rs`).
-fn queries(
-    grid: &GridMap,
-    pc: &PoseChecker,
-    fp: &Footprint,
-    all: &[XyQuery],
-    extra: &[XyQuery],
-) -> Vec<(Cell, Cell)> {
-    let dil = Dilation::new(grid, fp.inscribed_cells())
-        .unwrap()
-        .dilated_map(grid);
-    let point = GridSpace::eight(&dil);
-    let ok = |c: Cell| dil.is_free(c) && grid.is_free(c) && (0..8).any(|d| pc.pose_free(c, 2 * d));
-    let mut out = Vec::new();
-    for &((sx, sy), (gx, gy)) in extra.iter().chain(all.iter().rev()) {
-        if out.len() >= 3 + extra.len() {
-            break;
-        }
-        let (Some(s), Some(g)) = (
-            grid.cell(sx.into(), sy.into()),
-            grid.cell(gx.into(), gy.into()),
-        ) else {
-            continue;
-        };
-        if ok(s)
-            && ok(g)
-            && Engine::<Cell, f64>::new()
-                .search(
-                    &point,
-                    s,
-                    &Target(g),
-                    &Octile::new(&point, g),
-                    &SearchParams::astar(),
-                )
-                .is_ok_and(|r| r.path.is_some())
-        {
-            out.push((s, g));
-        }
-    }
-    out
-}
-
-fn start_pose(grid: &GridMap, pc: &PoseChecker, s: Cell, g: Cell) -> Option<LatticePose> {
-    let ((sx, sy), (gx, gy)) = (grid.xy(s), grid.xy(g));
-    let want = (f64::from(gy) - f64::from(sy)).atan2(f64::from(gx) - f64::from(sx));
-    let gap = |a: f64| {
-        let d = (a - want).rem_euclid(std::f64::consts::TAU);
-        d.min(std::f64::consts::TAU - d)
-    };
-    (0..HEADINGS)
-        .filter(|&h| pc.pose_free(s, h))
-        .min_by(|&a, &b| gap(heading_angle(a)).total_cmp(&gap(heading_angle(b))))
-        .map(|h| LatticePose {
-            cell: s,
-            heading: h as u8,
-        })
-}
-
 fn main() {
-    let cases: [(&str, Footprint, &[XyQuery]); 2] = [
-        ("ost100d", Footprint::new(0.4, 0.2, 0.1).unwrap(), &[]),
-        (
-            "arena2",
-            Footprint::new(0.7, 0.3, 0.05).unwrap(),
-            &[((259, 43), (268, 198))],
-        ),
-    ];
-    for (name, fp, extra) in cases {
+    for (name, fp, extra) in bench_cases() {
         let Some((grid, all)) = load_scen(name) else {
-            eprintln!("skipping {name} (set ADFA_BENCH_DATA)");
             continue;
         };
         let res = fp.resolution();
         let pc = PoseChecker::new(&grid, &fp).unwrap();
         let lattice = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
         let ctg = LatticeCostToGo::<f64>::new(&grid);
-        for (s, g) in queries(&grid, &pc, &fp, &all, extra) {
+        for (s, g) in long_queries(&grid, &pc, &fp, &all, extra, 3) {
             let Some(start) = start_pose(&grid, &pc, s, g) else {
                 continue;
             };
