@@ -145,6 +145,13 @@ pub struct PlannerOptions {
     /// as FA* does (e.g. a footprint plan that keeps clear of obstacles whatever the
     /// search).
     pub layer_costs_always: bool,
+    /// Whether AD* plans afresh (at the first ε) when repairing a broken path costs more
+    /// than its last fresh plan's first iteration did (default `true`; see
+    /// `AdStar::fresh_fallback`). On den602d's replay (10 queries, seed 7, 20 ms) `false`
+    /// expands 36 % fewer nodes in the updates at a lower mean cost ratio, while `true`
+    /// gives AD* a bounded path sooner after a change deep in its search tree (the quality
+    /// profile): choose by what the robot needs.
+    pub adstar_fresh_fallback: bool,
 }
 
 impl Default for PlannerOptions {
@@ -165,6 +172,7 @@ impl Default for PlannerOptions {
             time_limit: None,
             at_least_one: true,
             layer_costs_always: false,
+            adstar_fresh_fallback: true,
         }
     }
 }

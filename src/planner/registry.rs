@@ -37,7 +37,8 @@ macro_rules! registry_replanner {
                 AdStar::new(h)
                     .with_schedule(&o.schedule)?
                     .with_budget(budget.clone())
-                    .with_at_least_one_solution(o.at_least_one),
+                    .with_at_least_one_solution(o.at_least_one)
+                    .with_fresh_fallback(o.adstar_fresh_fallback),
                 log.clone(),
             )))
         };

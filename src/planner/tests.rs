@@ -4,7 +4,7 @@
 
 use super::*;
 use adfa_grid_maps::{Dilation, LevelParams, ObstacleLevel};
-use adfa_search_core::{AnytimeConfig, AraStar, costs_agree, dijkstra};
+use adfa_search_core::{AnytimeConfig, AraStar, ReplanAction, costs_agree, dijkstra};
 use proptest::prelude::*;
 
 /// Dijkstra's optimum from `from` to `goal` on a space built from scratch for `grid`.
@@ -399,4 +399,48 @@ fn adstar_four_connected_plan_anytime_is_optimal() {
     assert!(p.level().is_none());
     let fa = GridPlanner::new(grid, Algorithm::Fa, PlannerOptions::default()).unwrap();
     assert!(fa.level().is_some());
+}
+
+/// `adstar_fresh_fallback` reaches AD*: a wall across the whole straight path costs more to
+/// repair than the open map's first iteration did, so AD* plans afresh with the fallback and
+/// repairs without it; both paths avoid the wall and the ε = 1 results equal Dijkstra's.
+#[test]
+fn adstar_fresh_fallback_option_reaches_the_replanner() {
+    let mut wall = ChangeSet::default();
+    for y in 0..29 {
+        wall.block(20, y);
+    }
+    for fallback in [true, false] {
+        let options = PlannerOptions {
+            adstar_fresh_fallback: fallback,
+            ..PlannerOptions::default()
+        };
+        let grid = GridMap::new(40, 30).unwrap();
+        let mut p = GridPlanner::new(grid, Algorithm::Adstar, options).unwrap();
+        p.plan((1, 15), (38, 15)).unwrap();
+        assert_eq!(p.apply(&wall).unwrap(), 29);
+        let out = p.update((1, 15)).unwrap();
+        let want = if fallback {
+            ReplanAction::Full
+        } else {
+            ReplanAction::Repaired
+        };
+        assert_eq!(out.action, want, "fallback {fallback}");
+        let mut last = out;
+        while last.bound > 1.0 {
+            last = p.update((1, 15)).unwrap();
+        }
+        let space = GridSpace::eight(p.grid());
+        let (s, g) = (
+            p.grid().cell(1, 15).unwrap(),
+            p.grid().cell(38, 15).unwrap(),
+        );
+        let opt = dijkstra(&space, s, g).unwrap().path.unwrap();
+        assert!(costs_agree(last.cost.unwrap(), opt.cost, 1e-9));
+        assert!(costs_agree(
+            path_cost(&space, p.path()).unwrap(),
+            opt.cost,
+            1e-9
+        ));
+    }
 }

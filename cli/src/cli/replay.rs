@@ -92,6 +92,10 @@ pub struct ReplayArgs {
     /// ε schedule of ARA*/ADFA*.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
+    /// AD* repairs a broken path however much the repair costs, instead of planning afresh
+    /// at the first ε once the repair outgrows a fresh plan's first iteration.
+    #[arg(long)]
+    no_fresh_fallback: bool,
     /// Dilation radius (cells) of DFA*/ADFA*'s obstacle level.
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     radius: f64,
@@ -127,7 +131,13 @@ impl ReplayArgs {
             replay::parse_algos(&self.algo).map_err(|e| CliError::new(format!("--algo: {e}")))?;
         let any = |what: fn(Algorithm) -> bool| algos.iter().any(|&a| what(a));
         let anytime = any(Algorithm::is_anytime);
-        let checks: [(&str, &str, bool, &str); 9] = [
+        let checks: [(&str, &str, bool, &str); 10] = [
+            (
+                "no_fresh_fallback",
+                "--no-fresh-fallback",
+                any(|a| matches!(a, Algorithm::Adstar | Algorithm::AdstarFa)),
+                "it changes AD* only (adstar, adstar-fa): add one of them to --algo",
+            ),
             (
                 "time_limit",
                 "--time-limit",
@@ -308,6 +318,7 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
         level: LevelParams::unit(args.radius),
         time_limit: args.time_limit,
         schedule: args.eps_schedule.clone(),
+        fresh_fallback: !args.no_fresh_fallback,
         jobs: args
             .jobs
             .map(|j| j as usize)

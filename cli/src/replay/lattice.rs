@@ -45,6 +45,7 @@ fn lattice_options(config: &ReplayConfig, algo: Algorithm, fp: &Footprint) -> Pl
         relay: config.relay,
         splice: config.splice,
         schedule: config.schedule.clone(),
+        adstar_fresh_fallback: config.fresh_fallback,
         time_limit: if algo.is_anytime() {
             config.time_limit
         } else {

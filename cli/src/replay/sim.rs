@@ -33,6 +33,7 @@ pub(crate) fn planner_options(config: &ReplayConfig, algo: Algorithm) -> Planner
         relay: config.relay,
         splice: config.splice,
         schedule: config.schedule.clone(),
+        adstar_fresh_fallback: config.fresh_fallback,
         time_limit: if algo.is_anytime() {
             config.time_limit
         } else {
