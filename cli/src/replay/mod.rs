@@ -22,8 +22,8 @@
 //!
 //! **Expansion ratio.** `expansion_ratio_vs_astar` is `fresh / own`, where `fresh` counts
 //! the expansions of the A* from scratch run at the same states for the optimality check
-//! (on the algorithm's own space: with the cost layer for DFA*/ADFA*, i.e. FA* from
-//! scratch; `expansion_ratio_reference` names it). The `astar` algorithm therefore has ratio
+//! (on the algorithm's own space: with the cost layer for FA*, DFA*, ADFA* and AD* over the
+//! level, i.e. FA* from scratch; `expansion_ratio_reference` names it). The `astar` algorithm therefore has ratio
 //! exactly 1. Ratios are computed over the missions every algorithm finished
 //! (`ratios_over_missions`); `missions` and `finished` count all of them.
 //!

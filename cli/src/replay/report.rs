@@ -290,8 +290,8 @@ pub struct ReplayReport {
     pub plan_expansions: BTreeMap<String, u64>,
     /// `from-scratch expansions / algorithm expansions` at the same states, over the
     /// missions every algorithm finished. The reference is A\* from scratch on the grid for
-    /// the point algorithms and FA\* from scratch (A\* on the cost layer) for `dfa` and
-    /// `adfa`: see `expansion_ratio_reference`.
+    /// the point algorithms and FA\* from scratch (A\* on the cost layer) for the layer's
+    /// (`fa`, `dfa`, `adfa`, `adstar-fa`): see `expansion_ratio_reference`.
     pub expansion_ratio_vs_astar: BTreeMap<String, Option<f64>>,
     /// The reference of each expansion ratio: `astar` or `fa-star` (from scratch).
     pub expansion_ratio_reference: BTreeMap<String, &'static str>,
@@ -327,10 +327,11 @@ fn finite(v: Option<f64>) -> Option<f64> {
     v.filter(|x| x.is_finite())
 }
 
-/// The from-scratch search an algorithm's ratios are measured against.
-fn reference_of(algo: &str) -> &'static str {
-    match algo {
-        "dfa" | "adfa" => "fa-star",
+/// The from-scratch search an algorithm's ratios are measured against: FA* for the ones
+/// that search the cost layer (`fa`, `dfa`, `adfa`, `adstar-fa`), A* for the others.
+pub(crate) fn reference_of(algo: &str) -> &'static str {
+    match algo.parse::<adfa::planner::Algorithm>() {
+        Ok(a) if a.uses_layer() => "fa-star",
         _ => "astar",
     }
 }
@@ -522,7 +523,7 @@ impl fmt::Display for ReplayReport {
             .unwrap_or(0);
         writeln!(
             f,
-            "ratios over the {} of {} missions every algorithm finished; reference: A* from scratch (FA* from scratch, on the cost layer, for dfa/adfa)",
+            "ratios over the {} of {} missions every algorithm finished; reference: A* from scratch (FA* from scratch, on the cost layer, for fa/dfa/adfa/adstar-fa)",
             self.ratios_over_missions, missions
         )
     }

@@ -529,4 +529,14 @@ fn ratios_are_over_the_missions_every_algorithm_finished() {
     assert!(r.finished.values().all(|&n| n == 3), "{r}");
     assert_eq!(r.expansion_ratio_reference["dfa"], "fa-star");
     assert_eq!(r.expansion_ratio_reference["astar"], "astar");
+    // Every algorithm on the layer is measured against FA* (its fresh A* runs on the layer).
+    for a in Algorithm::ALL {
+        let want = if a.uses_layer() { "fa-star" } else { "astar" };
+        assert_eq!(
+            super::report::reference_of(a.as_str()),
+            want,
+            "{}",
+            a.as_str()
+        );
+    }
 }
