@@ -43,10 +43,8 @@ fn load_case(dir: &std::path::Path, name: &'static str, count: usize) -> Case {
         .step_by(step)
         .take(count)
         .map(|q| {
-            let s = grid
-                .cell(i64::from(q.start.0), i64::from(q.start.1))
-                .unwrap();
-            let g = grid.cell(i64::from(q.goal.0), i64::from(q.goal.1)).unwrap();
+            let s = grid.cell(q.start.0, q.start.1).unwrap();
+            let g = grid.cell(q.goal.0, q.goal.1).unwrap();
             (s, g)
         })
         .collect();

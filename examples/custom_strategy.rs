@@ -38,7 +38,7 @@ impl WallPenalty {
         while let Some(c) = queue.pop_front() {
             let (x, y) = grid.xy(c);
             for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
-                if let Some(n) = grid.cell(i64::from(x) + dx, i64::from(y) + dy) {
+                if let Some(n) = grid.offset((x, y), dx, dy) {
                     if distance[n.index()] == u32::MAX {
                         distance[n.index()] = distance[c.index()] + 1;
                         queue.push_back(n);
@@ -198,8 +198,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut changed = Vec::new();
     for dy in -1..=1 {
         for dx in -1..=1 {
-            let (x, y) = (i64::from(cx) + dx, i64::from(cy) + dy);
-            if let Some(c) = grid.cell(x, y) {
+            if let Some(c) = grid.offset((cx, cy), dx, dy) {
                 changed_grid.set(c, false);
                 changed.push(c);
             }

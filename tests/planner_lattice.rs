@@ -190,13 +190,13 @@ fn room(seed: u64) -> GridMap {
     }
     for y in 0..h {
         if !(2..7).contains(&y) && !(14..19).contains(&y) {
-            g.set_free(16, y.into(), false).unwrap();
+            g.set_free(16, y, false).unwrap();
         }
     }
-    for (cx, cy) in [(4i64, 11i64), (27, 11)] {
-        for dy in -3..=3 {
-            for dx in -3..=3 {
-                g.set_free(cx + dx, cy + dy, true).unwrap();
+    for (cx, cy) in [(4, 11), (27, 11)] {
+        for y in cy - 3..=cy + 3 {
+            for x in cx - 3..=cx + 3 {
+                g.set_free(x, y, true).unwrap();
             }
         }
     }

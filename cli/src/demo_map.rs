@@ -27,8 +27,7 @@ fn below(rng: &mut SplitMix64, n: u32) -> u32 {
 fn block(grid: &mut GridMap, x0: u32, y0: u32, x1: u32, y1: u32) {
     for y in y0..y1.min(HEIGHT) {
         for x in x0..x1.min(WIDTH) {
-            grid.set_free(i64::from(x), i64::from(y), false)
-                .expect("inside the map");
+            grid.set_free(x, y, false).expect("inside the map");
         }
     }
 }
@@ -36,8 +35,7 @@ fn block(grid: &mut GridMap, x0: u32, y0: u32, x1: u32, y1: u32) {
 fn clear(grid: &mut GridMap, x0: u32, y0: u32, x1: u32, y1: u32) {
     for y in y0..y1.min(HEIGHT) {
         for x in x0..x1.min(WIDTH) {
-            grid.set_free(i64::from(x), i64::from(y), true)
-                .expect("inside the map");
+            grid.set_free(x, y, true).expect("inside the map");
         }
     }
 }
@@ -107,12 +105,12 @@ mod tests {
     fn demo_map_is_deterministic_and_has_free_endpoints() {
         let g = grid();
         assert_eq!(g, grid());
-        assert!(g.is_free_xy(START.0, START.1));
-        assert!(g.is_free_xy(GOAL.0, GOAL.1));
+        assert!(crate::cli::args::free_at(&g, START.0, START.1));
+        assert!(crate::cli::args::free_at(&g, GOAL.0, GOAL.1));
         let space = adfa_grid_maps::GridSpace::eight(&g);
         let (s, t) = (
-            g.cell(START.0, START.1).unwrap(),
-            g.cell(GOAL.0, GOAL.1).unwrap(),
+            g.offset((0, 0), START.0, START.1).unwrap(),
+            g.offset((0, 0), GOAL.0, GOAL.1).unwrap(),
         );
         let r = adfa_search_core::dijkstra(&space, s, t).unwrap();
         assert!(r.solution().is_some(), "the demo goal is reachable");

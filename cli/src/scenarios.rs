@@ -659,7 +659,7 @@ fn cell_of(
     (x, y): (u32, u32),
     what: &str,
 ) -> Result<Cell, ScenarioError> {
-    grid.free_cell(i64::from(x), i64::from(y))
+    grid.free_cell(x, y)
         .map_err(|e| ScenarioError::new(format!("{}:{line}: {what} {e}", file.display())))
 }
 

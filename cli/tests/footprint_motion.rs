@@ -55,11 +55,7 @@ fn write_map(dir: &Path, name: &str, grid: &GridMap) -> PathBuf {
     );
     for y in 0..grid.height() {
         for x in 0..grid.width() {
-            text.push(if grid.is_free_xy(x.into(), y.into()) {
-                '.'
-            } else {
-                '@'
-            });
+            text.push(if grid.is_free_xy(x, y) { '.' } else { '@' });
         }
         text.push('\n');
     }
@@ -73,12 +69,12 @@ fn random_map(rng: &mut Rng, w: u32, h: u32) -> GridMap {
     let mut g = oracle::random_grid(rng, w, h, 1);
     for _ in 0..6 {
         let (x0, y0) = (
-            rng.below(u64::from(w)) as i64,
-            rng.below(u64::from(h)) as i64,
+            rng.below(u64::from(w)) as u32,
+            rng.below(u64::from(h)) as u32,
         );
-        let (rw, rh) = (1 + rng.below(6) as i64, 1 + rng.below(6) as i64);
-        for y in y0..(y0 + rh).min(i64::from(h)) {
-            for x in x0..(x0 + rw).min(i64::from(w)) {
+        let (rw, rh) = (1 + rng.below(6) as u32, 1 + rng.below(6) as u32);
+        for y in y0..(y0 + rh).min(h) {
+            for x in x0..(x0 + rw).min(w) {
                 g.set_free(x, y, false).unwrap();
             }
         }
@@ -240,7 +236,7 @@ fn printed_footprint_paths_are_collision_free_along_their_whole_motion() {
         for _ in 0..10 {
             let pick = |rng: &mut Rng| loop {
                 let (x, y) = (rng.below(48), rng.below(36));
-                if grid.is_free_xy(x as i64, y as i64) {
+                if grid.is_free_xy(x as u32, y as u32) {
                     break format!("{x},{y}");
                 }
             };
@@ -493,7 +489,7 @@ fn smoothed_paths_never_collide_are_never_longer_and_keep_the_inscribed_radius()
         for _ in 0..8 {
             let pick = |rng: &mut Rng| loop {
                 let (x, y) = (rng.below(48), rng.below(36));
-                if grid.is_free_xy(x as i64, y as i64) {
+                if grid.is_free_xy(x as u32, y as u32) {
                     break format!("{x},{y}");
                 }
             };

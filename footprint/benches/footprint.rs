@@ -38,7 +38,7 @@ fn rooms_map() -> GridMap {
     let block = |g: &mut GridMap, x0: u32, y0: u32, x1: u32, y1: u32| {
         for y in y0..y1.min(n) {
             for x in x0..x1.min(n) {
-                g.set_free(x.into(), y.into(), false).unwrap();
+                g.set_free(x, y, false).unwrap();
             }
         }
     };
@@ -55,8 +55,8 @@ fn rooms_map() -> GridMap {
             let d = r * 128 + 20 + rng.below(128 - 68);
             for y in d..d + 28 {
                 for x in w - 3..w + 3 {
-                    g.set_free(x.into(), y.into(), true).unwrap();
-                    g.set_free(y.into(), x.into(), true).unwrap();
+                    g.set_free(x, y, true).unwrap();
+                    g.set_free(y, x, true).unwrap();
                 }
             }
         }
@@ -81,7 +81,7 @@ fn queries(g: &GridMap, valid: impl Fn(Cell) -> bool) -> Vec<(Cell, Cell)> {
     let pick = |x: i64, y: i64| {
         (0..40)
             .flat_map(|r| [(x + r, y), (x, y + r), (x - r, y), (x, y - r)])
-            .filter_map(|(a, b)| g.cell(a, b))
+            .filter_map(|(a, b)| g.offset((0, 0), a, b))
             .find(|&c| valid(c))
             .unwrap()
     };

@@ -262,7 +262,7 @@ impl PathSmoother<'_> {
                     }
                     let d = self
                         .grid()
-                        .cell(q.x.round() as i64, q.y.round() as i64)
+                        .offset((0, 0), q.x.round() as i64, q.y.round() as i64)
                         .map_or(0.0, |c| f64::from(self.checker().field().distance(c)));
                     clearance = clearance.min(d);
                     d >= keep

@@ -225,7 +225,8 @@ impl PoseChecker {
                 let (iy0, iy1) = ((y0 - 0.5).ceil() as i64, (y1 + 0.5).floor() as i64);
                 !(iy0..=iy1).any(|py| {
                     (ix0..=ix1).any(|px| {
-                        !grid.is_free_xy(px, py) && r.hits_square(0.0, 0.0, px as f64, py as f64)
+                        !grid.offset((0, 0), px, py).is_some_and(|c| grid.is_free(c))
+                            && r.hits_square(0.0, 0.0, px as f64, py as f64)
                     })
                 })
             })
@@ -514,7 +515,7 @@ impl PoseChecker {
         }
         let mut rects: Vec<CellRect> = Vec::new();
         for c in changes {
-            if let Some(cell) = grid.cell(i64::from(c.x), i64::from(c.y)) {
+            if let Some(cell) = grid.cell(c.x, c.y) {
                 self.free[cell.index()] = grid.is_free(cell);
                 rects.push(CellRect::new(c.x, c.y, c.x, c.y).grown(
                     self.inval_reach,

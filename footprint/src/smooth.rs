@@ -164,7 +164,7 @@ impl<'a> PathSmoother<'a> {
             }
             let d = self
                 .grid
-                .cell(x.round() as i64, y.round() as i64)
+                .offset((0, 0), x.round() as i64, y.round() as i64)
                 .map_or(0.0, |c| f64::from(self.checker.field().distance(c)));
             min_d = min_d.min(d);
             if clear && d < self.min_clearance {

@@ -28,7 +28,7 @@ fn walled(rng: &mut Rng, w: u32, h: u32) -> GridMap {
         let gap = rng.below(u64::from(h - 12)) as u32 + 2;
         for y in 0..h {
             if y < gap || y > gap + 9 {
-                g.set_free(x.into(), y.into(), false).unwrap();
+                g.set_free(x, y, false).unwrap();
             }
         }
     }

@@ -135,8 +135,8 @@ fn check_path(s: &Space, grid: &GridMap, body: &Body, path: &[LatticePose], cost
 fn first_free(s: &Space, grid: &GridMap, rng: &mut Rng) -> Option<LatticePose> {
     for _ in 0..200 {
         let cell = grid.cell(
-            rng.below(u64::from(grid.width())) as i64,
-            rng.below(u64::from(grid.height())) as i64,
+            rng.below(u64::from(grid.width())) as u32,
+            rng.below(u64::from(grid.height())) as u32,
         )?;
         let p = LatticePose {
             cell,
@@ -231,7 +231,7 @@ fn follow(mut rng: Rng, length: f64, width: f64, (w0, h0): (u32, u32), percent: 
                         (i64::from(py) + dy).clamp(0, i64::from(h) - 1) as u32,
                     )
                 };
-                if grid.is_free_xy(i64::from(x), i64::from(y)) {
+                if grid.is_free_xy(x, y) {
                     set.block(x, y);
                 } else {
                     set.free(x, y);

@@ -23,7 +23,7 @@ fn case(seed: u64) -> Result<(usize, usize), TestCaseError> {
     let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.3)).unwrap();
     let cells: Vec<Cell> = (0..18u32)
         .flat_map(|x| (0..14u32).map(move |y| (x, y)))
-        .filter_map(|(x, y)| grid.cell(x.into(), y.into()))
+        .filter_map(|(x, y)| grid.cell(x, y))
         .filter(|&c| lat.poses_at(c).next().is_some())
         .collect();
     if cells.len() < 2 {

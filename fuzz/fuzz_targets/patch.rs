@@ -26,8 +26,7 @@ fuzz_target!(|data: &[u8]| {
                     assert!(changed.len() <= p.free.len());
                     for py in 0..p.height {
                         for px in 0..p.width {
-                            let (gx, gy) = (i64::from(x + px), i64::from(y + py));
-                            assert_eq!(grid.is_free_xy(gx, gy), p.is_free(px, py));
+                            assert_eq!(grid.is_free_xy(x + px, y + py), p.is_free(px, py));
                         }
                     }
                 }

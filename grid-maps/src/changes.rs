@@ -57,10 +57,10 @@ impl ChangeSet {
     /// [`GridError::OutOfBounds`] for a change outside the map; nothing is applied then.
     pub fn apply(&self, grid: &mut GridMap) -> Result<Vec<CellChange>, GridError> {
         for c in &self.changes {
-            if grid.cell(i64::from(c.x), i64::from(c.y)).is_none() {
+            if grid.cell(c.x, c.y).is_none() {
                 return Err(GridError::OutOfBounds {
-                    x: i64::from(c.x),
-                    y: i64::from(c.y),
+                    x: c.x,
+                    y: c.y,
                     width: grid.width(),
                     height: grid.height(),
                 });
@@ -68,9 +68,7 @@ impl ChangeSet {
         }
         let mut applied = Vec::new();
         for c in &self.changes {
-            let cell = grid
-                .cell(i64::from(c.x), i64::from(c.y))
-                .expect("checked above");
+            let cell = grid.cell(c.x, c.y).expect("checked above");
             if grid.is_free(cell) != c.free {
                 grid.set(cell, c.free);
                 applied.push(*c);

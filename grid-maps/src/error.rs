@@ -27,9 +27,9 @@ pub enum GridError {
     #[error("cell ({x}, {y}) is outside the {width}x{height} map")]
     OutOfBounds {
         /// Column asked for.
-        x: i64,
+        x: u32,
         /// Row asked for.
-        y: i64,
+        y: u32,
         /// Map width.
         width: u32,
         /// Map height.
@@ -39,8 +39,8 @@ pub enum GridError {
     #[error("cell ({x}, {y}) is blocked")]
     Blocked {
         /// Column.
-        x: i64,
+        x: u32,
         /// Row.
-        y: i64,
+        y: u32,
     },
 }

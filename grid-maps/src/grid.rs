@@ -42,9 +42,11 @@ impl Cell {
 /// grid.set_free(1, 1, false).unwrap();
 /// assert!(!grid.is_free_xy(1, 1));
 /// assert!(grid.is_free_xy(0, 0));
-/// assert!(!grid.is_free_xy(-1, 0)); // outside the map is blocked
+/// assert!(!grid.is_free_xy(4, 0)); // outside the map is blocked
 /// let c = grid.cell(3, 2).unwrap();
-/// assert_eq!(grid.xy(c), (3, 2));
+/// assert_eq!(grid.xy(c), (3, 2)); // coordinates are u32 in and out
+/// assert_eq!(grid.offset((3, 2), -3, -2), grid.cell(0, 0)); // signed steps
+/// assert_eq!(grid.offset((0, 0), -1, 0), None);
 /// ```
 #[derive(Clone, PartialEq, Eq, Debug)]
 pub struct GridMap {
@@ -192,9 +194,13 @@ impl GridMap {
     }
 
     /// The cell at column `x`, row `y`, or `None` outside the map.
+    ///
+    /// Coordinates on the grid API are `u32` throughout (as [`GridMap::width`],
+    /// [`GridMap::xy`] and [`ChangeSet`](crate::ChangeSet)); for signed offsets use
+    /// [`GridMap::offset`].
     #[inline]
-    pub fn cell(&self, x: i64, y: i64) -> Option<Cell> {
-        if x < 0 || y < 0 || x >= i64::from(self.width) || y >= i64::from(self.height) {
+    pub fn cell(&self, x: u32, y: u32) -> Option<Cell> {
+        if x >= self.width || y >= self.height {
             return None;
         }
         Some(Cell(
@@ -207,6 +213,23 @@ impl GridMap {
     pub fn xy(&self, cell: Cell) -> (u32, u32) {
         let i = cell.0 as usize;
         ((i % self.stride - 1) as u32, (i / self.stride - 1) as u32)
+    }
+
+    /// The cell `dx` columns and `dy` rows from `(x, y)`, or `None` when that lies outside
+    /// the map (on either side).
+    ///
+    /// ```
+    /// use adfa_grid_maps::GridMap;
+    /// let grid = GridMap::new(4, 3).unwrap();
+    /// assert_eq!(grid.offset((1, 1), -1, 1), grid.cell(0, 2));
+    /// assert_eq!(grid.offset((0, 0), -1, 0), None);
+    /// assert_eq!(grid.offset((3, 2), 1, 0), None);
+    /// ```
+    #[inline]
+    pub fn offset(&self, (x, y): (u32, u32), dx: i64, dy: i64) -> Option<Cell> {
+        let x = u32::try_from(i64::from(x).checked_add(dx)?).ok()?;
+        let y = u32::try_from(i64::from(y).checked_add(dy)?).ok()?;
+        self.cell(x, y)
     }
 
     /// Whether `cell` is an id of a map cell of this grid (not a border id, not out of range).
@@ -227,7 +250,7 @@ impl GridMap {
 
     /// Whether the cell at `(x, y)` is free; anything outside the map is blocked.
     #[inline]
-    pub fn is_free_xy(&self, x: i64, y: i64) -> bool {
+    pub fn is_free_xy(&self, x: u32, y: u32) -> bool {
         self.cell(x, y).is_some_and(|c| self.is_free(c))
     }
 
@@ -244,7 +267,7 @@ impl GridMap {
     ///
     /// # Errors
     /// [`GridError::OutOfBounds`] outside the map.
-    pub fn set_free(&mut self, x: i64, y: i64, free: bool) -> Result<(), GridError> {
+    pub fn set_free(&mut self, x: u32, y: u32, free: bool) -> Result<(), GridError> {
         let cell = self.cell(x, y).ok_or(GridError::OutOfBounds {
             x,
             y,
@@ -337,7 +360,7 @@ impl GridMap {
     ///
     /// # Errors
     /// [`GridError::OutOfBounds`] outside the map, [`GridError::Blocked`] on an obstacle.
-    pub fn free_cell(&self, x: i64, y: i64) -> Result<Cell, GridError> {
+    pub fn free_cell(&self, x: u32, y: u32) -> Result<Cell, GridError> {
         let cell = self.cell(x, y).ok_or(GridError::OutOfBounds {
             x,
             y,
@@ -361,11 +384,11 @@ mod tests {
         assert_eq!(g.free_count(), 6);
         for c in g.cells() {
             let (x, y) = g.xy(c);
-            assert_eq!(g.cell(i64::from(x), i64::from(y)), Some(c));
+            assert_eq!(g.cell(x, y), Some(c));
         }
         assert!(g.cell(3, 0).is_none());
         assert!(g.cell(0, 2).is_none());
-        assert!(!g.is_free_xy(-1, -1));
+        assert!(g.offset((0, 0), -1, -1).is_none());
     }
 
     #[test]
@@ -376,17 +399,17 @@ mod tests {
             state = state.wrapping_mul(1_103_515_245).wrapping_add(12_345);
             let (x, y) = ((state >> 8) % 7, (state >> 16) % 5);
             if state % 3 == 0 {
-                let c = g.cell(i64::from(x), i64::from(y)).unwrap();
+                let c = g.cell(x, y).unwrap();
                 g.set(c, state % 2 == 0);
             } else {
-                g.set_free(i64::from(x), i64::from(y), state % 2 == 0)
-                    .unwrap();
+                g.set_free(x, y, state % 2 == 0).unwrap();
             }
             for c in g.cells() {
                 let (cx, cy) = g.xy(c);
                 let want = NEIGHBOUR_BITS.iter().fold(0u8, |m, &(bit, dx, dy)| {
-                    let free =
-                        g.is_free_xy(i64::from(cx) + i64::from(dx), i64::from(cy) + i64::from(dy));
+                    let free = g
+                        .offset((cx, cy), i64::from(dx), i64::from(dy))
+                        .is_some_and(|n| g.is_free(n));
                     m | (u8::from(free) << bit)
                 });
                 assert_eq!(g.neighbour_mask(c), want, "cell ({cx}, {cy})");

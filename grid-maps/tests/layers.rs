@@ -14,7 +14,7 @@ fn parse(rows: &[&str]) -> GridMap {
     for (y, r) in rows.iter().enumerate() {
         for (x, ch) in r.chars().enumerate() {
             if ch == '#' {
-                g.set_free(x as i64, y as i64, false).unwrap();
+                g.set_free(x as u32, y as u32, false).unwrap();
             }
         }
     }
@@ -27,18 +27,16 @@ fn kinds<C: adfa_search_core::Cost>(grid: &GridMap, level: &ObstacleLevel<C>) ->
     (0..grid.height())
         .map(|y| {
             (0..grid.width())
-                .map(
-                    |x| match level.kind(grid.cell(x.into(), y.into()).unwrap()) {
-                        LevelKind::Free => '.',
-                        LevelKind::Obstacle => 'O',
-                        LevelKind::Dilated => 'D',
-                        LevelKind::Inside => 'I',
-                        LevelKind::Edge { ring: 1 } => 'E',
-                        LevelKind::Corner { ring: 1 } => 'C',
-                        LevelKind::Edge { .. } => 'e',
-                        LevelKind::Corner { .. } => 'c',
-                    },
-                )
+                .map(|x| match level.kind(grid.cell(x, y).unwrap()) {
+                    LevelKind::Free => '.',
+                    LevelKind::Obstacle => 'O',
+                    LevelKind::Dilated => 'D',
+                    LevelKind::Inside => 'I',
+                    LevelKind::Edge { ring: 1 } => 'E',
+                    LevelKind::Corner { ring: 1 } => 'C',
+                    LevelKind::Edge { .. } => 'e',
+                    LevelKind::Corner { .. } => 'c',
+                })
                 .collect()
         })
         .collect()
@@ -176,7 +174,7 @@ fn random_grid(seed: u64, w: u32, h: u32, density: u64) -> GridMap {
             s ^= s >> 7;
             s ^= s << 17;
             if s % 100 < density {
-                g.set_free(x.into(), y.into(), false).unwrap();
+                g.set_free(x, y, false).unwrap();
             }
         }
     }

@@ -195,7 +195,7 @@ fn map_error_display() {
 #[test]
 fn map_round_trip() {
     let mut grid = GridMap::new(17, 9).unwrap();
-    for i in 0..40i64 {
+    for i in 0..40u32 {
         grid.set_free((i * 7) % 17, (i * 5) % 9, false).unwrap();
     }
     let text = write_map(&grid);
@@ -784,7 +784,7 @@ fn benchmark_dynamic() {
             }
             DynamicCommand::Query { start, goal, .. } => {
                 for (x, y) in [start, goal] {
-                    assert!(grid.cell(i64::from(x), i64::from(y)).is_some());
+                    assert!(grid.cell(x, y).is_some());
                 }
             }
         }

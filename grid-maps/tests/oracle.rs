@@ -28,6 +28,12 @@ impl Ord for Ord64 {
 }
 
 /// Reference Dijkstra over coordinates with its own move rules (no corner cutting).
+/// Whether `(x, y)` is a free cell; anything outside the map (negative too) is blocked: the
+/// reference searches below walk signed coordinates.
+fn free_xy(grid: &GridMap, x: i64, y: i64) -> bool {
+    grid.offset((0, 0), x, y).is_some_and(|c| grid.is_free(c))
+}
+
 fn reference_cost(
     grid: &GridMap,
     eight: bool,
@@ -55,11 +61,11 @@ fn reference_cost(
                     continue;
                 }
                 let (nx, ny) = (x + dx, y + dy);
-                if !grid.is_free_xy(nx, ny) {
+                if !free_xy(grid, nx, ny) {
                     continue;
                 }
                 let diagonal = dx != 0 && dy != 0;
-                if diagonal && !(grid.is_free_xy(x + dx, y) && grid.is_free_xy(x, y + dy)) {
+                if diagonal && !(free_xy(grid, x + dx, y) && free_xy(grid, x, y + dy)) {
                     continue;
                 }
                 let nd = d + if diagonal { dg } else { st };
@@ -86,7 +92,7 @@ fn grid_strategy() -> impl Strategy<Value = (GridMap, (i64, i64), (i64, i64))> {
         for y in 0..h {
             for x in 0..w {
                 if (next() % 1000) as f64 / 1000.0 < density {
-                    g.set_free(i64::from(x), i64::from(y), false).unwrap();
+                    g.set_free(x, y, false).unwrap();
                 }
             }
         }
@@ -98,8 +104,8 @@ fn grid_strategy() -> impl Strategy<Value = (GridMap, (i64, i64), (i64, i64))> {
             (next() % u64::from(w)) as i64,
             (next() % u64::from(h)) as i64,
         );
-        g.set_free(s.0, s.1, true).unwrap();
-        g.set_free(t.0, t.1, true).unwrap();
+        g.set_free(s.0 as u32, s.1 as u32, true).unwrap();
+        g.set_free(t.0 as u32, t.1 as u32, true).unwrap();
         (g, s, t)
     })
 }
@@ -126,11 +132,11 @@ fn reference_moves(
     for dy in -1i64..=1 {
         for dx in -1i64..=1 {
             let diagonal = dx != 0 && dy != 0;
-            if (dx, dy) == (0, 0) || (diagonal && !eight) || !grid.is_free_xy(x + dx, y + dy) {
+            if (dx, dy) == (0, 0) || (diagonal && !eight) || !free_xy(grid, x + dx, y + dy) {
                 continue;
             }
             if diagonal {
-                let (a, b) = (grid.is_free_xy(x + dx, y), grid.is_free_xy(x, y + dy));
+                let (a, b) = (free_xy(grid, x + dx, y), free_xy(grid, x, y + dy));
                 let ok = match corners {
                     CornerPolicy::Never => a && b,
                     CornerPolicy::IfOneFree => a || b,
@@ -157,7 +163,7 @@ proptest! {
     fn successors_match_the_rules((grid, _, _) in grid_strategy(), edits in prop::collection::vec((0u32..24, 0u32..24, any::<bool>()), 0..40)) {
         let mut grid = grid;
         for (x, y, free) in edits {
-            let _ = grid.set_free(i64::from(x), i64::from(y), free);
+            let _ = grid.set_free(x, y, free);
         }
         let mut out = Vec::new();
         let mut padded = Vec::new();
@@ -196,7 +202,7 @@ proptest! {
     #[test]
     fn astar_and_dijkstra_match_reference_eight_paper_units((grid, s, t) in grid_strategy()) {
         let space = GridSpace::new(&grid, Connectivity::Eight, MoveCosts::paper());
-        let (sc, tc) = (grid.cell(s.0, s.1).unwrap(), grid.cell(t.0, t.1).unwrap());
+        let (sc, tc) = (grid.offset((0, 0), s.0, s.1).unwrap(), grid.offset((0, 0), t.0, t.1).unwrap());
         let expected = reference_cost(&grid, true, 10.0, 14.0, s, t);
         let mut engine = Engine::new();
         let a = engine.search(&space, sc, &Target(tc), &Octile::new(&space, tc), &SearchParams::astar()).unwrap();
@@ -213,7 +219,7 @@ proptest! {
     #[test]
     fn astar_matches_reference_four((grid, s, t) in grid_strategy()) {
         let space = GridSpace::new(&grid, Connectivity::Four, MoveCosts { straight: 1u32, diagonal: 1 });
-        let (sc, tc) = (grid.cell(s.0, s.1).unwrap(), grid.cell(t.0, t.1).unwrap());
+        let (sc, tc) = (grid.offset((0, 0), s.0, s.1).unwrap(), grid.offset((0, 0), t.0, t.1).unwrap());
         let expected = reference_cost(&grid, false, 1.0, 1.0, s, t);
         let a = adfa_search_core::astar(&space, sc, tc, Manhattan::new(&space, tc)).unwrap();
         prop_assert_eq!(a.solution().map(|p| f64::from(p.cost)), expected);
@@ -225,7 +231,7 @@ proptest! {
     #[test]
     fn float_costs_match_reference((grid, s, t) in grid_strategy()) {
         let space = GridSpace::eight(&grid);
-        let (sc, tc) = (grid.cell(s.0, s.1).unwrap(), grid.cell(t.0, t.1).unwrap());
+        let (sc, tc) = (grid.offset((0, 0), s.0, s.1).unwrap(), grid.offset((0, 0), t.0, t.1).unwrap());
         let a = adfa_search_core::astar(&space, sc, tc, Octile::new(&space, tc)).unwrap();
         let d = adfa_search_core::dijkstra(&space, sc, tc).unwrap();
         let expected = reference_cost(&grid, true, 1.0, std::f64::consts::SQRT_2, s, t);
@@ -241,7 +247,7 @@ proptest! {
     #[test]
     fn weighted_astar_within_bound((grid, s, t) in grid_strategy(), eps in 1.0f64..4.0) {
         let space = GridSpace::eight(&grid);
-        let (sc, tc) = (grid.cell(s.0, s.1).unwrap(), grid.cell(t.0, t.1).unwrap());
+        let (sc, tc) = (grid.offset((0, 0), s.0, s.1).unwrap(), grid.offset((0, 0), t.0, t.1).unwrap());
         let opt = adfa_search_core::dijkstra(&space, sc, tc).unwrap();
         let w = adfa_search_core::weighted_astar(&space, sc, tc, Octile::new(&space, tc), eps).unwrap();
         prop_assert_eq!(opt.solution().is_some(), w.solution().is_some());
@@ -260,7 +266,7 @@ fn engine_reuse_across_grids_of_different_sizes() {
         let grid = GridMap::new(size, size).unwrap();
         let space = GridSpace::eight(&grid);
         let s = grid.cell(0, 0).unwrap();
-        let t = grid.cell(i64::from(size) - 1, i64::from(size) - 1).unwrap();
+        let t = grid.cell(size - 1, size - 1).unwrap();
         let r = engine
             .search(
                 &space,

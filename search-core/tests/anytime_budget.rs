@@ -251,8 +251,8 @@ fn start_is_goal_and_no_path() {
         assert_eq!(r.improvements.len(), 1);
     }
     // Wall the goal in.
-    for (dx, dy) in [(-1, 0), (0, -1), (-1, -1)] {
-        g.set_free(199 + dx, 199 + dy, false).unwrap();
+    for (x, y) in [(198, 199), (199, 198), (198, 198)] {
+        g.set_free(x, y, false).unwrap();
     }
     let space = GridSpace::eight(&g);
     let h = Octile::new(&space, t);

@@ -121,8 +121,8 @@ fn schedule_strategy() -> impl Strategy<Value = Vec<f64>> {
 
 fn setup(w: u32, h: u32, mask: &[bool], s: (u32, u32), g: (u32, u32)) -> (GridMap, Cell, Cell) {
     let mut grid = grid_from_mask(w, h, mask);
-    let s = anytime_common::free_cell(&mut grid, (i64::from(s.0), i64::from(s.1)));
-    let g = anytime_common::free_cell(&mut grid, (i64::from(g.0), i64::from(g.1)));
+    let s = anytime_common::free_cell(&mut grid, s);
+    let g = anytime_common::free_cell(&mut grid, g);
     (grid, s, g)
 }
 
@@ -192,7 +192,7 @@ proptest! {
         let (mut grid, s, g) = setup(w, h, &mask, s, g);
         let goals: Vec<Cell> = others
             .iter()
-            .map(|&(x, y)| anytime_common::free_cell(&mut grid, (i64::from(x % w), i64::from(y % h))))
+            .map(|&(x, y)| anytime_common::free_cell(&mut grid, (x % w, y % h)))
             .chain([g])
             .collect();
         let space = GridSpace::eight(&grid);

@@ -278,7 +278,7 @@ impl PoseModel {
             }
         }
         for c in applied {
-            if let Some(cell) = grid.cell(i64::from(c.x), i64::from(c.y)) {
+            if let Some(cell) = grid.cell(c.x, c.y) {
                 self.changes.add_cells(&[cell]);
             }
         }

@@ -477,7 +477,7 @@ impl GridPlanner {
             m.apply(&self.grid, &applied, &update.changed)?;
         }
         for c in &applied {
-            if let Some(cell) = self.grid.cell(i64::from(c.x), i64::from(c.y)) {
+            if let Some(cell) = self.grid.cell(c.x, c.y) {
                 self.pending.push(cell);
             }
         }
@@ -590,14 +590,12 @@ impl GridPlanner {
     }
 
     fn map_cell(&self, what: &'static str, (x, y): (u32, u32)) -> Result<Cell, PlannerError> {
-        self.grid
-            .cell(i64::from(x), i64::from(y))
-            .ok_or(PlannerError::InvalidCell {
-                what,
-                x,
-                y,
-                why: "is outside the map",
-            })
+        self.grid.cell(x, y).ok_or(PlannerError::InvalidCell {
+            what,
+            x,
+            y,
+            why: "is outside the map",
+        })
     }
 
     fn body_cell(&self, what: &'static str, xy: (u32, u32)) -> Result<Cell, PlannerError> {

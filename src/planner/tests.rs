@@ -50,7 +50,7 @@ fn random_grid(w: u32, h: u32, seed: u64, density: u64) -> GridMap {
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             if (s >> 33) % 100 < density {
-                g.set_free(i64::from(x), i64::from(y), false).unwrap();
+                g.set_free(x, y, false).unwrap();
             }
         }
     }
@@ -66,7 +66,9 @@ fn mission(algorithm: Algorithm, radius_m: f64, seed: u64, events: &[(u32, u32, 
     for (x, y) in [start, goal] {
         for dy in -2i64..=2 {
             for dx in -2i64..=2 {
-                let _ = grid.set_free(i64::from(x) + dx, i64::from(y) + dy, true);
+                if let Some(c) = grid.offset((x, y), dx, dy) {
+                    grid.set(c, true);
+                }
             }
         }
     }
@@ -128,7 +130,7 @@ fn mission(algorithm: Algorithm, radius_m: f64, seed: u64, events: &[(u32, u32, 
         }
         let mut changes = ChangeSet::default();
         for &(x, y, block) in chunk {
-            let c = p.grid().cell(i64::from(x % w), i64::from(y % h)).unwrap();
+            let c = p.grid().cell(x % w, y % h).unwrap();
             if c == robot || c == goal_cell {
                 continue;
             }
@@ -235,7 +237,7 @@ fn anytime_plans_report_their_improvements() {
     let (start, goal) = ((1u32, 1u32), (58u32, 38u32));
     let mut grid = grid;
     for (x, y) in [start, goal] {
-        grid.set_free(i64::from(x), i64::from(y), true).unwrap();
+        grid.set_free(x, y, true).unwrap();
     }
     let (s, g) = (grid.cell(1, 1).unwrap(), grid.cell(58, 38).unwrap());
     // The reference: ARA* by hand over the paper's level (FA*'s layer, point robot).

@@ -60,9 +60,23 @@ pub fn parse_eps(s: &str) -> Result<f64, String> {
 }
 
 /// Resolves a coordinate to a free cell of `grid`, naming `what` (start/goal) in errors.
+/// The command line reads signed coordinates, so that a negative one is reported as outside
+/// the map (in the grid's words) rather than as a parse error.
 pub fn free_cell(grid: &GridMap, (x, y): (i64, i64), what: &str) -> Result<Cell, CliError> {
-    grid.free_cell(x, y)
+    let (Ok(ux), Ok(uy)) = (u32::try_from(x), u32::try_from(y)) else {
+        return Err(CliError::new(format!(
+            "{what} cell ({x}, {y}) is outside the {}x{} map",
+            grid.width(),
+            grid.height()
+        )));
+    };
+    grid.free_cell(ux, uy)
         .map_err(|e| CliError::new(format!("{what} {e}")))
+}
+
+/// Whether the signed coordinate `(x, y)` is a free cell of `grid` (outside is blocked).
+pub fn free_at(grid: &GridMap, x: i64, y: i64) -> bool {
+    grid.offset((0, 0), x, y).is_some_and(|c| grid.is_free(c))
 }
 
 /// Parses a duration: a number with `s`, `ms` or `us` (`20ms`, `1.5s`, `0`), at most a year.

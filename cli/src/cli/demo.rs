@@ -161,7 +161,7 @@ fn map_view(grid: &GridMap, path: &[(u32, u32)], start: (i64, i64), goal: (i64, 
                 }
                 let blocked = (0..8)
                     .flat_map(|dy| (0..4).map(move |dx| (bx * 4 + dx, by * 8 + dy)))
-                    .filter(|&(x, y)| !grid.is_free_xy(i64::from(x), i64::from(y)))
+                    .filter(|&(x, y)| !grid.is_free_xy(x, y))
                     .count();
                 if blocked >= 8 { '#' } else { '.' }
             })

@@ -726,7 +726,7 @@ fn plan_grid(args: &PlanArgs, limits: &Limits, started: Instant) -> Result<PlanR
     let robot = robot.as_ref();
     let (start_xy, goal_xy) = (start_pt.xy, goal_pt.xy);
     let cell_of = |(x, y): (i64, i64)| {
-        grid.cell(x, y)
+        grid.offset((0, 0), x, y)
             .ok_or_else(|| CliError::new(format!("cell ({x},{y}) is outside the map")))
     };
     let (start, goal) = (cell_of(start_xy)?, cell_of(goal_xy)?);

@@ -143,7 +143,7 @@ pub(super) fn run(q: &ProfileQuery<'_>, limits: &Limits) -> CliResult {
     let g = endpoint(&loaded, q.goal, q.goal_m, "goal")?.xy;
     let grid = loaded.grid;
     let cell_of = |(x, y): (i64, i64)| {
-        grid.cell(x, y)
+        grid.offset((0, 0), x, y)
             .ok_or_else(|| CliError::new(format!("cell ({x},{y}) is outside the map")))
     };
     let (start, goal) = (cell_of(s)?, cell_of(g)?);
@@ -459,7 +459,7 @@ fn blocked_copy(
     let mut blocked = Vec::new();
     for dy in -BLOCK_RADIUS..=BLOCK_RADIUS {
         for dx in -BLOCK_RADIUS..=BLOCK_RADIUS {
-            let Some(c) = grid.cell(i64::from(mx) + dx, i64::from(my) + dy) else {
+            let Some(c) = grid.offset((mx, my), dx, dy) else {
                 continue;
             };
             if c != start && c != goal && grid.is_free(c) {
@@ -534,7 +534,7 @@ mod tests {
         for y in 0..26 {
             g.set_free(20, y, false).unwrap();
         }
-        for i in 0..60i64 {
+        for i in 0..60u32 {
             let (x, y) = ((i * 7) % 40, (i * 11) % 30);
             if x != 20 && (x, y) != (2, 3) && (x, y) != (37, 5) {
                 g.set_free(x, y, false).unwrap();

@@ -43,8 +43,16 @@ impl FaSetup {
         let dilated = level.dilated_map(grid);
         let (sx, sy) = scene.start;
         let (gx, gy) = scene.goal;
-        let start = dilated.free_cell(sx, sy)?;
-        let goal = dilated.free_cell(gx, gy)?;
+        let cell = |x: i64, y: i64| {
+            let (Ok(x), Ok(y)) = (u32::try_from(x), u32::try_from(y)) else {
+                return Err(DemoError::Setup(format!(
+                    "cell ({x}, {y}) is outside the map"
+                )));
+            };
+            Ok(dilated.free_cell(x, y)?)
+        };
+        let start = cell(sx, sy)?;
+        let goal = cell(gx, gy)?;
         Ok(FaSetup {
             footprint,
             level,

@@ -82,7 +82,7 @@ fn disc(grid: &GridMap, c: (u32, u32), r: i64, out: &mut Vec<Cell>) {
     for y in cy - r..=cy + r {
         for x in cx - r..=cx + r {
             if (x - cx).pow(2) + (y - cy).pow(2) <= r * r + r {
-                if let Some(cell) = grid.cell(x, y) {
+                if let Some(cell) = grid.offset((0, 0), x, y) {
                     if grid.is_free(cell) {
                         out.push(cell);
                     }

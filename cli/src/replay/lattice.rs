@@ -185,8 +185,7 @@ fn near_pose(
     toward: Cell,
     reach: i64,
 ) -> Option<(LatticePose, LatticePose)> {
-    let (x, y) = grid.xy(cell);
-    let (x, y) = (i64::from(x), i64::from(y));
+    let at = grid.xy(cell);
     // First where the body can turn all the way round (a pose by a wall may only drive
     // straight on), then anywhere it stands free.
     let spins = |c: Cell| grid.is_free(c) && (0..16).all(|t| checker.turn_free(c, t));
@@ -196,7 +195,7 @@ fn near_pose(
                 if dx.abs().max(dy.abs()) != r {
                     continue;
                 }
-                if let Some(c) = grid.cell(x + dx, y + dy).filter(|&c| spins(c)) {
+                if let Some(c) = grid.offset(at, dx, dy).filter(|&c| spins(c)) {
                     if let Some(p) = pose_at(checker, grid, c, toward) {
                         return Some(p);
                     }
@@ -210,7 +209,7 @@ fn near_pose(
                 if dx.abs().max(dy.abs()) != r {
                     continue;
                 }
-                if let Some(c) = grid.cell(x + dx, y + dy) {
+                if let Some(c) = grid.offset(at, dx, dy) {
                     if let Some(p) = pose_at(checker, grid, c, toward) {
                         return Some(p);
                     }
@@ -306,11 +305,10 @@ pub fn run_lattice(
     let mut skipped = Vec::new();
     for (index, q) in queries[..n].iter().enumerate() {
         let cell = |(x, y): (u32, u32), what: &str| {
-            map.free_cell(i64::from(x), i64::from(y))
-                .map_err(|e| ReplayError::InvalidQuery {
-                    index,
-                    reason: format!("{what} ({x}, {y}): {e}"),
-                })
+            map.free_cell(x, y).map_err(|e| ReplayError::InvalidQuery {
+                index,
+                reason: format!("{what} ({x}, {y}): {e}"),
+            })
         };
         let (s, g) = (cell(q.start, "start")?, cell(q.goal, "goal")?);
         let reach = 2 * fp.circumscribed_cells().ceil() as i64 + 2;

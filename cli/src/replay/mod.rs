@@ -349,11 +349,10 @@ pub fn run(
     let mut cells = Vec::with_capacity(n);
     for (index, q) in queries[..n].iter().enumerate() {
         let cell = |(x, y): (u32, u32), what: &str| {
-            map.free_cell(i64::from(x), i64::from(y))
-                .map_err(|e| ReplayError::InvalidQuery {
-                    index,
-                    reason: format!("{what} ({x}, {y}): {e}"),
-                })
+            map.free_cell(x, y).map_err(|e| ReplayError::InvalidQuery {
+                index,
+                reason: format!("{what} ({x}, {y}): {e}"),
+            })
         };
         cells.push((cell(q.start, "start")?, cell(q.goal, "goal")?));
     }

@@ -19,7 +19,7 @@ fn random_case(
     for y in 0..h {
         for x in 0..w {
             if rng.chance(density) {
-                map.set_free(i64::from(x), i64::from(y), false).unwrap();
+                map.set_free(x, y, false).unwrap();
             }
         }
     }
@@ -34,10 +34,7 @@ fn random_case(
             rng.below(u64::from(w)) as u32,
             rng.below(u64::from(h)) as u32,
         );
-        let (Some(sc), Some(gc)) = (
-            map.cell(i64::from(s.0), i64::from(s.1)),
-            map.cell(i64::from(g.0), i64::from(g.1)),
-        ) else {
+        let (Some(sc), Some(gc)) = (map.cell(s.0, s.1), map.cell(g.0, g.1)) else {
             continue;
         };
         if !map.is_free(sc) || !map.is_free(gc) {
@@ -395,7 +392,7 @@ fn read_map_minimal(text: &str) -> Option<GridMap> {
     for (y, row) in lines.take(h as usize).enumerate() {
         for (x, ch) in row.bytes().take(w as usize).enumerate() {
             if !matches!(ch, b'.' | b'G' | b'S') {
-                map.set_free(x as i64, y as i64, false).ok()?;
+                map.set_free(x as u32, y as u32, false).ok()?;
             }
         }
     }

@@ -105,7 +105,7 @@ impl World {
                     if disc && dx * dx + dy * dy > r * r + r {
                         continue;
                     }
-                    let Some(c) = self.base.cell(cx + dx, cy + dy) else {
+                    let Some(c) = self.base.offset((0, 0), cx + dx, cy + dy) else {
                         continue;
                     };
                     if c == robot || c == goal || !self.base.is_free(c) {
@@ -152,7 +152,7 @@ impl World {
         let applied = changes.apply(&mut self.grid).unwrap_or_default();
         let cells: Vec<Cell> = applied
             .iter()
-            .filter_map(|c| self.grid.cell(i64::from(c.x), i64::from(c.y)))
+            .filter_map(|c| self.grid.cell(c.x, c.y))
             .collect();
         self.dedup(cells)
     }

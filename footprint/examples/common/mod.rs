@@ -79,10 +79,7 @@ pub fn long_queries(
         if out.len() >= n + extra.len() {
             break;
         }
-        let (Some(s), Some(g)) = (
-            grid.cell(sx.into(), sy.into()),
-            grid.cell(gx.into(), gy.into()),
-        ) else {
+        let (Some(s), Some(g)) = (grid.cell(sx, sy), grid.cell(gx, gy)) else {
             continue;
         };
         if ok(s)

@@ -82,7 +82,9 @@ pub fn collides(grid: &GridMap, b: &Body, x: f64, y: f64, th: f64, shrink: f64) 
         for px in x0..=x1 {
             let inside =
                 px >= 0 && py >= 0 && px < i64::from(grid.width()) && py < i64::from(grid.height());
-            if inside && !grid.is_free_xy(px, py) && overlap_area(&cs, px as f64, py as f64) > 1e-12
+            if inside
+                && !grid.is_free_xy(px as u32, py as u32)
+                && overlap_area(&cs, px as f64, py as f64) > 1e-12
             {
                 return true;
             }
@@ -132,7 +134,7 @@ pub fn random_grid(rng: &mut Rng, w: u32, h: u32, percent: u64) -> GridMap {
     for y in 0..h {
         for x in 0..w {
             if rng.below(100) < percent {
-                g.set_free(x.into(), y.into(), false).unwrap();
+                g.set_free(x, y, false).unwrap();
             }
         }
     }
@@ -144,7 +146,7 @@ pub fn parse(rows: &[&str]) -> GridMap {
     for (y, r) in rows.iter().enumerate() {
         for (x, ch) in r.chars().enumerate() {
             if ch == '#' {
-                g.set_free(x as i64, y as i64, false).unwrap();
+                g.set_free(x as u32, y as u32, false).unwrap();
             }
         }
     }

@@ -478,7 +478,8 @@ mod tests {
         for y in -1..=h {
             for x in -1..=w {
                 let inside = x >= 0 && y >= 0 && x < w && y < h;
-                if (inside && !grid.is_free_xy(x, y)) || (!inside && boundary == Boundary::Obstacle)
+                if (inside && !grid.is_free_xy(x as u32, y as u32))
+                    || (!inside && boundary == Boundary::Obstacle)
                 {
                     obs.push((x, y));
                 }
@@ -508,7 +509,7 @@ mod tests {
                 s ^= s >> 7;
                 s ^= s << 17;
                 if s % 100 < density {
-                    g.set_free(i64::from(x), i64::from(y), false).unwrap();
+                    g.set_free(x, y, false).unwrap();
                 }
             }
         }

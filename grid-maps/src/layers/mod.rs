@@ -170,9 +170,7 @@ impl CellRect {
     /// The cells inside, row by row.
     pub fn cells<'g>(&self, grid: &'g GridMap) -> impl Iterator<Item = Cell> + 'g {
         let r = *self;
-        (r.y0..=r.y1).flat_map(move |y| {
-            (r.x0..=r.x1).filter_map(move |x| grid.cell(i64::from(x), i64::from(y)))
-        })
+        (r.y0..=r.y1).flat_map(move |y| (r.x0..=r.x1).filter_map(move |x| grid.cell(x, y)))
     }
 }
 

@@ -90,7 +90,7 @@ pub fn parse_map_with(text: &str, limits: &Limits) -> Result<GridMap, ParseError
         for (x, &b) in row.iter().enumerate() {
             if is_free_byte(b) {
                 // In bounds: `row` has exactly `width` cells and `y < height`.
-                let _ = grid.set_free(x as i64, i64::from(y), true);
+                let _ = grid.set_free(x as u32, y, true);
             }
         }
     })?;

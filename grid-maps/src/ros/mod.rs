@@ -295,7 +295,7 @@ impl RobotMap {
         let mut map = RobotMap::new(grid.width(), grid.height(), resolution, origin, 100)?;
         for y in 0..grid.height() {
             for x in 0..grid.width() {
-                if grid.is_free_xy(i64::from(x), i64::from(y)) {
+                if grid.is_free_xy(x, y) {
                     map.values[y as usize * grid.width() as usize + x as usize] = 0;
                 }
             }
@@ -382,14 +382,13 @@ impl RobotMap {
                 Occupancy::Unknown => unknown == UnknownPolicy::Free,
             };
             if free {
-                let cell =
-                    grid.cell((i % w) as i64, (i / w) as i64)
-                        .ok_or(GridError::OutOfBounds {
-                            x: (i % w) as i64,
-                            y: (i / w) as i64,
-                            width: self.width,
-                            height: self.height,
-                        })?;
+                let (x, y) = ((i % w) as u32, (i / w) as u32);
+                let cell = grid.cell(x, y).ok_or(GridError::OutOfBounds {
+                    x,
+                    y,
+                    width: self.width,
+                    height: self.height,
+                })?;
                 grid.set(cell, true);
             }
         }

@@ -11,8 +11,8 @@ use std::path::{Path, PathBuf};
 #[derive(Copy, Clone, Debug)]
 pub struct Query {
     pub bucket: u32,
-    pub start: (i64, i64),
-    pub goal: (i64, i64),
+    pub start: (u32, u32),
+    pub goal: (u32, u32),
     pub optimal: f64,
 }
 
@@ -54,7 +54,7 @@ pub fn load_map(dir: &Path, name: &str) -> Option<GridMap> {
     for (y, row) in lines.take(h as usize).enumerate() {
         for (x, ch) in row.bytes().take(w as usize).enumerate() {
             if matches!(ch, b'.' | b'G' | b'S') {
-                grid.set_free(x as i64, y as i64, true).ok()?;
+                grid.set_free(x as u32, y as u32, true).ok()?;
             }
         }
     }
@@ -73,7 +73,7 @@ pub fn load_scen(dir: &Path, name: &str) -> Vec<Query> {
             if f.len() < 9 {
                 return None;
             }
-            let n = |i: usize| f[i].parse::<i64>().ok();
+            let n = |i: usize| f[i].parse::<u32>().ok();
             Some(Query {
                 bucket: f[0].parse().ok()?,
                 start: (n(4)?, n(5)?),
@@ -98,7 +98,7 @@ pub fn grid_from_mask(w: u32, h: u32, free: &[bool]) -> GridMap {
     for y in 0..h {
         for x in 0..w {
             if free[(y * w + x) as usize] {
-                g.set_free(i64::from(x), i64::from(y), true).unwrap();
+                g.set_free(x, y, true).unwrap();
             }
         }
     }
@@ -106,7 +106,7 @@ pub fn grid_from_mask(w: u32, h: u32, free: &[bool]) -> GridMap {
 }
 
 /// Cell of `(x, y)` made free (so starts and goals are always valid).
-pub fn free_cell(g: &mut GridMap, (x, y): (i64, i64)) -> Cell {
+pub fn free_cell(g: &mut GridMap, (x, y): (u32, u32)) -> Cell {
     g.set_free(x, y, true).unwrap();
     g.cell(x, y).unwrap()
 }

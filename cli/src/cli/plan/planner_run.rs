@@ -6,6 +6,7 @@ use super::{
     ImprovementReport, LayerChoice, PlanArgs, PlanReport, cells_xy, status_name, write_svg,
 };
 use crate::cli::CliError;
+use crate::cli::args::free_at;
 use adfa::planner::{
     Algorithm, GridPlanner, LayerChoice as PlannerLayer, MapFrame, PlannerError, PlannerOptions,
 };
@@ -110,7 +111,7 @@ pub(super) fn run_planner(
     let xy = |(x, y): (i64, i64)| (x as u32, y as u32);
     let footprint = planner.radius_cells() > 0.0;
     for (p, what) in [(start, "start"), (goal, "goal")] {
-        let cell = planner.grid().cell(p.0, p.1);
+        let cell = planner.grid().offset((0, 0), p.0, p.1);
         if footprint && !cell.is_some_and(|c| planner.is_free_for_body(c)) {
             return Err(too_close(what, p));
         }
@@ -132,7 +133,7 @@ pub(super) fn too_close(what: &str, (x, y): (i64, i64)) -> CliError {
 /// on four sides by cells that cannot hold it (the level blocks such pockets). When it says
 /// no, the planner's layer refuses the cell too.
 pub(super) fn holds_body(grid: &GridMap, (x, y): (i64, i64), r: f64, paper: bool) -> bool {
-    let blocked = |p: (i64, i64)| !grid.is_free_xy(p.0, p.1) || !holds_disc(grid, p, r);
+    let blocked = |p: (i64, i64)| !free_at(grid, p.0, p.1) || !holds_disc(grid, p, r);
     if blocked((x, y)) {
         return false;
     }
@@ -152,7 +153,7 @@ pub(super) fn holds_disc(grid: &GridMap, (x, y): (i64, i64), r: f64) -> bool {
     let radius = r as f32;
     for oy in y - reach..=y + reach {
         for ox in x - reach..=x + reach {
-            if grid.is_free_xy(ox, oy) {
+            if free_at(grid, ox, oy) {
                 continue;
             }
             let hx = ((x - ox).abs() as f64 - 0.5).max(0.0);
@@ -242,7 +243,7 @@ mod tests {
             for y in 0..h {
                 for x in 0..w {
                     if next() % 100 < 8 {
-                        grid.set_free(i64::from(x), i64::from(y), false).unwrap();
+                        grid.set_free(x, y, false).unwrap();
                     }
                 }
             }
