@@ -90,7 +90,7 @@ const INERT: &[Case] = &[
     case!("replay: --blob-radius with --blobs 0", "--blob-radius", "replay", "@room.scen", "--algo", "astar", "--blobs", "0", "--blob-radius", "3"),
     case!("replay: --seed with --blobs 0", "--seed", "replay", "@room.scen", "--algo", "astar", "--blobs", "0", "--seed", "7"),
     case!("replay: --sensor with --blobs 0", "--sensor", "replay", "@room.scen", "--algo", "astar", "--blobs", "0", "--sensor", "4"),
-    case!("replay: --no-fresh-fallback without AD*", "--no-fresh-fallback", "replay", "@room.scen", "--algo", "astar,ara,dstar-lite", "--no-fresh-fallback"),
+    case!("replay: --fresh-fallback without AD*", "--fresh-fallback", "replay", "@room.scen", "--algo", "astar,ara,dstar-lite", "--fresh-fallback"),
     // --- demo
     case!("demo: --max-cells", "--max-cells", "demo", "--out", "@demo", "--max-cells", "1000000"),
 ];
@@ -113,7 +113,7 @@ const MEANINGFUL: &[Case] = &[
     case!("scen: v2 cost line with extra spaces", "0 mismatches", "scen", "@dyn_spaces.scen"),
     case!("replay: --tables among --algo", "replay:", "replay", "@room.scen", "--queries", "1", "--algo", "astar,da", "--tables", "da"),
     case!("replay: anytime options with adfa", "replay:", "replay", "@room.scen", "--queries", "1", "--algo", "astar,adfa", "--time-limit", "1s", "--eps-schedule", "3,1", "--radius", "1", "--relay", "robot", "--splice", "rejoin"),
-    case!("replay: --no-fresh-fallback with AD*", "replay:", "replay", "@room.scen", "--queries", "1", "--algo", "astar,adstar", "--no-fresh-fallback"),
+    case!("replay: --fresh-fallback with AD*", "replay:", "replay", "@room.scen", "--queries", "1", "--algo", "astar,adstar", "--fresh-fallback"),
     case!("replay: blob options with blobs", "replay:", "replay", "@room.scen", "--queries", "1", "--algo", "astar", "--blobs", "2", "--vanish", "0.5", "--blob-radius", "3", "--seed", "7", "--sensor", "4"),
 ];
 

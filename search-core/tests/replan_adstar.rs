@@ -657,8 +657,8 @@ fn fresh_fallback_caps_a_broken_paths_repair() {
     for seed in 0..40u64 {
         let mut rng = Rng::new(seed);
         let (mut grid, start, goal) = random_grid(&mut rng, 40, 30, 0.15);
-        let mut on = AdStar::new(octile_to);
-        let mut off = AdStar::new(octile_to).with_fresh_fallback(false);
+        let mut on = AdStar::new(octile_to).with_fresh_fallback(true);
+        let mut off = AdStar::new(octile_to);
         let first = on.plan(&grid, start, goal).unwrap();
         off.plan(&grid, start, goal).unwrap();
         while on.epsilon() > 1.0 {

@@ -146,11 +146,11 @@ pub struct PlannerOptions {
     /// search).
     pub layer_costs_always: bool,
     /// Whether AD* plans afresh (at the first ε) when repairing a broken path costs more
-    /// than its last fresh plan's first iteration did (default `true`; see
-    /// `AdStar::fresh_fallback`). On den602d's replay (10 queries, seed 7, 20 ms) `false`
-    /// expands 36 % fewer nodes in the updates at a lower mean cost ratio, while `true`
-    /// gives AD* a bounded path sooner after a change deep in its search tree (the quality
-    /// profile): choose by what the robot needs.
+    /// than its last fresh plan's first iteration did (default `false`; see
+    /// `AdStar::fresh_fallback`). On den602d's replay (10 queries, seed 7) `true` expands
+    /// 1.6× the nodes in the updates at 20 ms per call and 28× at 1 ms, at a higher mean
+    /// cost ratio; it gives AD* a bounded path sooner after one change deep in its search
+    /// tree (the quality profile).
     pub adstar_fresh_fallback: bool,
 }
 
@@ -172,7 +172,7 @@ impl Default for PlannerOptions {
             time_limit: None,
             at_least_one: true,
             layer_costs_always: false,
-            adstar_fresh_fallback: true,
+            adstar_fresh_fallback: false,
         }
     }
 }

@@ -92,10 +92,10 @@ pub struct ReplayArgs {
     /// ε schedule of ARA*/ADFA*.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_schedule, default_value = "2.5,1.5,1")]
     eps_schedule: adfa_search_core::EpsList,
-    /// AD* repairs a broken path however much the repair costs, instead of planning afresh
-    /// at the first ε once the repair outgrows a fresh plan's first iteration.
+    /// AD* plans afresh at the first ε once repairing a broken path outgrows a fresh plan's
+    /// first iteration (by default it repairs however much the repair costs).
     #[arg(long)]
-    no_fresh_fallback: bool,
+    fresh_fallback: bool,
     /// Dilation radius (cells) of DFA*/ADFA*'s obstacle level.
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     radius: f64,
@@ -133,8 +133,8 @@ impl ReplayArgs {
         let anytime = any(Algorithm::is_anytime);
         let checks: [(&str, &str, bool, &str); 10] = [
             (
-                "no_fresh_fallback",
-                "--no-fresh-fallback",
+                "fresh_fallback",
+                "--fresh-fallback",
                 any(|a| matches!(a, Algorithm::Adstar | Algorithm::AdstarFa)),
                 "it changes AD* only (adstar, adstar-fa): add one of them to --algo",
             ),
@@ -318,7 +318,7 @@ pub fn run(args: ReplayArgs, limits: &Limits) -> CliResult {
         level: LevelParams::unit(args.radius),
         time_limit: args.time_limit,
         schedule: args.eps_schedule.clone(),
-        fresh_fallback: !args.no_fresh_fallback,
+        fresh_fallback: args.fresh_fallback,
         jobs: args
             .jobs
             .map(|j| j as usize)

@@ -187,7 +187,7 @@ pub struct ReplayConfig {
     /// robot never stands without a path).
     pub schedule: adfa_search_core::EpsList,
     /// Whether AD* plans afresh when a broken path's repair outgrows a fresh first
-    /// iteration (`PlannerOptions::adstar_fresh_fallback`, default `true`).
+    /// iteration (`PlannerOptions::adstar_fresh_fallback`, default `false`).
     pub fresh_fallback: bool,
     /// Worker threads (1: sequential); the report is the same for any value but timings.
     pub jobs: usize,
@@ -213,7 +213,7 @@ impl Default for ReplayConfig {
             level: adfa_grid_maps::LevelParams::unit(0.0),
             time_limit: None,
             schedule: adfa_search_core::EpsList::paper(),
-            fresh_fallback: true,
+            fresh_fallback: false,
             jobs: 1,
         }
     }

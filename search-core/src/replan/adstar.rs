@@ -151,15 +151,11 @@ impl EpsRaise {
 /// let out = ad.update(&space, 1, &[19 * 20]).unwrap();
 /// assert_eq!((out.action, out.bound, out.cost), (ReplanAction::Repaired, 1.0, Some(48)));
 /// assert_eq!(ad.path().first(), Some(&1));
-/// // The wall grows across the path: repairing would cost more than the first plan did, so
-/// // AD* plans afresh from the robot at ε = 2.5 (`fresh_fallback`), then improves.
+/// // The wall grows across the path: the repair goes on at ε = 1 (with `fresh_fallback` on,
+/// // AD* would plan afresh at ε = 2.5 once the repair outgrew its first plan).
 /// space.walls.push(15 * 20 + 10);
 /// let out = ad.update(&space, 1, &[15 * 20 + 10]).unwrap();
-/// assert_eq!((out.action, ad.epsilon()), (ReplanAction::Full, 2.5));
-/// while ad.epsilon() > 1.0 {
-///     ad.improve(&space).unwrap();
-/// }
-/// assert_eq!(ad.improve(&space).unwrap().cost, Some(50));
+/// assert_eq!((out.action, out.bound, out.cost), (ReplanAction::Repaired, 1.0, Some(50)));
 /// ```
 #[derive(Debug)]
 pub struct AdStar<N, C: Cost, F> {
@@ -176,7 +172,7 @@ pub struct AdStar<N, C: Cost, F> {
     /// `with_at_least_one_solution`), so a deadline never leaves the robot without a path to
     /// the goal; the expansion limit still holds. Off by default.
     pub at_least_one_solution: bool,
-    /// When set (the default), an update that starts without a complete, still-valid path
+    /// When set (off by default), an update that starts without a complete, still-valid path
     /// (its changes broke the path) gives up repairing once the repair has expanded as many
     /// nodes as the last fresh plan's first iteration did, and plans afresh from the robot
     /// at the first ε (the paper's "or replan from scratch"): such an update then costs at
@@ -184,7 +180,14 @@ pub struct AdStar<N, C: Cost, F> {
     /// every `g` behind it with un-inflated keys, so its repair can cost more than starting
     /// over: on den602d, 25 cells blocked at the middle of a 1079-long optimal path took
     /// 24,336 expansions to repair at ε = 1, where a fresh ε = 2.5 search needs 9,214.
-    /// The outcome's action is then [`ReplanAction::Full`].
+    /// The outcome's action is then [`ReplanAction::Full`]. It is off by default because a
+    /// robot pays for it: on den602d (`adfa replay --queries 10 --seed 7`, `adstar`) the
+    /// fallback fired 27 times in 6,030 updates at 20 ms per call and raised the updates'
+    /// expansions from 498,572 to 796,899 (each fresh plan descends ε again), and under 1 ms
+    /// per call, where iterations seldom finish, from 483,222 to 13,776,869 at a mean cost
+    /// ratio of 1.020 instead of 1.0002. It buys a bounded path sooner after one change deep
+    /// in the search tree (den602d's quality profile: bound 1.44 at 5 ms instead of none
+    /// before 10 ms).
     pub fresh_fallback: bool,
     /// Expansions of the last fresh plan's first iteration (`None`: none completed yet).
     fresh_expansions: Option<u64>,
@@ -259,7 +262,7 @@ impl<N, C: Cost, F> AdStar<N, C, F> {
             budget: Budget::unlimited(),
             raise: EpsRaise::OnOverrun,
             at_least_one_solution: false,
-            fresh_fallback: true,
+            fresh_fallback: false,
             fresh_expansions: None,
             schedule: vec![2.5, 1.5, 1.0],
             step: 0,
