@@ -184,8 +184,8 @@ pub struct AdStar<N, C: Cost, F> {
     /// robot pays for it: on den602d (`adfa replay --queries 10 --seed 7`, `adstar`) the
     /// fallback fired 27 times in 6,030 updates at 20 ms per call and raised the updates'
     /// expansions from 498,572 to 796,899 (each fresh plan descends ε again), and under 1 ms
-    /// per call, where iterations seldom finish, from 483,222 to 13,776,869 at a mean cost
-    /// ratio of 1.020 instead of 1.0002. It buys a bounded path sooner after one change deep
+    /// per call, where iterations seldom finish, from about 0.5 M to 14–17 M at a mean cost
+    /// ratio of 1.02–1.03 instead of 1.0002. It buys a bounded path sooner after one change deep
     /// in the search tree (den602d's quality profile: bound 1.44 at 5 ms instead of none
     /// before 10 ms).
     pub fresh_fallback: bool,
