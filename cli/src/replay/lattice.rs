@@ -13,7 +13,7 @@
 use super::report::{AlgoTotals, QueryRow, ReplayReport};
 use super::rng::SplitMix64;
 use super::world::{BlobParams, World};
-use super::{Algorithm, DEFAULT_ALGOS, Query, ReplayConfig, ReplayError};
+use super::{Algorithm, Query, ReplayConfig, ReplayError};
 use adfa::planner::{Body, BodyModel, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_footprint::{
     CollisionChecker, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker,
@@ -285,15 +285,6 @@ pub fn run_lattice(
         name: "level",
         reason: e.to_string(),
     })?;
-    if let Some(&other) = config.algos.iter().find(|a| !DEFAULT_ALGOS.contains(a)) {
-        return Err(ReplayError::InvalidParameter {
-            name: "algo",
-            reason: format!(
-                "{other} does not run on the lattice yet (choose from {})",
-                DEFAULT_ALGOS.map(Algorithm::as_str).join(", ")
-            ),
-        });
-    }
     if queries.is_empty() {
         return Err(ReplayError::NoQueries);
     }
@@ -533,7 +524,7 @@ mod tests {
         let r = run_lattice(&grid, &queries, &config, &fp).unwrap();
         assert!(r.skipped.is_empty(), "skipped {:?}", r.skipped);
         let rep = r.report;
-        for a in DEFAULT_ALGOS {
+        for a in crate::replay::DEFAULT_ALGOS {
             let name = a.as_str();
             assert_eq!(rep.invalid_paths[name], 0, "{name}");
             assert_eq!(rep.missions[name], 2, "{name}");
@@ -543,6 +534,49 @@ mod tests {
         assert!(rep.expansion_ratio_vs_astar["dstar-lite"].unwrap() > 1.0);
         // Blobs did change the map: A* from scratch ran on every update.
         assert!(rep.expansions["astar"] > rep.expansions["dstar-lite"]);
+    }
+
+    /// The algorithms beyond the default set (AD*, plain and over the level, FA*, weighted
+    /// A*) run on the lattice too: valid paths, every mission finished, AD*'s paths within
+    /// its first ε of the fresh optimum and within their proven bounds.
+    #[test]
+    fn adstar_and_the_rest_of_the_registry_run_on_the_lattice() {
+        let mut grid = GridMap::new(40, 32).unwrap();
+        for y in 0..22 {
+            grid.set_free(20, y, false).unwrap();
+        }
+        let fp = Footprint::new(0.4, 0.2, 0.1).unwrap();
+        let queries = [Query {
+            start: (4, 4),
+            goal: (36, 28),
+        }];
+        let algos = [
+            Algorithm::Astar,
+            Algorithm::Fa,
+            Algorithm::Wastar,
+            Algorithm::Adstar,
+            Algorithm::AdstarFa,
+        ];
+        let config = ReplayConfig {
+            blobs_per_tick: 2,
+            algos: algos.to_vec(),
+            ..ReplayConfig::default()
+        };
+        let rep = run_lattice(&grid, &queries, &config, &fp).unwrap().report;
+        for a in algos {
+            let name = a.as_str();
+            assert_eq!(rep.invalid_paths[name], 0, "{name}");
+            assert_eq!(rep.finished[name], 1, "{name}");
+        }
+        for name in ["adstar", "adstar-fa"] {
+            let worst = rep.cost_ratio_max[name].unwrap();
+            assert!(
+                (1.0 - 1e-9..=2.5 + 1e-9).contains(&worst),
+                "{name}: {worst}"
+            );
+            assert!(rep.bound_max[name].unwrap() <= 2.5, "{name}");
+            assert_eq!(rep.bound_unproven[name], 0, "{name}");
+        }
     }
 
     /// A body that fits nowhere near the queries is refused with a typed error.
