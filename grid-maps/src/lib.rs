@@ -2,6 +2,10 @@
 //! (distance transform, dilation, the paper's obstacle level, inflation), change sets, the
 //! Moving AI benchmark formats, ROS map_server maps (feature `ros`, on by default) and SVG
 //! rendering (feature `svg`, off by default).
+//!
+//! Coordinates are `u32` column and row throughout (`GridMap::cell`, `GridMap::xy`,
+//! `ChangeSet`, `GridError`); `GridMap::offset` takes signed steps from a cell and returns
+//! `None` off the map. Searches work on `Cell` ids (padded indices), never on coordinates.
 #![deny(missing_docs)]
 
 pub mod changes;
