@@ -12,18 +12,16 @@
 
 use super::report::{AlgoTotals, QueryRow, ReplayReport};
 use super::rng::SplitMix64;
+use super::sim::fresh_on;
 use super::world::{BlobParams, World};
 use super::{Algorithm, Query, ReplayConfig, ReplayError};
-use adfa::planner::{Body, BodyModel, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
+use adfa::planner::{Body, BodyModel, GridPlanner, MapFrame, PlannerOptions};
 use adfa_footprint::{
     CollisionChecker, Footprint, LatticeCosts, LatticePose, LatticeSpace, PoseChecker,
     heading_angle,
 };
-use adfa_grid_maps::{Cell, CellChange, GridMap, ObstacleLevel};
-use adfa_search_core::{
-    DenseSpace, Engine, Heuristic, ReplanOutcome, SearchError, SearchParams, SearchSpace, Target,
-    costs_agree,
-};
+use adfa_grid_maps::{Cell, CellChange, Connectivity, GridMap, ObstacleLevel};
+use adfa_search_core::{Engine, ReplanOutcome, SearchError, SearchSpace, costs_agree};
 use std::time::Instant;
 
 /// Turn cost of one heading step (22.5°), in cells: as `adfa plan --lattice`.
@@ -34,24 +32,16 @@ const TURN: f64 = 0.25;
 /// limit on the anytime ones only.
 fn lattice_options(config: &ReplayConfig, algo: Algorithm, fp: &Footprint) -> PlannerOptions {
     PlannerOptions {
+        // The lattice has its own moves.
+        connectivity: Connectivity::Eight,
         frame: MapFrame::with_resolution(fp.resolution()),
         body: Body::Footprint(*fp),
         body_model: BodyModel::Lattice,
         turn_cost: TURN,
-        layer: LayerChoice::Level(config.level),
         layer_radius: Some(config.level.radius),
         // The replay's reference heuristic, for every algorithm (as before the planner).
         cost_to_go: false,
-        relay: config.relay,
-        splice: config.splice,
-        schedule: config.schedule.clone(),
-        adstar_fresh_fallback: config.fresh_fallback,
-        time_limit: if algo.is_anytime() {
-            config.time_limit
-        } else {
-            None
-        },
-        ..PlannerOptions::default()
+        ..super::sim::planner_options(config, algo)
     }
 }
 
@@ -92,31 +82,6 @@ fn bad_footprint(e: adfa_footprint::FootprintError) -> ReplayError {
         name: "footprint",
         reason: e.to_string(),
     }
-}
-
-/// A fresh lattice A* (with `h`, the lattice's Euclidean heuristic) to the goal pose:
-/// optimal cost and expansions.
-fn fresh_on<S: DenseSpace<Node = LatticePose, Cost = f64>>(
-    s: &S,
-    h: &impl Heuristic<LatticePose, f64>,
-    oracle: &mut Engine<LatticePose, f64>,
-    scratch: &mut Vec<LatticePose>,
-    from: LatticePose,
-    goal: LatticePose,
-) -> Result<(Option<f64>, u64), SearchError> {
-    let o = oracle.search_into(
-        s,
-        from,
-        &Target(goal),
-        h,
-        &SearchParams::astar(),
-        scratch,
-        &mut (),
-    )?;
-    Ok((
-        o.status.is_found().then_some(o.cost).flatten(),
-        o.stats.expanded,
-    ))
 }
 
 /// The fresh A* on the planner's current lattice.

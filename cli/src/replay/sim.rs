@@ -8,7 +8,9 @@ use super::world::{BlobParams, World};
 use super::{ReplayConfig, ReplayError};
 use adfa::planner::{Algorithm, Body, GridPlanner, LayerChoice, MapFrame, PlannerOptions};
 use adfa_grid_maps::{Cell, GridDistance, GridMap, OnGrid};
-use adfa_search_core::{Engine, ReplanOutcome, SearchError, SearchParams, Target, costs_agree};
+use adfa_search_core::{
+    DenseSpace, Engine, Heuristic, ReplanOutcome, SearchError, SearchParams, Target, costs_agree,
+};
 use std::time::Instant;
 
 /// The planner options of `algo` in a replay with `config`: the paper's obstacle level
@@ -89,11 +91,29 @@ fn fresh(
 ) -> Result<(Option<f64>, u64), SearchError> {
     let space = planner.space();
     let h = GridDistance::new(space.grid_space(), goal);
+    fresh_on(&space, &h, engine, scratch, from, goal)
+}
+
+/// A fresh A* (with `h`) from `from` to `goal` on `space`: optimal cost (`None` without a
+/// path) and expansions. The reference of every replay's optimality check.
+pub(super) fn fresh_on<S, H>(
+    space: &S,
+    h: &H,
+    engine: &mut Engine<S::Node, f64>,
+    scratch: &mut Vec<S::Node>,
+    from: S::Node,
+    goal: S::Node,
+) -> Result<(Option<f64>, u64), SearchError>
+where
+    S: DenseSpace<Cost = f64>,
+    S::Node: PartialEq,
+    H: Heuristic<S::Node, f64>,
+{
     let o = engine.search_into(
-        &space,
+        space,
         from,
         &Target(goal),
-        &h,
+        h,
         &SearchParams::astar(),
         scratch,
         &mut (),
