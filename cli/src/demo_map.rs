@@ -105,8 +105,8 @@ mod tests {
     fn demo_map_is_deterministic_and_has_free_endpoints() {
         let g = grid();
         assert_eq!(g, grid());
-        assert!(crate::cli::args::free_at(&g, START.0, START.1));
-        assert!(crate::cli::args::free_at(&g, GOAL.0, GOAL.1));
+        assert!(g.is_free_offset((0, 0), START.0, START.1));
+        assert!(g.is_free_offset((0, 0), GOAL.0, GOAL.1));
         let space = adfa_grid_maps::GridSpace::eight(&g);
         let (s, t) = (
             g.offset((0, 0), START.0, START.1).unwrap(),

@@ -225,7 +225,7 @@ impl PoseChecker {
                 let (iy0, iy1) = ((y0 - 0.5).ceil() as i64, (y1 + 0.5).floor() as i64);
                 !(iy0..=iy1).any(|py| {
                     (ix0..=ix1).any(|px| {
-                        !grid.offset((0, 0), px, py).is_some_and(|c| grid.is_free(c))
+                        !grid.is_free_offset((0, 0), px, py)
                             && r.hits_square(0.0, 0.0, px as f64, py as f64)
                     })
                 })

@@ -232,6 +232,20 @@ impl GridMap {
         self.cell(x, y)
     }
 
+    /// Whether the cell `dx` columns and `dy` rows from `(x, y)` is free; anything off the
+    /// map (on either side) is blocked, as for [`GridMap::is_free_xy`].
+    ///
+    /// ```
+    /// use adfa_grid_maps::GridMap;
+    /// let grid = GridMap::new(4, 3).unwrap();
+    /// assert!(grid.is_free_offset((1, 1), -1, 1));
+    /// assert!(!grid.is_free_offset((0, 0), -1, 0));
+    /// ```
+    #[inline]
+    pub fn is_free_offset(&self, at: (u32, u32), dx: i64, dy: i64) -> bool {
+        self.offset(at, dx, dy).is_some_and(|c| self.is_free(c))
+    }
+
     /// Whether `cell` is an id of a map cell of this grid (not a border id, not out of range).
     #[inline]
     pub fn contains(&self, cell: Cell) -> bool {
@@ -407,9 +421,7 @@ mod tests {
             for c in g.cells() {
                 let (cx, cy) = g.xy(c);
                 let want = NEIGHBOUR_BITS.iter().fold(0u8, |m, &(bit, dx, dy)| {
-                    let free = g
-                        .offset((cx, cy), i64::from(dx), i64::from(dy))
-                        .is_some_and(|n| g.is_free(n));
+                    let free = g.is_free_offset((cx, cy), i64::from(dx), i64::from(dy));
                     m | (u8::from(free) << bit)
                 });
                 assert_eq!(g.neighbour_mask(c), want, "cell ({cx}, {cy})");

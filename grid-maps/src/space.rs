@@ -267,14 +267,8 @@ impl<C: Cost> SearchSpace for GridSpace<'_, C> {
         match (dx.abs(), dy.abs()) {
             (1, 0) | (0, 1) => Some(self.costs.straight),
             (1, 1) if self.connectivity == Connectivity::Eight => {
-                let a = self
-                    .grid
-                    .offset((fx, fy), dx, 0)
-                    .is_some_and(|c| self.grid.is_free(c));
-                let b = self
-                    .grid
-                    .offset((fx, fy), 0, dy)
-                    .is_some_and(|c| self.grid.is_free(c));
+                let a = self.grid.is_free_offset((fx, fy), dx, 0);
+                let b = self.grid.is_free_offset((fx, fy), 0, dy);
                 self.diagonal_ok(a, b).then_some(self.costs.diagonal)
             }
             _ => None,

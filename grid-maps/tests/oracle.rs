@@ -31,7 +31,7 @@ impl Ord for Ord64 {
 /// Whether `(x, y)` is a free cell; anything outside the map (negative too) is blocked: the
 /// reference searches below walk signed coordinates.
 fn free_xy(grid: &GridMap, x: i64, y: i64) -> bool {
-    grid.offset((0, 0), x, y).is_some_and(|c| grid.is_free(c))
+    grid.is_free_offset((0, 0), x, y)
 }
 
 fn reference_cost(

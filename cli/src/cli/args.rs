@@ -74,11 +74,6 @@ pub fn free_cell(grid: &GridMap, (x, y): (i64, i64), what: &str) -> Result<Cell,
         .map_err(|e| CliError::new(format!("{what} {e}")))
 }
 
-/// Whether the signed coordinate `(x, y)` is a free cell of `grid` (outside is blocked).
-pub fn free_at(grid: &GridMap, x: i64, y: i64) -> bool {
-    grid.offset((0, 0), x, y).is_some_and(|c| grid.is_free(c))
-}
-
 /// Parses a duration: a number with `s`, `ms` or `us` (`20ms`, `1.5s`, `0`), at most a year.
 /// Zero is valid: the search reports that no solution was found in time (or, with
 /// `--at-least-one`, returns the first one).

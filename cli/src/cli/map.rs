@@ -179,7 +179,7 @@ pub fn endpoint(
                     "{what} {label} is in an occupied cell"
                 )));
             }
-            Some(Occupancy::Unknown) if !super::args::free_at(&map.grid, xy.0, xy.1) => {
+            Some(Occupancy::Unknown) if !map.grid.is_free_offset((0, 0), xy.0, xy.1) => {
                 return Err(CliError::new(format!(
                     "{what} {label} is in an unknown cell (--unknown free to plan through unknown space)"
                 )));
@@ -187,7 +187,7 @@ pub fn endpoint(
             _ => {}
         }
     }
-    if !super::args::free_at(&map.grid, xy.0, xy.1) {
+    if !map.grid.is_free_offset((0, 0), xy.0, xy.1) {
         super::args::free_cell(&map.grid, xy, what)?;
     }
     Ok(Endpoint { xy, grid_theta })

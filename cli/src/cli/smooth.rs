@@ -192,7 +192,7 @@ impl<'a> PointClearance<'a> {
         let mut best = f64::INFINITY;
         for oy in (cy - r).max(0)..=(cy + r).min(i64::from(self.grid.height()) - 1) {
             for ox in (cx - r).max(0)..=(cx + r).min(i64::from(self.grid.width()) - 1) {
-                if crate::cli::args::free_at(self.grid, ox, oy) {
+                if self.grid.is_free_offset((0, 0), ox, oy) {
                     continue;
                 }
                 let gap = |p: f64, o: i64| ((p - o as f64).abs() - 0.5).max(0.0);

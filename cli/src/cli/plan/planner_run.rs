@@ -6,7 +6,6 @@ use super::{
     ImprovementReport, LayerChoice, PlanArgs, PlanReport, cells_xy, status_name, write_svg,
 };
 use crate::cli::CliError;
-use crate::cli::args::free_at;
 use adfa::planner::{
     Algorithm, GridPlanner, LayerChoice as PlannerLayer, MapFrame, PlannerError, PlannerOptions,
 };
@@ -133,7 +132,7 @@ pub(super) fn too_close(what: &str, (x, y): (i64, i64)) -> CliError {
 /// on four sides by cells that cannot hold it (the level blocks such pockets). When it says
 /// no, the planner's layer refuses the cell too.
 pub(super) fn holds_body(grid: &GridMap, (x, y): (i64, i64), r: f64, paper: bool) -> bool {
-    let blocked = |p: (i64, i64)| !free_at(grid, p.0, p.1) || !holds_disc(grid, p, r);
+    let blocked = |p: (i64, i64)| !grid.is_free_offset((0, 0), p.0, p.1) || !holds_disc(grid, p, r);
     if blocked((x, y)) {
         return false;
     }
@@ -153,7 +152,7 @@ pub(super) fn holds_disc(grid: &GridMap, (x, y): (i64, i64), r: f64) -> bool {
     let radius = r as f32;
     for oy in y - reach..=y + reach {
         for ox in x - reach..=x + reach {
-            if free_at(grid, ox, oy) {
+            if grid.is_free_offset((0, 0), ox, oy) {
                 continue;
             }
             let hx = ((x - ox).abs() as f64 - 0.5).max(0.0);
