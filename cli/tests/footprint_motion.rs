@@ -64,6 +64,19 @@ fn write_map(dir: &Path, name: &str, grid: &GridMap) -> PathBuf {
     file
 }
 
+/// A random free cell of `grid`, as the CLI's `X,Y`.
+fn pick_free(rng: &mut Rng, grid: &GridMap) -> String {
+    loop {
+        let (x, y) = (
+            rng.below(u64::from(grid.width())),
+            rng.below(u64::from(grid.height())),
+        );
+        if grid.is_free_xy(x as u32, y as u32) {
+            return format!("{x},{y}");
+        }
+    }
+}
+
 /// Random single cells and a few rectangles, so that paths turn near obstacles.
 fn random_map(rng: &mut Rng, w: u32, h: u32) -> GridMap {
     let mut g = oracle::random_grid(rng, w, h, 1);
@@ -234,13 +247,7 @@ fn printed_footprint_paths_are_collision_free_along_their_whole_motion() {
         let b = body(l, w, 0.1);
         let fp = format!("{l}x{w}");
         for _ in 0..10 {
-            let pick = |rng: &mut Rng| loop {
-                let (x, y) = (rng.below(48), rng.below(36));
-                if grid.is_free_xy(x as u32, y as u32) {
-                    break format!("{x},{y}");
-                }
-            };
-            let (s, g) = (pick(&mut rng), pick(&mut rng));
+            let (s, g) = (pick_free(&mut rng, &grid), pick_free(&mut rng, &grid));
             let base = [
                 "--map",
                 map,
@@ -487,13 +494,7 @@ fn smoothed_paths_never_collide_are_never_longer_and_keep_the_inscribed_radius()
         let b = body(l, w, 0.1);
         let fp = format!("{l}x{w}");
         for _ in 0..8 {
-            let pick = |rng: &mut Rng| loop {
-                let (x, y) = (rng.below(48), rng.below(36));
-                if grid.is_free_xy(x as u32, y as u32) {
-                    break format!("{x},{y}");
-                }
-            };
-            let (s, g) = (pick(&mut rng), pick(&mut rng));
+            let (s, g) = (pick_free(&mut rng, &grid), pick_free(&mut rng, &grid));
             for extra in [&[][..], &["--lattice"], &["--body", "dilated"]] {
                 let mut a = vec![
                     "--map",
