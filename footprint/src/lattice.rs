@@ -335,6 +335,23 @@ impl<'a, C: Cost> LatticeSpace<'a, C> {
         self.grid.is_free(to) && self.checker.move_free(from, to, h)
     }
 
+    /// Pushes the forward move of heading `h` out of `c` when it stays on the map and the
+    /// body's sweep is free (the pose at `c` is checked by the caller).
+    #[inline(always)]
+    fn push_forward(&self, c: Cell, h: usize, out: &mut Vec<(LatticePose, C)>) {
+        if let Some(to) = self.forward_target(c, h) {
+            if self.forward_ok(c, to, h) {
+                out.push((
+                    LatticePose {
+                        cell: to,
+                        heading: h as u8,
+                    },
+                    self.costs.forward[h],
+                ));
+            }
+        }
+    }
+
     fn in_map(&self, c: Cell) -> bool {
         self.grid.contains(c)
     }
@@ -350,19 +367,8 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
         if node.is_unheaded() {
             if self.unheaded && self.in_map(c) && self.grid.is_free(c) {
                 for h in (0..HEADINGS).step_by(self.step) {
-                    if !self.checker.pose_free(c, h) {
-                        continue;
-                    }
-                    if let Some(to) = self.forward_target(c, h) {
-                        if self.forward_ok(c, to, h) {
-                            out.push((
-                                LatticePose {
-                                    cell: to,
-                                    heading: h as u8,
-                                },
-                                self.costs.forward[h],
-                            ));
-                        }
+                    if self.checker.pose_free(c, h) {
+                        self.push_forward(c, h, out);
                     }
                 }
             }
@@ -372,17 +378,7 @@ impl<C: Cost> SearchSpace for LatticeSpace<'_, C> {
         if !self.checker.pose_free(c, h) {
             return;
         }
-        if let Some(to) = self.forward_target(c, h) {
-            if self.forward_ok(c, to, h) {
-                out.push((
-                    LatticePose {
-                        cell: to,
-                        heading: h as u8,
-                    },
-                    self.costs.forward[h],
-                ));
-            }
-        }
+        self.push_forward(c, h, out);
         let st = self.step;
         let left = (h + st) % HEADINGS;
         if self.turn_ok(c, h) {
