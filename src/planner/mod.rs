@@ -148,7 +148,7 @@ pub struct PlannerOptions {
     /// Whether AD* plans afresh (at the first ε) when repairing a broken path costs more
     /// than its last fresh plan's first iteration did (default `false`; see
     /// `AdStar::fresh_fallback`). On den602d's replay (10 queries, seed 7) `true` expands
-    /// 1.6× the nodes in the updates at 20 ms per call and 28× at 1 ms, at a higher mean
+    /// 1.6× the nodes in the updates at 20 ms per call and 28–36× at 1 ms, at a higher mean
     /// cost ratio; it gives AD* a bounded path sooner after one change deep in its search
     /// tree (the quality profile).
     pub adstar_fresh_fallback: bool,
