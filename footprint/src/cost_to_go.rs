@@ -4,10 +4,8 @@
 use crate::headings::{HEADINGS, PRIMITIVES};
 use crate::{LatticeEuclidean, LatticePose, LatticeSpace, PoseChecker};
 use adfa_grid_maps::{Cell, GridMap};
-use adfa_search_core::{Cost, Heuristic, NodeCost};
+use adfa_search_core::{Cost, Heuristic, NodeCost, OpenQueue};
 use core::cell::RefCell;
-use core::cmp::Reverse;
-use std::collections::BinaryHeap;
 
 /// The layer "every cell costs nothing to enter", for lattice plans without a cost layer.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
@@ -20,14 +18,22 @@ impl<C: Cost> NodeCost<Cell, C> for NoLayer {
     }
 }
 
+/// The backward search's state of one cell: its cost and when it was last seen, side by side
+/// (one cache line per look-up).
+#[derive(Copy, Clone, Debug)]
+struct Mark<C> {
+    g: C,
+    /// `2·generation` = seen (open) this generation, `2·generation + 1` = closed.
+    stamp: u32,
+}
+
 #[derive(Debug)]
 struct Backward<C> {
-    g: Vec<C>,
-    /// `2·generation` = seen (open) this generation, `2·generation + 1` = closed.
-    stamp: Vec<u32>,
+    cells: Vec<Mark<C>>,
     generation: u32,
-    /// Entries `key << 32 | cell index` (one integer comparison per heap step).
-    heap: BinaryHeap<Reverse<u128>>,
+    /// Open cells by `g + h` (cell indices fit 32 bits: the engine's node bound is below
+    /// `u32::MAX` for every lattice it searches); a bucket queue, as the search is monotone.
+    open: OpenQueue<C>,
     goal: Option<Cell>,
     toward: Cell,
     forward: Vec<C>,
@@ -91,7 +97,7 @@ struct Backward<C> {
 /// cell whose estimate is asked for is closed: closed cells carry exact 2D costs. A cell the
 /// goal cannot reach is known once the backward open list empties; its estimate is
 /// `C::max_value()`. The state lives in flat arrays with generation stamps (no clearing, no
-/// hashing); the heap is reused between queries.
+/// hashing); the open list (the engine's bucket queue, [`OpenQueue`]) is reused between queries.
 ///
 /// # Use
 ///
@@ -101,8 +107,8 @@ struct Backward<C> {
 /// After the map, the layer or the costs change, call [`LatticeCostToGo::reset`] (the next
 /// query starts a fresh backward search; a lazy one costs about one point A* search).
 ///
-/// Memory: one cost and one stamp per padded cell (8–12 bytes for `u32`/`f64`), plus the
-/// heap. Nothing is allocated per expansion once the heap has grown.
+/// Memory: one cost and one stamp per padded cell (8 bytes for `u32`, 16 for `f64`), plus the
+/// open list. Nothing is allocated per expansion once it has grown.
 ///
 /// ```
 /// use adfa_footprint::{CellGoal, Footprint, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer, PoseChecker};
@@ -138,10 +144,15 @@ impl<C: Cost> LatticeCostToGo<C> {
         let n = grid.padded_len();
         LatticeCostToGo {
             inner: RefCell::new(Backward {
-                g: vec![C::zero(); n],
-                stamp: vec![0; n],
+                cells: vec![
+                    Mark {
+                        g: C::zero(),
+                        stamp: 0
+                    };
+                    n
+                ],
                 generation: 1,
-                heap: BinaryHeap::new(),
+                open: OpenQueue::new(),
                 goal: None,
                 toward: Cell::from_index(0),
                 forward: Vec::new(),
@@ -206,15 +217,17 @@ impl<C: Cost> LatticeCostToGo<C> {
                 b.forward = forward.to_vec();
                 b.searches += 1;
                 let gi = goal.index();
-                if gi < b.g.len()
+                if gi < b.cells.len()
                     && may_use(grid, space.checker(), goal)
                     && layer.entry_cost(goal).is_some()
                 {
                     let generation = b.generation;
-                    b.g[gi] = C::zero();
-                    b.stamp[gi] = 2 * generation;
+                    b.cells[gi] = Mark {
+                        g: C::zero(),
+                        stamp: 2 * generation,
+                    };
                     let k = self.back_h(goal, start, space);
-                    b.heap.push(Reverse(heap_entry(k, gi)));
+                    b.open.push(k, C::zero(), gi as u32);
                 } else {
                     b.exhausted = true;
                 }
@@ -256,13 +269,6 @@ impl<C: Cost> LatticeCostToGo<C> {
     }
 }
 
-/// A backward heap entry: the priority's key above the cell index (indices fit 32 bits: the
-/// engine's node bound is below `u32::MAX` for every lattice it searches).
-#[inline(always)]
-fn heap_entry<C: Cost>(k: C, cell: usize) -> u128 {
-    (u128::from(k.key()) << 32) | cell as u128
-}
-
 #[inline(always)]
 fn may_use(grid: &GridMap, checker: &PoseChecker, c: Cell) -> bool {
     grid.is_free(c) && checker.may_stand(c)
@@ -272,10 +278,10 @@ impl<C: Cost> Backward<C> {
     fn restart(&mut self) {
         self.generation = self.generation.wrapping_add(1);
         if self.generation == 0 || self.generation >= u32::MAX / 2 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.cells.iter_mut().for_each(|m| m.stamp = 0);
             self.generation = 1;
         }
-        self.heap.clear();
+        self.open.clear();
         self.goal = None;
         self.exhausted = false;
     }
@@ -310,9 +316,9 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
             // The common case, inlined: a closed cell.
             let b = self.ctg.inner.borrow();
             let i = cell.index();
-            let st = *b.stamp.get(i)?;
-            if st == 2 * b.generation + 1 {
-                return Some(b.g[i]);
+            let m = *b.cells.get(i)?;
+            if m.stamp == 2 * b.generation + 1 {
+                return Some(m.g);
             }
         }
         self.resume(cell)
@@ -325,12 +331,12 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
         let mut guard = ctg.inner.borrow_mut();
         let b = &mut *guard;
         let i = cell.index();
-        if i >= b.stamp.len() {
+        if i >= b.cells.len() {
             return None;
         }
         let closed = 2 * b.generation + 1;
-        if b.stamp[i] == closed {
-            return Some(b.g[i]);
+        if b.cells[i].stamp == closed {
+            return Some(b.cells[i].g);
         }
         if b.exhausted {
             return None;
@@ -343,14 +349,18 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
             core::array::from_fn(|h| PRIMITIVES[h].0 as isize + PRIMITIVES[h].1 as isize * stride);
         let back = &self.back;
         let open = 2 * b.generation;
-        while let Some(Reverse(entry)) = b.heap.pop() {
-            let v = (entry as u32) as usize;
-            if b.stamp[v] == closed {
+        loop {
+            let (open_cells, cells) = (&mut b.open, &b.cells);
+            let Some(v) = open_cells.pop_live(|u| cells[u as usize].stamp != closed) else {
+                break;
+            };
+            let v = v as usize;
+            if b.cells[v].stamp == closed {
                 continue; // stale entry
             }
-            b.stamp[v] = closed;
+            b.cells[v].stamp = closed;
             b.expansions += 1;
-            let gv = b.g[v];
+            let gv = b.cells[v].g;
             let vc = Cell::from_index(v);
             // Every 2D move into `v` pays `entry(v)` (`v` is enterable: it was pushed).
             let extra = self.layer.entry_cost(vc).unwrap_or_else(C::zero);
@@ -364,7 +374,7 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
                     continue;
                 }
                 let u = (v as isize - offsets[h]) as usize;
-                let st = b.stamp[u];
+                let st = b.cells[u].stamp;
                 if st == closed {
                     continue;
                 }
@@ -373,13 +383,12 @@ impl<C: Cost, L: NodeCost<Cell, C>> LatticeHeuristic<'_, '_, C, L> {
                     continue;
                 }
                 let ng = gv.add_saturating(self.forward[h]).add_saturating(extra);
-                if st != open || ng < b.g[u] {
-                    b.g[u] = ng;
-                    b.stamp[u] = open;
+                if st != open || ng < b.cells[u].g {
+                    b.cells[u] = Mark { g: ng, stamp: open };
                     // Padded coordinates of `u` are (ux + 1, uy + 1): no division.
                     let k =
                         ng.add_saturating(back.estimate_padded(ux as f64 + 1.0, uy as f64 + 1.0));
-                    b.heap.push(Reverse(heap_entry(k, u)));
+                    b.open.push(k, ng, u as u32);
                 }
             }
             if v == i {
@@ -514,5 +523,22 @@ impl<C: Cost, L: NodeCost<Cell, C>> Heuristic<LatticePose, C> for LatticeHeurist
             self.cost_to_go(node.cell)
         };
         bound.unwrap_or_else(C::max_value)
+    }
+
+    /// Prefetches the cost-to-go of the cell the node's forward move enters (its turns stay
+    /// on its own cell, whose value was read when it was pushed).
+    #[inline(always)]
+    fn prefetch_around(&self, node: LatticePose) {
+        if node.is_unheaded() {
+            return;
+        }
+        let (dx, dy) = PRIMITIVES[node.heading as usize % HEADINGS];
+        let to = node
+            .cell
+            .index()
+            .wrapping_add_signed(dx as isize + dy as isize * self.ctg.stride as isize);
+        // A hint only: any address may be prefetched (off-map targets included).
+        let b = self.ctg.inner.borrow();
+        adfa_search_core::prefetch(b.cells.as_ptr().wrapping_add(to));
     }
 }

@@ -453,6 +453,21 @@ impl<C: Cost> DenseSpace for LatticeSpace<'_, C> {
             heading: (index % HEADINGS) as u8,
         }
     }
+
+    /// Names the slot of the node's forward move (its turns' slots share the node's cache
+    /// line or the next) and prefetches the target cell's distance-field value and free flag,
+    /// which the move's check reads.
+    #[inline(always)]
+    fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
+        let (cell, h) = (index / HEADINGS, index % HEADINGS);
+        if cell >= self.grid.padded_len() {
+            return; // an unheaded pose
+        }
+        let to = cell.wrapping_add_signed(self.deltas[h]);
+        slot(to.wrapping_mul(HEADINGS).wrapping_add(h));
+        adfa_search_core::prefetch(self.checker.field().raw().as_ptr().wrapping_add(to));
+        adfa_search_core::prefetch(self.grid.raw().as_ptr().wrapping_add(to));
+    }
 }
 
 impl<C: Cost> Predecessors for LatticeSpace<'_, C> {

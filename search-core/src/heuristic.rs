@@ -16,6 +16,17 @@ use core::marker::PhantomData;
 pub trait Heuristic<N, C> {
     /// The estimate for `node`.
     fn estimate(&self, node: N) -> C;
+
+    /// A cache hint: the engine expands `node` next, so the estimates of its successors are
+    /// asked for soon. A heuristic that reads large tables may
+    /// [`prefetch`](fn@crate::prefetch) what those estimates will read. The engine calls it
+    /// one expansion ahead (with the node its open list will most likely return next),
+    /// beside [`DenseSpace::prefetch_successors`](crate::DenseSpace::prefetch_successors).
+    /// Only a hint; the default does nothing, and wrappers should forward it.
+    #[inline(always)]
+    fn prefetch_around(&self, node: N) {
+        let _ = node;
+    }
 }
 
 impl<N, C, F: Fn(N) -> C> Heuristic<N, C> for F {
@@ -61,5 +72,9 @@ impl<N, C: Cost, H: Heuristic<N, C>> Heuristic<N, C> for Scaled<H, C> {
     #[inline]
     fn estimate(&self, node: N) -> C {
         self.inner.estimate(node).weighted(self.factor)
+    }
+    #[inline(always)]
+    fn prefetch_around(&self, node: N) {
+        self.inner.prefetch_around(node);
     }
 }

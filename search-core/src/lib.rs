@@ -64,7 +64,7 @@ pub use anytime::{
 pub use budget::{Budget, BudgetLimit};
 pub use convenience::{astar, dijkstra, weighted_astar};
 pub use cost::Cost;
-pub use engine::{ClosedPolicy, Engine, SearchParams, check_weight};
+pub use engine::{ClosedPolicy, Engine, OpenQueue, SearchParams, check_weight};
 pub use error::SearchError;
 pub use goal::{Goal, Target};
 pub use hashed::HashIndexed;

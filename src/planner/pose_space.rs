@@ -146,6 +146,12 @@ impl Heuristic<LatticePose, f64> for PoseHeuristic<'_, '_> {
             PoseHeuristic::Euclidean(h) => h.estimate(node),
         }
     }
+    #[inline(always)]
+    fn prefetch_around(&self, node: LatticePose) {
+        if let PoseHeuristic::CostToGo(h) = self {
+            h.prefetch_around(node);
+        }
+    }
 }
 
 /// The exact models' heuristic factory: toward the goal, the space's cost-to-go when it has

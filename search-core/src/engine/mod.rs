@@ -21,6 +21,7 @@
 mod buckets;
 mod heap;
 mod open;
+mod queue;
 
 use crate::{
     Budget, BudgetLimit, Cost, DenseSpace, Goal, Heuristic, Observer, SearchError, SearchOutcome,
@@ -28,6 +29,7 @@ use crate::{
 };
 pub(crate) use heap::Entry;
 use open::OpenList;
+pub use queue::OpenQueue;
 use std::time::Instant;
 
 pub use crate::outcome::Path;
@@ -457,6 +459,7 @@ impl<N: Copy + core::fmt::Debug, C: Cost> Engine<N, C> {
                 space.prefetch_successors(next as usize, &mut |i| {
                     crate::prefetch(slots.wrapping_add(i));
                 });
+                heuristic.prefetch_around(space.node(next as usize));
             }
             let node = space.node(slot as usize);
             observer.on_expand(node, s.g);
