@@ -580,15 +580,27 @@ fn scen_benches(c: &mut Criterion) {
                 }
             })
         });
+        // Replanning to the same goal: the backward search is reused, so this is the forward
+        // lattice search alone (`lattice_cost_to_go` minus this is the backward search's
+        // share). One kept cost-to-go per query, each warmed by one run of its query.
+        let kept: Vec<LatticeCostToGo<f64>> = qs
+            .iter()
+            .map(|&(s, g)| {
+                let k = LatticeCostToGo::<f64>::new(grid);
+                let h = k.heuristic(&lattice, NoLayer, g, s.cell);
+                lattice_cost(&mut le, &lattice, s, g, &h, &mut lpath);
+                k
+            })
+            .collect();
         gr.bench_function("lattice_cost_to_go_kept_goal", |b| {
-            // Replanning to the same goal: the backward search is reused.
             b.iter(|| {
-                for &(s, g) in &qs[..1] {
-                    let h = ctg.heuristic(&lattice, NoLayer, g, s.cell);
+                for (&(s, g), k) in qs.iter().zip(&kept) {
+                    let h = k.heuristic(&lattice, NoLayer, g, s.cell);
                     black_box(lattice_cost(&mut le, &lattice, s, g, &h, &mut lpath));
                 }
             })
         });
+        drop(kept);
         gr.bench_function("exact_grid", |b| {
             b.iter(|| {
                 for &(s, g) in &qs {
