@@ -13,7 +13,10 @@
 //! separable: a column pass gives `h(dy)²` to the nearest obstacle of each column, and the row
 //! pass takes, for each `x`, the minimum of its own column value and of the standard parabola
 //! envelope evaluated at the half-integers `x ± ½` (for a site `p < x`, `(x − p − ½)²` is the
-//! parabola of `p` read at `x − ½`; for `p > x` symmetrically). Two linear passes.
+//! parabola of `p` read at `x − ½`; for `p > x` symmetrically). Two linear passes. With a
+//! small cap (≤ 16.5 cells) the row pass instead scans the columns within `⌈cap − ½⌉` of
+//! each cell, a vectorised minimum that gives the same values bit for bit and builds the
+//! footprint checker's field of a 1024² map in about half the time.
 //!
 //! **Cap and locality.** A field built with a cap stores `min(distance, cap)`. Changing one cell
 //! can then only alter values within `cap + ½` of it, so [`DistanceField::update`] recomputes
@@ -240,22 +243,68 @@ impl DistanceField {
         // through the whole map, and was most of the build).
         let mut col = vec![INF; ww * wh];
         column_pass(&mut col, ww, wh, |x, y| is_obstacle(wx0 + x, wy0 + y));
-        // Row pass.
-        let mut env = Envelope::with_capacity(ww);
-        let mut half = vec![INF; ww + 1];
+        // Row pass: the parabola envelope, or for a small cap the sites within reach.
         let (x0, y0, x1, y1) = write;
+        let window = self.window_radius();
+        let mut env = Envelope::with_capacity(if window.is_some() { 0 } else { ww });
+        let mut half = vec![INF; ww + 1];
+        let mut padded = Vec::new();
+        let mut near = vec![INF; if window.is_some() { ww } else { 0 }];
         for y in y0..y1 {
             let wy = y - wy0;
             let f = &col[wy * ww..(wy + 1) * ww];
-            env.build(f);
-            // half[j] = E(j − ½) for j = 0..=ww.
-            env.evaluate_half(f, &mut half);
+            if let Some(r) = window {
+                nearest_in_window(f, r, &mut padded, &mut near);
+            } else {
+                env.build(f);
+                // half[j] = E(j − ½) for j = 0..=ww.
+                env.evaluate_half(f, &mut half);
+            }
             for x in x0..x1 {
                 let wx = x - wx0;
-                let d2 = f[wx].min(half[wx]).min(half[wx + 1]);
+                let d2 = if window.is_some() {
+                    near[wx]
+                } else {
+                    f[wx].min(half[wx]).min(half[wx + 1])
+                };
                 let d = d2.sqrt() as f32;
                 self.dist[y * stride + x] = d.min(self.cap);
             }
+        }
+    }
+
+    /// The row pass's site radius for a small cap: `⌈cap − ½⌉` cells (a site `k` columns
+    /// away is at least `k − ½` away, so beyond that radius it cannot lower a capped value),
+    /// or `None` when the envelope is cheaper (no cap, or a radius above [`WINDOW_LIMIT`]).
+    fn window_radius(&self) -> Option<usize> {
+        let r = (f64::from(self.cap) - 0.5).ceil().max(0.0);
+        (r <= WINDOW_LIMIT as f64).then_some(r as usize)
+    }
+}
+
+/// The largest site radius the row pass scans directly (2r + 1 sites per cell, vectorised)
+/// instead of building the parabola envelope (a few divisions and branches per cell).
+const WINDOW_LIMIT: usize = 16;
+
+/// The row pass over the sites within `r` cells: `out[x] = min(f[x], min over 0 < |k| ≤ r of
+/// (|k| − ½)² + f[x + k])`, the squared distance from `x` to the nearest obstacle square whose
+/// column is within `r` (`f` is the column pass's `h(dy)²` row). The same value as the
+/// envelope's `min(f[x], E(x − ½), E(x + ½))` whenever that is below `(r + ½)²`: every term is
+/// a multiple of ¼ computed exactly, so both take the same minimum.
+fn nearest_in_window(f: &[f64], r: usize, padded: &mut Vec<f64>, out: &mut [f64]) {
+    padded.clear();
+    padded.resize(r, INF);
+    padded.extend_from_slice(f);
+    padded.resize(f.len() + 2 * r, INF);
+    out.copy_from_slice(f);
+    for k in 1..=r {
+        let w = (k as f64 - 0.5) * (k as f64 - 0.5);
+        let (left, right) = (
+            &padded[r - k..r - k + f.len()],
+            &padded[r + k..r + k + f.len()],
+        );
+        for ((o, &a), &b) in out.iter_mut().zip(left).zip(right) {
+            *o = o.min(w + a.min(b));
         }
     }
 }
@@ -564,6 +613,28 @@ mod tests {
                 f.update(&g, &applied).unwrap();
                 let fresh = DistanceField::capped(&g, Boundary::Obstacle, cap).unwrap();
                 assert_eq!(f.raw(), fresh.raw(), "seed {seed}");
+            }
+        }
+    }
+
+    /// The capped fields of every small cap (the windowed row pass) equal the envelope's
+    /// values capped afterwards, bit for bit.
+    #[test]
+    fn windowed_row_pass_equals_the_envelope() {
+        for seed in 0..12u64 {
+            let g = random_grid(seed * 131 + 3, 50 + seed as u32, 37, 1 + seed % 12);
+            for b in [Boundary::Obstacle, Boundary::Free] {
+                let full = DistanceField::new(&g, b);
+                for cap in [0.0, 0.3, 0.5, 1.0, 1.5, 2.2, 3.7, 7.0, 15.49, 15.5, 40.0] {
+                    let capped = DistanceField::capped(&g, b, cap).unwrap();
+                    let want: Vec<u32> = full
+                        .raw()
+                        .iter()
+                        .map(|d| d.min(cap as f32).to_bits())
+                        .collect();
+                    let got: Vec<u32> = capped.raw().iter().map(|d| d.to_bits()).collect();
+                    assert_eq!(got, want, "seed {seed} {b:?} cap {cap}");
+                }
             }
         }
     }
