@@ -15,8 +15,8 @@
 //! envelope evaluated at the half-integers `x ± ½` (for a site `p < x`, `(x − p − ½)²` is the
 //! parabola of `p` read at `x − ½`; for `p > x` symmetrically). Two linear passes. With a
 //! small cap (≤ 16.5 cells) the row pass instead scans the columns within `⌈cap − ½⌉` of
-//! each cell, a vectorised minimum that gives the same values bit for bit and builds the
-//! footprint checker's field of a 1024² map in about half the time.
+//! each cell, a vectorised minimum that gives the same values bit for bit (measured: the
+//! footprint checker's setup on ost100d, 1024 × 1025 cells, went from 20.6 to 13.1 ms).
 //!
 //! **Cap and locality.** A field built with a cap stores `min(distance, cap)`. Changing one cell
 //! can then only alter values within `cap + ½` of it, so [`DistanceField::update`] recomputes
