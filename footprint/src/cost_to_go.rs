@@ -105,7 +105,8 @@ struct Backward<C> {
 /// keeps the backward search while the goal (and the backward target) stay the same, so
 /// replans towards the same goal only pay for the cells the earlier searches did not reach.
 /// After the map, the layer or the costs change, call [`LatticeCostToGo::reset`] (the next
-/// query starts a fresh backward search; a lazy one costs about one point A* search).
+/// query starts a fresh backward search; a lazy one costs about two point A* searches of the
+/// same query: 41 ms against 21 ms for the bench's three long ost100d queries).
 ///
 /// Memory: one cost and one stamp per padded cell (8 bytes for `u32`, 16 for `f64`), plus the
 /// open list. Nothing is allocated per expansion once it has grown.
