@@ -454,18 +454,24 @@ impl<C: Cost> DenseSpace for LatticeSpace<'_, C> {
         }
     }
 
-    /// Names the slot of the node's forward move (its turns' slots share the node's cache
-    /// line or the next) and prefetches the target cell's distance-field value and free flag,
-    /// which the move's check reads.
+    /// Names the slots of the node itself, of its turns (the neighbouring headings of its
+    /// cell) and of its forward move, and prefetches the distance-field values of its cell
+    /// (the pose and turn checks) and of the move's target, and the target's free flag.
     #[inline(always)]
     fn prefetch_successors(&self, index: usize, slot: &mut dyn FnMut(usize)) {
         let (cell, h) = (index / HEADINGS, index % HEADINGS);
         if cell >= self.grid.padded_len() {
             return; // an unheaded pose
         }
+        let base = cell * HEADINGS;
+        slot(index);
+        slot(base + (h + self.step) % HEADINGS);
+        slot(base + (h + HEADINGS - self.step) % HEADINGS);
         let to = cell.wrapping_add_signed(self.deltas[h]);
         slot(to.wrapping_mul(HEADINGS).wrapping_add(h));
-        adfa_search_core::prefetch(self.checker.field().raw().as_ptr().wrapping_add(to));
+        let field = self.checker.field().raw().as_ptr();
+        adfa_search_core::prefetch(field.wrapping_add(cell));
+        adfa_search_core::prefetch(field.wrapping_add(to));
         adfa_search_core::prefetch(self.grid.raw().as_ptr().wrapping_add(to));
     }
 }
