@@ -289,7 +289,7 @@ impl<C: Cost> ObstacleLevel<C> {
         let mut ring_rects: Vec<CellRect> = field_rects.iter().map(|r| r.grown(k, w, h)).collect();
         CellRect::merge_touching(&mut ring_rects);
         for r in &ring_rects {
-            self.rings_in(grid, *r);
+            self.rings_in(*r);
         }
         let mut code_rects: Vec<CellRect> =
             field_rects.iter().map(|r| r.grown(k + 1, w, h)).collect();
@@ -308,32 +308,60 @@ impl<C: Cost> ObstacleLevel<C> {
         }
     }
 
-    fn rings_in(&mut self, grid: &GridMap, r: CellRect) {
-        let k = self.params.rings as i64;
-        let stride = self.stride as i64;
-        let rows = i64::from(self.height) + 2;
-        let imp_at = |imp: &[bool], px: i64, py: i64| -> bool {
-            px >= 0 && py >= 0 && px < stride && py < rows && imp[(py * stride + px) as usize]
-        };
-        for c in r.cells(grid) {
-            let i = c.index();
-            if self.imp[i] || k == 0 {
-                self.ring[i] = 0;
-                continue;
+    /// The ring of every cell of `r`: the Chebyshev distance (1..=k) to the nearest
+    /// impassable cell (padded coordinates, the border included), 0 on impassable cells and
+    /// beyond `k`. Separable, as a Chebyshev distance is the larger of the two axis distances:
+    /// each row of the window (`r` grown by `k` rows) gets its distance along the row to the
+    /// nearest impassable cell (two sweeps, saturating at `k + 1`), then each cell takes the
+    /// least `max(|dy|, row distance)` over the rows within `k`. O(k) per cell, against
+    /// O(k²) for scanning the rings ([`ring_by_scan`] in the tests).
+    fn rings_in(&mut self, r: CellRect) {
+        let k = self.params.rings as usize;
+        let stride = self.stride;
+        let rows = self.height as usize + 2;
+        let (px0, px1) = (r.x0 as usize + 1, r.x1 as usize + 1);
+        let (py0, py1) = (r.y0 as usize + 1, r.y1 as usize + 1);
+        if k == 0 {
+            for py in py0..=py1 {
+                self.ring[py * stride + px0..=py * stride + px1].fill(0);
             }
-            let (px, py) = (i as i64 % stride, i as i64 / stride);
-            let mut best = 0;
-            'rings: for d in 1..=k {
-                for dy in -d..=d {
-                    for dx in -d..=d {
-                        if (dx.abs() == d || dy.abs() == d) && imp_at(&self.imp, px + dx, py + dy) {
-                            best = d;
-                            break 'rings;
-                        }
-                    }
+            return;
+        }
+        let none = (k + 1).min(usize::from(u8::MAX)) as u8;
+        // The columns read: `k` either side of the rectangle, clipped to the padded map.
+        let (wx0, wx1) = (px0.saturating_sub(k), (px1 + k).min(stride - 1));
+        let (wy0, wy1) = (py0.saturating_sub(k), (py1 + k).min(rows - 1));
+        let (ww, wh) = (wx1 - wx0 + 1, wy1 - wy0 + 1);
+        let mut along = vec![none; ww * wh];
+        for (wy, row) in along.chunks_exact_mut(ww).enumerate() {
+            let imp = &self.imp[(wy0 + wy) * stride + wx0..=(wy0 + wy) * stride + wx1];
+            let mut d = none;
+            for (a, &i) in row.iter_mut().zip(imp) {
+                d = if i { 0 } else { d.saturating_add(1).min(none) };
+                *a = d;
+            }
+            let mut d = none;
+            for (a, &i) in row.iter_mut().zip(imp).rev() {
+                d = if i { 0 } else { d.saturating_add(1).min(none) };
+                *a = (*a).min(d);
+            }
+        }
+        // Row by row (whole rows of bytes: the compiler vectorises both loops).
+        let (ax0, ax1) = (px0 - wx0, px1 - wx0);
+        let mut best = vec![none; ax1 - ax0 + 1];
+        for py in py0..=py1 {
+            best.fill(none);
+            for y in py.saturating_sub(k).max(wy0)..=(py + k).min(wy1) {
+                let dy = py.abs_diff(y) as u8; // ≤ k ≤ MAX_RINGS
+                let row = &along[(y - wy0) * ww + ax0..=(y - wy0) * ww + ax1];
+                for (b, &a) in best.iter_mut().zip(row) {
+                    *b = (*b).min(dy.max(a));
                 }
             }
-            self.ring[i] = best as u8;
+            let out = &mut self.ring[py * stride + px0..=py * stride + px1];
+            for (o, &b) in out.iter_mut().zip(&best) {
+                *o = if b > k as u8 { 0 } else { b };
+            }
         }
     }
 
@@ -402,5 +430,91 @@ impl<C: Cost> CellLayer for ObstacleLevel<C> {
             .collect();
         CellRect::merge_touching(&mut regions);
         Ok(LayerUpdate { regions, changed })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The ring of padded index `i` by scanning the rings outwards (the first version).
+    fn ring_by_scan(imp: &[bool], stride: usize, rows: usize, k: u32, i: usize) -> u8 {
+        let (k, stride, rows) = (i64::from(k), stride as i64, rows as i64);
+        let imp_at = |px: i64, py: i64| -> bool {
+            px >= 0 && py >= 0 && px < stride && py < rows && imp[(py * stride + px) as usize]
+        };
+        if imp[i] || k == 0 {
+            return 0;
+        }
+        let (px, py) = (i as i64 % stride, i as i64 / stride);
+        for d in 1..=k {
+            for dy in -d..=d {
+                for dx in -d..=d {
+                    if (dx.abs() == d || dy.abs() == d) && imp_at(px + dx, py + dy) {
+                        return d as u8;
+                    }
+                }
+            }
+        }
+        0
+    }
+
+    /// The separable ring pass equals the ring scan on random maps, for the whole map and
+    /// for random rectangles, with every ring count up to 5 and both boundaries.
+    #[test]
+    fn rings_equal_the_ring_scan() {
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move |n: u64| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s % n
+        };
+        for case in 0..40 {
+            let (w, h) = (1 + next(30) as u32, 1 + next(20) as u32);
+            let mut grid = GridMap::new(w, h).unwrap();
+            let density = next(40);
+            for y in 0..h {
+                for x in 0..w {
+                    if next(100) < density {
+                        grid.set_free(x, y, false).unwrap();
+                    }
+                }
+            }
+            let boundary = if case % 2 == 0 {
+                Boundary::Obstacle
+            } else {
+                Boundary::Free
+            };
+            let rings = (case % 6) as u32;
+            let params = LevelParams {
+                rings,
+                boundary,
+                ..LevelParams::paper(next(3) as f64 * 0.7)
+            };
+            let mut level = ObstacleLevel::<u32>::new(&grid, params).unwrap();
+            let rows = h as usize + 2;
+            for c in grid.cells() {
+                let want = ring_by_scan(&level.imp, level.stride, rows, rings, c.index());
+                assert_eq!(
+                    level.ring[c.index()],
+                    want,
+                    "case {case} at {:?}",
+                    grid.xy(c)
+                );
+            }
+            // A random rectangle recomputed on its own gives the same rings.
+            let (x0, y0) = (next(u64::from(w)) as u32, next(u64::from(h)) as u32);
+            let (x1, y1) = (
+                x0 + next(u64::from(w - x0)) as u32,
+                y0 + next(u64::from(h - y0)) as u32,
+            );
+            let before = level.ring.clone();
+            level.rings_in(CellRect::new(x0, y0, x1, y1));
+            assert_eq!(
+                level.ring, before,
+                "case {case}, rectangle ({x0},{y0})-({x1},{y1})"
+            );
+        }
     }
 }
