@@ -436,7 +436,14 @@ fn changed_regions(changes: &[CellChange], reach: usize, full: CellRect) -> Vec<
 /// for cells `resolution` metres wide. The map's edge does not count as an obstacle here.
 ///
 /// `f64::INFINITY` for an empty path or a map without obstacles; 0 when the path touches
-/// an obstacle cell.
+/// an obstacle cell. Cells not on the map are ignored.
+///
+/// The value is the uncapped field's ([`DistanceField::new`] with [`Boundary::Free`]), bit
+/// for bit, but only the path's bounding box is computed: grown by 8 cells with the field
+/// capped at 8, then by 4× as much while every path cell is at the cap, and over the whole
+/// map once the box would cover it (an obstacle square nearer than `cap` to a path cell has
+/// its centre at most `cap` columns and rows away, inside the grown box, so a minimum below
+/// the cap is exact).
 ///
 /// ```
 /// use adfa_grid_maps::{GridMap, layers::min_clearance};
@@ -447,8 +454,50 @@ fn changed_regions(changes: &[CellChange], reach: usize, full: CellRect) -> Vec<
 /// assert!((min_clearance(&grid, &path, 0.05) - 0.075).abs() < 1e-9);
 /// ```
 pub fn min_clearance(grid: &GridMap, path: &[Cell], resolution: f64) -> f64 {
-    let field = DistanceField::new(grid, Boundary::Free);
-    f64::from(field.min_over(path)) * resolution
+    f64::from(min_distance_over(grid, path)) * resolution
+}
+
+/// The smallest value of the uncapped [`Boundary::Free`] field over the map cells of
+/// `cells`, computed on their bounding box (see [`min_clearance`]).
+fn min_distance_over(grid: &GridMap, cells: &[Cell]) -> f32 {
+    let on_map: Vec<Cell> = cells
+        .iter()
+        .copied()
+        .filter(|&c| grid.contains(c))
+        .collect();
+    let Some(&first) = on_map.first() else {
+        return f32::INFINITY;
+    };
+    let stride = grid.stride();
+    let rows = grid.height() as usize + 2;
+    // The padded bounding box of the cells.
+    let (mut bx0, mut by0) = (first.index() % stride, first.index() / stride);
+    let (mut bx1, mut by1) = (bx0, by0);
+    for c in &on_map {
+        let (x, y) = (c.index() % stride, c.index() / stride);
+        (bx0, bx1, by0, by1) = (bx0.min(x), bx1.max(x), by0.min(y), by1.max(y));
+    }
+    let mut reach = 8usize;
+    loop {
+        let (wx0, wy0) = (bx0.saturating_sub(reach), by0.saturating_sub(reach));
+        let (wx1, wy1) = ((bx1 + reach).min(stride - 1), (by1 + reach).min(rows - 1));
+        let whole = wx0 == 0 && wy0 == 0 && wx1 == stride - 1 && wy1 == rows - 1;
+        let cap = if whole { f32::INFINITY } else { reach as f32 };
+        let mut field = DistanceField {
+            width: grid.width(),
+            height: grid.height(),
+            stride,
+            boundary: Boundary::Free,
+            cap,
+            dist: vec![0.0; grid.padded_len()],
+        };
+        field.compute(grid, wx0, wy0, wx1, wy1, (bx0, by0, bx1 + 1, by1 + 1));
+        let least = field.min_over(&on_map);
+        if whole || least < cap {
+            return least;
+        }
+        reach = reach.saturating_mul(4);
+    }
 }
 
 #[cfg(test)]
@@ -637,6 +686,66 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// `min_clearance` over random cell sets equals the minimum of the whole uncapped
+    /// field, bit for bit (sparse maps make it grow its box; empty ones reach the whole map).
+    #[test]
+    fn min_clearance_equals_the_whole_field() {
+        let mut s = 0x1234_5678_9abc_def1u64;
+        let mut next = move |n: u64| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s % n.max(1)
+        };
+        for case in 0..60 {
+            let (w, h) = (1 + next(90) as u32, 1 + next(70) as u32);
+            let density = [0, 1, 3, 20][case % 4];
+            let g = random_grid(next(1 << 30) + 1, w, h, density);
+            let full = DistanceField::new(&g, Boundary::Free);
+            let cells: Vec<Cell> = (0..1 + next(12))
+                .filter_map(|_| g.cell(next(u64::from(w)) as u32, next(u64::from(h)) as u32))
+                .collect();
+            let want = full.min_over(&cells);
+            let got = min_distance_over(&g, &cells);
+            assert_eq!(
+                got.to_bits(),
+                want.to_bits(),
+                "case {case}: {got} vs {want}"
+            );
+        }
+        // One obstacle at every offset around a cell, across the first cap (8) and the next
+        // (32), on every side.
+        for dy in -34i32..=34 {
+            for dx in [-33i32, -32, -31, -9, -8, -7, -1, 0, 1, 7, 8, 9, 31, 32, 33] {
+                let (dx, dy) = if dy % 2 == 0 { (dx, dy) } else { (dy, dx) };
+                let mut g = GridMap::new(90, 90).unwrap();
+                g.set_free((45 + dx) as u32, (45 + dy) as u32, false)
+                    .unwrap();
+                let cells = [g.cell(45, 45).unwrap(), g.cell(46, 44).unwrap()];
+                let want = DistanceField::new(&g, Boundary::Free).min_over(&cells);
+                let got = min_distance_over(&g, &cells);
+                assert_eq!(got.to_bits(), want.to_bits(), "obstacle at ({dx}, {dy})");
+            }
+        }
+        // Two obstacles: one straight 8 cells off (7.5 to its edge, just inside the first
+        // box) and one nearer the cap (hypot(6.5, 4.5) ≈ 7.9): the minimum is the first's.
+        for (ax, ay, bx, by) in [(-8, 0, 7, 5), (8, 0, -7, -5), (0, -8, 5, 7), (0, 8, -5, -7)] {
+            let mut g = GridMap::new(90, 90).unwrap();
+            g.set_free((45 + ax) as u32, (45 + ay) as u32, false)
+                .unwrap();
+            g.set_free((45 + bx) as u32, (45 + by) as u32, false)
+                .unwrap();
+            let cells = [g.cell(45, 45).unwrap()];
+            assert_eq!(
+                min_distance_over(&g, &cells),
+                7.5,
+                "({ax}, {ay}) and ({bx}, {by})"
+            );
+        }
+        let g = random_grid(5, 10, 10, 10);
+        assert!(min_clearance(&g, &[], 0.1).is_infinite());
     }
 
     #[test]
