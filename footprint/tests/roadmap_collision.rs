@@ -255,3 +255,38 @@ fn a_long_body_sticks_out_past_the_end_of_an_edge() {
         );
     }
 }
+
+/// An edge grazing a sliver of a non-convex obstacle (found by the visibility property test):
+/// ear clipping cuts off the triangle at a vertex whose edges turn by 0.7°, which parry's
+/// polygon constructors used to flatten away, leaving a 0.7 mm overlap unseen.
+#[test]
+fn a_sliver_of_a_non_convex_obstacle_still_blocks() {
+    let pts = vec![
+        [3.953409541217061, 3.3501007034070347],
+        [3.6717217266763273, 3.5886640188346],
+        [2.3163013449551517, 4.466571821245714],
+        [3.3123393660605442, 3.368804497972593],
+        [2.799182439177886, 2.4630449824138716],
+        [3.3723804961280246, 2.218019166118485],
+        [4.850235527312305, 2.570724882891598],
+    ];
+    let poly = Polygon::new(pts).unwrap();
+    let cfg = RoadmapConfig::new(1.115962293947716, 0.4329262761878253)
+        .unwrap()
+        .with_clearance(0.012266526752346985);
+    let (a, b) = (
+        [4.3517541701083475, 3.8144195366511693],
+        [5.743539992939712, 7.162129236082723],
+    );
+    let oracle = vec![(
+        poly.points().to_vec(),
+        boundary_samples(poly.points(), 0.01),
+    )];
+    assert!(
+        oracle_overlaps(&oracle, a, b, &cfg, -1e-4),
+        "the oracle sees the overlap"
+    );
+    let mut rm = Roadmap::new(cfg).unwrap();
+    rm.add_obstacle(poly).unwrap();
+    assert!(!rm.segment_is_free(a, b));
+}

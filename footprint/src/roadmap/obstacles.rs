@@ -100,6 +100,31 @@ struct Part {
     shape: ConvexPolygon,
 }
 
+impl Part {
+    /// The counter-clockwise convex piece `piece` in its own f32 frame (origin: its first
+    /// vertex), taken as it is: parry's hull and polyline constructors drop vertices whose
+    /// edges turn by less than about 1.5°, which cuts slivers off (a gap of millimetres
+    /// along a long edge, which a body then grazes unseen). `None` when the piece is not
+    /// strictly convex in f32: a triangle flat at single precision has no area to collide
+    /// with, and a larger piece is triangulated by the caller instead.
+    fn new(piece: &[Point2]) -> Option<Part> {
+        let origin = piece[0];
+        let local: Vec<Vector> = piece
+            .iter()
+            .map(|p| Vector::new((p[0] - origin[0]) as f32, (p[1] - origin[1]) as f32))
+            .collect();
+        let n = local.len();
+        let strictly_convex = (0..n).all(|i| {
+            let (a, b, c) = (local[i], local[(i + 1) % n], local[(i + 2) % n]);
+            (b - a).perp_dot(c - b) > 0.0
+        });
+        if n < 3 || !strictly_convex {
+            return None;
+        }
+        ConvexPolygon::from_convex_polyline_unmodified(local).map(|shape| Part { origin, shape })
+    }
+}
+
 #[derive(Clone, Debug)]
 pub(crate) struct ObstacleRecord {
     pub polygon: Polygon,
@@ -113,26 +138,17 @@ pub(crate) struct ObstacleRecord {
 impl ObstacleRecord {
     fn new(polygon: Polygon) -> Option<Self> {
         let pts = polygon.points();
-        let mut pieces: Vec<Vec<Point2>> = Vec::new();
-        if polygon.is_convex() {
-            pieces.push(pts.to_vec());
-        } else {
-            for t in polygon.triangulate()? {
-                pieces.push(t.iter().map(|&i| pts[i]).collect());
-            }
-        }
-        let mut parts = Vec::with_capacity(pieces.len());
-        for piece in pieces {
-            let origin = piece[0];
-            let local: Vec<Vector> = piece
+        // A convex polygon is one part when it stays strictly convex in its f32 frame;
+        // otherwise (non-convex, or vertices nearly collinear) it is cut into triangles.
+        let whole = polygon.is_convex().then(|| Part::new(pts)).flatten();
+        let parts = match whole {
+            Some(part) => vec![part],
+            None => polygon
+                .triangulate()?
                 .iter()
-                .map(|p| Vector::new((p[0] - origin[0]) as f32, (p[1] - origin[1]) as f32))
-                .collect();
-            // Degenerate (flat in f32) pieces have no area to collide with.
-            if let Some(shape) = ConvexPolygon::from_convex_hull(&local) {
-                parts.push(Part { origin, shape });
-            }
-        }
+                .filter_map(|t| Part::new(&t.map(|i| pts[i])))
+                .collect(),
+        };
         if parts.is_empty() {
             return None;
         }
