@@ -280,9 +280,10 @@ impl<C: Cost> ObstacleLevel<C> {
     fn recompute(&mut self, grid: &GridMap, field_rects: &[CellRect], changed: &mut Vec<Cell>) {
         let k = self.params.rings;
         let radius = self.params.radius as f32;
+        let (free, dist) = (grid.raw(), self.field.raw());
         for r in field_rects {
-            for c in r.cells(grid) {
-                self.imp[c.index()] = !grid.is_free(c) || self.field.distance(c) < radius;
+            for i in self.padded_indices(*r) {
+                self.imp[i] = !free[i] || dist[i] < radius;
             }
         }
         let (w, h) = (self.width, self.height);
@@ -295,7 +296,8 @@ impl<C: Cost> ObstacleLevel<C> {
             field_rects.iter().map(|r| r.grown(k + 1, w, h)).collect();
         CellRect::merge_touching(&mut code_rects);
         for r in &code_rects {
-            for c in r.cells(grid) {
+            for i in self.padded_indices(*r) {
+                let c = Cell::from_index(i);
                 let code = self.code_of(grid, c);
                 let old = &mut self.codes.codes[c.index()];
                 if *old != code {
@@ -306,6 +308,18 @@ impl<C: Cost> ObstacleLevel<C> {
                 }
             }
         }
+    }
+
+    /// The padded indices of the map cells of `r` (clipped to the map), row by row.
+    fn padded_indices(&self, r: CellRect) -> impl Iterator<Item = usize> + use<C> {
+        let stride = self.stride;
+        let x1 = r.x1.min(self.width.saturating_sub(1)) as usize;
+        let y1 = r.y1.min(self.height.saturating_sub(1)) as usize;
+        let (x0, y0) = (r.x0 as usize, r.y0 as usize);
+        (y0..=y1).flat_map(move |y| {
+            let row = (y + 1) * stride + 1;
+            row + x0..=row + x1
+        })
     }
 
     /// The ring of every cell of `r`: the Chebyshev distance (1..=k) to the nearest
