@@ -230,19 +230,29 @@ impl DistanceField {
         let rows = self.height as usize + 2;
         let free = grid.raw();
         let border_blocks = self.boundary == Boundary::Obstacle;
-        let is_obstacle = |px: usize, py: usize| -> bool {
-            let i = py * stride + px;
-            if px == 0 || py == 0 || px == stride - 1 || py == rows - 1 {
-                border_blocks
-            } else {
-                !free[i]
+        // The obstacle flags of window row `wy`: the grid's, the border's by the boundary.
+        let obstacle_row = |wy: usize, out: &mut [bool]| {
+            let py = wy0 + wy;
+            if py == 0 || py == rows - 1 {
+                out.fill(border_blocks);
+                return;
+            }
+            let base = py * stride + wx0;
+            for (o, &f) in out.iter_mut().zip(&free[base..base + ww]) {
+                *o = !f;
+            }
+            if wx0 == 0 {
+                out[0] = border_blocks;
+            }
+            if wx1 == stride - 1 {
+                out[ww - 1] = border_blocks;
             }
         };
         // Column pass: h(dy)² to the nearest obstacle of the column (inside the window), row
         // by row so that memory is read and written in order (a column at a time strides
         // through the whole map, and was most of the build).
         let mut col = vec![INF; ww * wh];
-        column_pass(&mut col, ww, wh, |x, y| is_obstacle(wx0 + x, wy0 + y));
+        column_pass(&mut col, ww, wh, obstacle_row);
         // Row pass: the parabola envelope, or for a small cap the sites within reach.
         let (x0, y0, x1, y1) = write;
         let window = self.window_radius();
@@ -313,31 +323,41 @@ fn nearest_in_window(f: &[f64], r: usize, padded: &mut Vec<f64>, out: &mut [f64]
 /// becomes `h(t)²` for `t` the distance (cells) from `(x, y)` to the nearest obstacle of
 /// column `x`, `INF` when the column has none. Row by row: a downward sweep keeps the last
 /// obstacle row of every column, an upward sweep the next one.
-fn column_pass(col: &mut [f64], ww: usize, wh: usize, is_obstacle: impl Fn(usize, usize) -> bool) {
+fn column_pass(
+    col: &mut [f64],
+    ww: usize,
+    wh: usize,
+    mut obstacle_row: impl FnMut(usize, &mut [bool]),
+) {
+    const NONE: usize = usize::MAX;
+    // `obstacle_row(y, mask)` fills the window row's obstacle flags.
+    let mut mask = vec![false; ww];
     // Downward: rows since the last obstacle above (or at) each cell.
-    let mut last: Vec<Option<usize>> = vec![None; ww];
+    let mut last = vec![NONE; ww];
     for y in 0..wh {
+        obstacle_row(y, &mut mask);
         let row = &mut col[y * ww..(y + 1) * ww];
-        for (x, (v, l)) in row.iter_mut().zip(last.iter_mut()).enumerate() {
-            if is_obstacle(x, y) {
-                *l = Some(y);
+        for ((v, l), &o) in row.iter_mut().zip(last.iter_mut()).zip(&mask) {
+            if o {
+                *l = y;
             }
-            if let Some(l) = *l {
-                *v = (y - l) as f64;
+            if *l != NONE {
+                *v = (y - *l) as f64;
             }
         }
     }
     // Upward: the next obstacle below, then h(t)² = (t − ½)² (0 on obstacles).
     let next = &mut last;
-    next.fill(None);
+    next.fill(NONE);
     for y in (0..wh).rev() {
+        obstacle_row(y, &mut mask);
         let row = &mut col[y * ww..(y + 1) * ww];
-        for (x, (v, n)) in row.iter_mut().zip(next.iter_mut()).enumerate() {
-            if is_obstacle(x, y) {
-                *n = Some(y);
+        for ((v, n), &o) in row.iter_mut().zip(next.iter_mut()).zip(&mask) {
+            if o {
+                *n = y;
             }
-            if let Some(n) = *n {
-                let t = (n - y) as f64;
+            if *n != NONE {
+                let t = (*n - y) as f64;
                 if t < *v {
                     *v = t;
                 }
@@ -562,7 +582,11 @@ mod tests {
                 .collect();
             let obstacle = |x: usize, y: usize| blocked[y * ww + x];
             let (mut a, mut b) = (vec![INF; ww * wh], vec![INF; ww * wh]);
-            column_pass(&mut a, ww, wh, obstacle);
+            column_pass(&mut a, ww, wh, |y, out: &mut [bool]| {
+                for (x, o) in out.iter_mut().enumerate() {
+                    *o = obstacle(x, y);
+                }
+            });
             column_pass_by_columns(&mut b, ww, wh, obstacle);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&a), bits(&b), "{ww}x{wh} at {percent}%");
