@@ -716,13 +716,8 @@ mod tests {
     /// field, bit for bit (sparse maps make it grow its box; empty ones reach the whole map).
     #[test]
     fn min_clearance_equals_the_whole_field() {
-        let mut s = 0x1234_5678_9abc_def1u64;
-        let mut next = move |n: u64| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s % n.max(1)
-        };
+        let mut rng = adfa_search_core::rng::SplitMix64::new(0x1234_5678_9abc_def1u64);
+        let mut next = move |n: u64| rng.below(n.max(1));
         for case in 0..60 {
             let (w, h) = (1 + next(90) as u32, 1 + next(70) as u32);
             let density = [0, 1, 3, 20][case % 4];

@@ -477,13 +477,8 @@ mod tests {
     /// for random rectangles, with every ring count up to 5 and both boundaries.
     #[test]
     fn rings_equal_the_ring_scan() {
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move |n: u64| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s % n
-        };
+        let mut rng = adfa_search_core::rng::SplitMix64::new(0x2545_f491_4f6c_dd1du64);
+        let mut next = move |n: u64| rng.below(n.max(1));
         for case in 0..40 {
             let (w, h) = (1 + next(30) as u32, 1 + next(20) as u32);
             let mut grid = GridMap::new(w, h).unwrap();
