@@ -319,14 +319,6 @@ fn scen_case(name: &'static str, fp: Footprint, extra: &[XyQuery], n: usize) -> 
     })
 }
 
-#[derive(Default)]
-struct Count(u64);
-impl<N, C> Observer<N, C> for Count {
-    fn on_expand(&mut self, _n: N, _g: C) {
-        self.0 += 1;
-    }
-}
-
 /// Lattice A* with the Euclidean and the cost-to-go heuristic, point A* on the dilated map and
 /// the exact-grid model on the same long ost100d and arena2 queries (unit costs in cells,
 /// turn step 0.25, as `adfa plan`), with a printed table of costs, expansions and one-shot
@@ -394,7 +386,6 @@ fn scen_benches(c: &mut Criterion) {
             let Some(start) = start_pose(grid, &pc, s, g) else {
                 continue;
             };
-            let mut n = Count::default();
             let t = Instant::now();
             let o = pe
                 .search_into(
@@ -404,11 +395,10 @@ fn scen_benches(c: &mut Criterion) {
                     &Octile::new(&point, g),
                     &SearchParams::astar(),
                     &mut cpath,
-                    &mut n,
+                    &mut (),
                 )
                 .unwrap();
-            let (p_cost, p_exp, p_ms) = (o.cost, n.0, ms(t));
-            let mut n = Count::default();
+            let (p_cost, p_exp, p_ms) = (o.cost, o.stats.expanded, ms(t));
             let t = Instant::now();
             let o = le
                 .search_into(
@@ -418,13 +408,12 @@ fn scen_benches(c: &mut Criterion) {
                     &lattice.euclidean(g),
                     &SearchParams::astar(),
                     &mut lpath,
-                    &mut n,
+                    &mut (),
                 )
                 .unwrap();
-            let (e_cost, e_exp, e_ms) = (o.cost, n.0, ms(t));
+            let (e_cost, e_exp, e_ms) = (o.cost, o.stats.expanded, ms(t));
             ctg.reset();
             let back0 = ctg.expansions();
-            let mut n = Count::default();
             let t = Instant::now();
             let h = ctg.heuristic(&lattice, NoLayer, g, s);
             let o = le
@@ -435,10 +424,10 @@ fn scen_benches(c: &mut Criterion) {
                     &h,
                     &SearchParams::astar(),
                     &mut lpath,
-                    &mut n,
+                    &mut (),
                 )
                 .unwrap();
-            let (c_cost, c_exp, c_ms) = (o.cost, n.0, ms(t));
+            let (c_cost, c_exp, c_ms) = (o.cost, o.stats.expanded, ms(t));
             let back = ctg.expansions() - back0;
             // Smoothing the lattice path (footprint-checked shortcuts).
             let cells: Vec<Cell> = lpath.iter().map(|q| q.cell).collect();
@@ -448,7 +437,6 @@ fn scen_benches(c: &mut Criterion) {
                 .smooth(&cells);
             let s_ms = ms(t);
             ctg.reset();
-            let mut n = Count::default();
             let t = Instant::now();
             let h = ctg.heuristic(&lattice, NoLayer, g, s).heading_aware();
             let o = le
@@ -459,11 +447,10 @@ fn scen_benches(c: &mut Criterion) {
                     &h,
                     &SearchParams::astar(),
                     &mut lpath,
-                    &mut n,
+                    &mut (),
                 )
                 .unwrap();
-            let (k_cost, k_exp, k_ms) = (o.cost, n.0, ms(t));
-            let mut n = Count::default();
+            let (k_cost, k_exp, k_ms) = (o.cost, o.stats.expanded, ms(t));
             let t = Instant::now();
             let o = pe
                 .search_into(
@@ -473,12 +460,11 @@ fn scen_benches(c: &mut Criterion) {
                     &fgrid.octile(g),
                     &SearchParams::astar(),
                     &mut cpath,
-                    &mut n,
+                    &mut (),
                 )
                 .unwrap();
-            let (f_cost, f_exp, f_ms) = (o.cost, n.0, ms(t));
+            let (f_cost, f_exp, f_ms) = (o.cost, o.stats.expanded, ms(t));
             ctg8.reset();
-            let mut n = Count::default();
             let t = Instant::now();
             let h = ctg8.heuristic(&exact8, NoLayer, g, s);
             let o = le
@@ -489,10 +475,10 @@ fn scen_benches(c: &mut Criterion) {
                     &h,
                     &SearchParams::astar(),
                     &mut lpath,
-                    &mut n,
+                    &mut (),
                 )
                 .unwrap();
-            let (x_cost, x_exp, x_ms) = (o.cost, n.0, ms(t));
+            let (x_cost, x_exp, x_ms) = (o.cost, o.stats.expanded, ms(t));
             let fsmooth = f_cost.map(|_| PathSmoother::new(grid, &pc).smooth(&cpath));
             eprintln!(
                 "  {:?} -> {:?}: point/dilated {p_cost:?} {p_exp} exp {p_ms:.1} ms | lattice euclid {e_cost:?} {e_exp} exp {e_ms:.1} ms | \

@@ -17,16 +17,8 @@ use adfa_footprint::{
     CellGoal, LatticeCostToGo, LatticeCosts, LatticePose, LatticeSpace, NoLayer, PoseChecker,
 };
 use adfa_grid_maps::{Cell, Dilation, GridSpace, MoveCosts, Octile};
-use adfa_search_core::{Engine, Observer, SearchParams, Target};
+use adfa_search_core::{Engine, SearchParams, Target};
 use common::{bench_cases, load_scen, long_queries, start_pose};
-
-#[derive(Default)]
-struct Count(u64);
-impl<N, C> Observer<N, C> for Count {
-    fn on_expand(&mut self, _n: N, _g: C) {
-        self.0 += 1;
-    }
-}
 
 /// The measured part (what `--toggle-collect='lattice_query::measured*'` counts).
 #[inline(never)]
@@ -54,34 +46,31 @@ fn run(
     let (mut lpath, mut cpath) = (Vec::new(), Vec::new());
     let mut out = Vec::new();
     for &(s, g) in qs {
-        let mut n = Count::default();
-        let cost = match mode {
-            "point" => {
-                pe.search_into(
+        let (cost, expanded) = match mode {
+            "point" => pe
+                .search_into(
                     point,
                     s.cell,
                     &Target(g),
                     &Octile::new(point, g),
                     &SearchParams::astar(),
                     &mut cpath,
-                    &mut n,
+                    &mut (),
                 )
-                .unwrap()
-                .cost
-            }
-            "euclid" => {
-                le.search_into(
+                .map(|o| (o.cost, o.stats.expanded))
+                .unwrap(),
+            "euclid" => le
+                .search_into(
                     lattice,
                     s,
                     &CellGoal(g),
                     &lattice.euclidean(g),
                     &SearchParams::astar(),
                     &mut lpath,
-                    &mut n,
+                    &mut (),
                 )
-                .unwrap()
-                .cost
-            }
+                .map(|o| (o.cost, o.stats.expanded))
+                .unwrap(),
             "ctg" | "heading" => {
                 ctg.reset();
                 let h = ctg.heuristic(lattice, NoLayer, g, s.cell);
@@ -97,14 +86,14 @@ fn run(
                     &h,
                     &SearchParams::astar(),
                     &mut lpath,
-                    &mut n,
+                    &mut (),
                 )
+                .map(|o| (o.cost, o.stats.expanded))
                 .unwrap()
-                .cost
             }
             m => panic!("unknown mode {m} (point, euclid, ctg, heading)"),
         };
-        out.push((cost, n.0));
+        out.push((cost, expanded));
     }
     out
 }

@@ -106,14 +106,6 @@ impl Observer<LatticePose, f64> for Costs<'_> {
     }
 }
 
-#[derive(Default)]
-struct Count(u64);
-impl<N, C> Observer<N, C> for Count {
-    fn on_expand(&mut self, _n: N, _g: C) {
-        self.0 += 1;
-    }
-}
-
 /// States with `g* + h < C*` and `≤ C*` (relative tolerance 1e-9 for float rounding).
 fn must_expand<H: Heuristic<LatticePose, f64>>(
     space: &LatticeSpace<'_, f64>,
@@ -213,7 +205,6 @@ fn main() {
             let h_star = |n: LatticePose| exact.g[lattice.index(n)];
             let p = must_expand(&lattice, &rec, c_star, &h_star);
             let mut astar = |h: &dyn Fn(LatticePose) -> f64| {
-                let mut n = Count::default();
                 let o = engine
                     .search_into(
                         &lattice,
@@ -222,7 +213,7 @@ fn main() {
                         &h,
                         &SearchParams::astar(),
                         &mut path,
-                        &mut n,
+                        &mut (),
                     )
                     .unwrap();
                 assert!(
@@ -230,7 +221,7 @@ fn main() {
                     "A* cost {:?} != C* {c_star}",
                     o.cost
                 );
-                n.0
+                o.stats.expanded
             };
             let eu = lattice.euclidean(g);
             let e_run = astar(&|n| eu.estimate(n));
