@@ -12,13 +12,7 @@ use adfa_grid_maps::{Cell, ChangeSet, GridMap, ObstacleLevel};
 use adfa_search_core::{
     Cost, Engine, Heuristic, Layered, NodeCost, SearchParams, SearchSpace, ZeroHeuristic,
 };
-use common::{Rng, random_grid};
-
-fn poses(space: &LatticeSpace<'_, impl Cost>, grid: &GridMap) -> Vec<LatticePose> {
-    grid.cells()
-        .flat_map(|c| space.poses_at(c).collect::<Vec<_>>())
-        .collect()
-}
+use common::{Rng, free_poses, random_grid};
 
 /// Walls with gaps, so the straight line is a poor guide.
 fn walled(rng: &mut Rng, w: u32, h: u32) -> GridMap {
@@ -49,7 +43,7 @@ where
     C: Cost,
     L: NodeCost<Cell, C> + NodeCost<LatticePose, C> + Copy,
 {
-    let ps = poses(space, grid);
+    let ps = free_poses(space, grid);
     if ps.len() < 2 {
         return (0, 0, 0);
     }
@@ -194,7 +188,7 @@ fn never_above_the_true_lattice_cost() {
             let level = ObstacleLevel::<u32>::paper(&grid, fp.inscribed_cells()).unwrap();
             let space = LatticeSpace::new(&grid, &pc, LatticeCosts::paper(2)).unwrap();
             let layered = Layered::new(space, LevelRef(&level));
-            let ps = poses(&space, &grid);
+            let ps = free_poses(&space, &grid);
             let g = ps[rng.below(ps.len() as u64) as usize].cell;
             let ctg = LatticeCostToGo::new(&grid);
             let h = ctg.heuristic(&space, LevelRef(&level), g, ps[0].cell);
@@ -313,7 +307,7 @@ fn heading_aware_is_admissible_and_consistent_in_both_lattice_models() {
                     LatticeSpace::new(&grid, &pc, LatticeCosts::paper(2)).unwrap()
                 };
                 let layered = Layered::new(space, LevelRef(&level));
-                let mut ps = poses(&space, &grid);
+                let mut ps = free_poses(&space, &grid);
                 if ps.len() < 2 {
                     continue;
                 }

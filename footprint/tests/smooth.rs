@@ -7,9 +7,9 @@ use adfa_footprint::{
     CellGoal, Footprint, FootprintGrid, LatticeCosts, LatticePose, LatticeSpace, PathPiece,
     PathSmoother, PoseChecker, RoundedPath, SmoothError, SmoothedPath,
 };
-use adfa_grid_maps::{GridMap, MoveCosts};
-use adfa_search_core::{Engine, SearchParams, SearchSpace, astar};
-use common::{Body, Rng, TOL, collides, random_grid};
+use adfa_grid_maps::{Cell, GridMap, MoveCosts};
+use adfa_search_core::{Engine, Path, SearchParams, SearchSpace, astar};
+use common::{Body, Rng, TOL, collides, free_poses, random_grid};
 
 fn body_of(f: &Footprint) -> Body {
     let (hl, hw) = f.half_extents_cells();
@@ -53,6 +53,24 @@ fn assert_motion_free(grid: &GridMap, b: &Body, s: &SmoothedPath) {
     }
 }
 
+/// An optimal path on `lat` from `s` to the cell `g` (A*, Euclidean heuristic), if any.
+fn lattice_path(
+    lat: &LatticeSpace<'_, f64>,
+    s: LatticePose,
+    g: Cell,
+) -> Option<Path<LatticePose, f64>> {
+    Engine::new()
+        .search(
+            lat,
+            s,
+            &CellGoal(g),
+            &lat.euclidean(g),
+            &SearchParams::astar(),
+        )
+        .unwrap()
+        .path
+}
+
 #[test]
 fn smoothed_paths_never_collide_and_are_never_longer() {
     let mut rng = Rng(41);
@@ -72,10 +90,7 @@ fn smoothed_paths_never_collide_and_are_never_longer() {
             let b = body_of(fp);
             let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
             let g8 = FootprintGrid::new(&grid, &pc, MoveCosts::unit()).unwrap();
-            let poses: Vec<LatticePose> = grid
-                .cells()
-                .flat_map(|c| lat.poses_at(c).collect::<Vec<_>>())
-                .collect();
+            let poses = free_poses(&lat, &grid);
             if poses.len() < 2 {
                 continue;
             }
@@ -83,17 +98,7 @@ fn smoothed_paths_never_collide_and_are_never_longer() {
                 let s = poses[rng.below(poses.len() as u64) as usize];
                 let g = poses[rng.below(poses.len() as u64) as usize].cell;
                 let mut paths = Vec::new();
-                if let Some(p) = Engine::new()
-                    .search(
-                        &lat,
-                        s,
-                        &CellGoal(g),
-                        &lat.euclidean(g),
-                        &SearchParams::astar(),
-                    )
-                    .unwrap()
-                    .path
-                {
+                if let Some(p) = lattice_path(&lat, s, g) {
                     paths.push((true, p.nodes.iter().map(|q| q.cell).collect::<Vec<_>>()));
                 }
                 if g8.is_valid_node(s.cell) && g8.is_valid_node(g) {
@@ -216,26 +221,16 @@ fn eight_heading_model_with_checked_turns_is_executable() {
             let b = body_of(&fp);
             let g8t = LatticeSpace::eight_headings(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
             let g8 = FootprintGrid::new(&grid, &pc, MoveCosts::unit()).unwrap();
-            let poses: Vec<LatticePose> = grid
-                .cells()
-                .flat_map(|c| g8t.poses_at(c).collect::<Vec<_>>())
-                .collect();
+            let poses = free_poses(&g8t, &grid);
             if poses.len() < 2 {
                 continue;
             }
             for _ in 0..8 {
                 let s = poses[rng.below(poses.len() as u64) as usize];
                 let g = poses[rng.below(poses.len() as u64) as usize].cell;
-                let r = Engine::new()
-                    .search(
-                        &g8t,
-                        s,
-                        &CellGoal(g),
-                        &g8t.euclidean(g),
-                        &SearchParams::astar(),
-                    )
-                    .unwrap();
-                let Some(p) = r.path else { continue };
+                let Some(p) = lattice_path(&g8t, s, g) else {
+                    continue;
+                };
                 found += 1;
                 assert!(p.nodes.iter().all(|q| q.heading % 2 == 0));
                 let cells: Vec<_> = p.nodes.iter().map(|q| q.cell).collect();
@@ -314,27 +309,14 @@ fn rounded_corners_never_collide_and_are_never_longer() {
             let pc = PoseChecker::new(&grid, fp).unwrap();
             let b = body_of(fp);
             let lat = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.25)).unwrap();
-            let poses: Vec<LatticePose> = grid
-                .cells()
-                .flat_map(|c| lat.poses_at(c).collect::<Vec<_>>())
-                .collect();
+            let poses = free_poses(&lat, &grid);
             if poses.len() < 2 {
                 continue;
             }
             for _ in 0..4 {
                 let s = poses[rng.below(poses.len() as u64) as usize];
                 let g = poses[rng.below(poses.len() as u64) as usize].cell;
-                let Some(p) = Engine::new()
-                    .search(
-                        &lat,
-                        s,
-                        &CellGoal(g),
-                        &lat.euclidean(g),
-                        &SearchParams::astar(),
-                    )
-                    .unwrap()
-                    .path
-                else {
+                let Some(p) = lattice_path(&lat, s, g) else {
                     continue;
                 };
                 let cells: Vec<_> = p.nodes.iter().map(|q| q.cell).collect();

@@ -11,7 +11,7 @@ use adfa_search_core::{
     DenseSpace, Engine, Layered, Predecessors, SearchParams, SearchSpace, Target, ZeroHeuristic,
     astar, dijkstra, path_cost,
 };
-use common::{Body, Rng, TOL, collides, parse, random_grid};
+use common::{Body, Rng, TOL, collides, free_poses, parse, random_grid};
 
 fn body_of(f: &Footprint) -> Body {
     let (hl, hw) = f.half_extents_cells();
@@ -110,10 +110,7 @@ fn lattice_paths_never_collide_including_turns() {
             let grid = random_grid(&mut rng, 32, 26, 4);
             let pc = PoseChecker::new(&grid, fp).unwrap();
             let space = LatticeSpace::new(&grid, &pc, LatticeCosts::unit(0.3)).unwrap();
-            let poses: Vec<LatticePose> = grid
-                .cells()
-                .flat_map(|c| space.poses_at(c).collect::<Vec<_>>())
-                .collect();
+            let poses = free_poses(&space, &grid);
             if poses.len() < 2 {
                 continue;
             }

@@ -2,7 +2,9 @@
 //! rectangle against each obstacle square, in f64, sharing no code with the crate.
 #![allow(dead_code)]
 
+use adfa_footprint::{LatticePose, LatticeSpace};
 use adfa_grid_maps::GridMap;
+use adfa_search_core::Cost;
 
 pub const TOL: f64 = 1e-4; // the crate's CONTACT_TOLERANCE
 
@@ -151,4 +153,12 @@ pub fn parse(rows: &[&str]) -> GridMap {
         }
     }
     g
+}
+
+/// Every free pose of `space` on `grid`, cell by cell (the tests' pool of random starts and
+/// goals; this one helper reads the crate).
+pub fn free_poses<C: Cost>(space: &LatticeSpace<'_, C>, grid: &GridMap) -> Vec<LatticePose> {
+    grid.cells()
+        .flat_map(|c| space.poses_at(c).collect::<Vec<_>>())
+        .collect()
 }
